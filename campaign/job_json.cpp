@@ -1,0 +1,203 @@
+#include "campaign/job_json.h"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "core/run.h"
+
+namespace ss {
+
+namespace {
+
+std::string JoinLines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (const auto& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+using json = nlohmann::json;
+
+// Reads typed fields from one JSON object, noting every problem instead of stopping at the first.
+class FieldReader {
+ public:
+  FieldReader(const json& object, std::string prefix, std::vector<std::string>& problems)
+      : object_(object), prefix_(std::move(prefix)), problems_(problems) {}
+
+  void Number(const char* key, double& out) {
+    if (const json* v = Find(key)) {
+      if (v->is_number()) out = v->get<double>();
+      else Wrong(key, "a number");
+    }
+  }
+  template <typename Int>
+  void Integer(const char* key, Int& out) {
+    if (const json* v = Find(key)) {
+      if (v->is_number_integer()) out = v->get<Int>();
+      else if (v->is_number_float() && v->get<double>() == static_cast<double>(static_cast<Int>(v->get<double>())))
+        out = static_cast<Int>(v->get<double>());
+      else Wrong(key, "an integer");
+    }
+  }
+  void Bool(const char* key, bool& out) {
+    if (const json* v = Find(key)) {
+      if (v->is_boolean()) out = v->get<bool>();
+      else Wrong(key, "true or false");
+    }
+  }
+  const json* Find(const char* key) const {
+    auto it = object_.find(key);
+    return it == object_.end() ? nullptr : &*it;
+  }
+  void Wrong(const std::string& key, const std::string& expected) {
+    problems_.push_back(prefix_ + key + ": expected " + expected + ", got " + Find(key.c_str())->dump());
+  }
+  void OnlyKeys(const std::vector<std::string>& allowed) {
+    for (auto it = object_.begin(); it != object_.end(); ++it) {
+      bool known = false;
+      for (const auto& k : allowed) known = known || k == it.key();
+      if (!known) problems_.push_back(prefix_ + it.key() + ": unknown key");
+    }
+  }
+
+ private:
+  const json& object_;
+  std::string prefix_;
+  std::vector<std::string>& problems_;
+};
+
+void ReadRing(const json& parent, const char* name, TriangleRing& ring, std::vector<std::string>& problems) {
+  auto it = parent.find(name);
+  if (it == parent.end()) return;
+  const std::string prefix = std::string("cell.") + name + ".";
+  if (!it->is_object()) {
+    problems.push_back(prefix.substr(0, prefix.size() - 1) + ": expected an object");
+    return;
+  }
+  FieldReader r(*it, prefix, problems);
+  r.OnlyKeys({"radius", "count", "side"});
+  r.Number("radius", ring.radius);
+  r.Integer("count", ring.count);
+  r.Number("side", ring.side);
+}
+
+}  // namespace
+
+JobError::JobError(const std::vector<std::string>& problems)
+    : std::runtime_error(JoinLines(problems)), problems_(problems) {}
+
+const std::vector<std::string>& JobKeys() {
+  static const std::vector<std::string> keys = {
+      "phi", "mu_d_pb", "mu_s_pb", "seed", "steps", "revolutions", "dt", "velocity_iterations",
+      "position_iterations", "restitution_threshold", "sleeping", "continuous", "intruder_hold",
+      "radial_stiffness", "record_interval", "snapshot_interval", "max_overlap", "max_radius_error",
+      "n_large", "n_small", "cell"};
+  return keys;
+}
+
+JobDef JobFromJson(const json& j) {
+  std::vector<std::string> problems;
+  if (!j.is_object()) throw JobError({"job: expected a JSON object"});
+  JobDef job;
+  MethodDef& m = job.method;
+  FieldReader r(j, "", problems);
+  r.OnlyKeys(JobKeys());
+  for (const char* required : {"phi", "mu_d_pb", "mu_s_pb", "seed"})
+    if (!r.Find(required)) problems.push_back(std::string(required) + ": missing");
+  r.Number("phi", job.phi);
+  r.Number("mu_d_pb", job.mu_d_pb);
+  r.Number("mu_s_pb", job.mu_s_pb);
+  if (const json* seed = r.Find("seed")) {
+    if (seed->is_number_unsigned()) job.seed = seed->get<std::uint64_t>();
+    else r.Wrong("seed", "a non-negative integer");
+  }
+  const bool has_steps = r.Find("steps"), has_revolutions = r.Find("revolutions");
+  if (has_steps == has_revolutions)
+    problems.push_back("steps/revolutions: give exactly one run length");
+  r.Integer("steps", job.steps);
+  double revolutions = 0.0;
+  r.Number("revolutions", revolutions);
+  if (has_revolutions && !(revolutions > 0.0)) problems.push_back("revolutions: must be > 0");
+  r.Number("dt", m.dt);
+  r.Integer("velocity_iterations", m.velocity_iterations);
+  r.Integer("position_iterations", m.position_iterations);
+  r.Number("restitution_threshold", m.restitution_threshold);
+  r.Bool("sleeping", m.sleeping);
+  r.Bool("continuous", m.continuous);
+  if (const json* hold = r.Find("intruder_hold")) {
+    if (*hold == "joint") m.intruder_hold = IntruderHold::kJoint;
+    else if (*hold == "spring") m.intruder_hold = IntruderHold::kSpring;
+    else r.Wrong("intruder_hold", "\"joint\" or \"spring\"");
+  }
+  r.Number("radial_stiffness", m.radial_stiffness);
+  r.Integer("record_interval", m.record_interval);
+  r.Integer("snapshot_interval", m.snapshot_interval);
+  r.Number("max_overlap", job.monitor.max_overlap);
+  r.Number("max_radius_error", job.monitor.max_radius_error);
+  if (r.Find("n_large") || r.Find("n_small")) {
+    if (!r.Find("n_large") || !r.Find("n_small")) problems.push_back("n_large/n_small: give both or neither");
+    r.Integer("n_large", job.counts.large);
+    r.Integer("n_small", job.counts.small);
+  }
+  if (const json* cell = r.Find("cell")) {
+    if (!cell->is_object()) {
+      r.Wrong("cell", "an object");
+    } else {
+      FieldReader c(*cell, "cell.", problems);
+      c.OnlyKeys({"inner", "outer", "intruder_orbit_radius"});
+      ReadRing(*cell, "inner", job.cell.inner, problems);
+      ReadRing(*cell, "outer", job.cell.outer, problems);
+      c.Number("intruder_orbit_radius", job.cell.intruder_orbit_radius);
+    }
+  }
+  if (!problems.empty()) throw JobError(problems);
+
+  if (has_revolutions) job.steps = StepsForRevolutions(revolutions, m.dt > 0 ? m.dt : 1.0);
+  job = ResolveCounts(job);
+  problems = ValidateJob(job);
+  if (!problems.empty()) throw JobError(problems);
+  return job;
+}
+
+JobDef ReadJobFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw JobError({path + ": cannot open"});
+  json j;
+  try {
+    in >> j;
+  } catch (const json::parse_error& e) {
+    throw JobError({path + ": not valid JSON: " + e.what()});
+  }
+  return JobFromJson(j);
+}
+
+json CanonicalJson(const JobDef& job) {
+  const MethodDef& m = job.method;
+  auto ring = [](const TriangleRing& r) { return json{{"radius", r.radius}, {"count", r.count}, {"side", r.side}}; };
+  return json{
+      {"phi", job.phi}, {"mu_d_pb", job.mu_d_pb}, {"mu_s_pb", job.mu_s_pb}, {"seed", job.seed},
+      {"steps", job.steps}, {"dt", m.dt}, {"velocity_iterations", m.velocity_iterations},
+      {"position_iterations", m.position_iterations}, {"restitution_threshold", m.restitution_threshold},
+      {"sleeping", m.sleeping}, {"continuous", m.continuous}, {"intruder_hold", ToString(m.intruder_hold)},
+      {"radial_stiffness", m.radial_stiffness}, {"record_interval", m.record_interval},
+      {"snapshot_interval", m.snapshot_interval}, {"max_overlap", job.monitor.max_overlap},
+      {"max_radius_error", job.monitor.max_radius_error}, {"n_large", job.counts.large},
+      {"n_small", job.counts.small},
+      {"cell", {{"inner", ring(job.cell.inner)}, {"outer", ring(job.cell.outer)},
+                {"intruder_orbit_radius", job.cell.intruder_orbit_radius}}}};
+}
+
+std::string Fnv1a64Hex(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+std::string JobId(const JobDef& job) { return Fnv1a64Hex(CanonicalJson(job).dump()); }
+
+}  // namespace ss

@@ -1,0 +1,58 @@
+// What one run is: the physics point, the run length, and the method settings.
+// Plain structs with the paper's values as defaults (like b2BodyDef).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/cell.h"
+
+namespace ss {
+
+// How the intruder is held on its circle of radius CellDef::intruder_orbit_radius.
+enum class IntruderHold {
+  kJoint,   // rigid b2DistanceJoint to a static anchor at the centre (the default)
+  kSpring,  // explicit radial spring of stiffness MethodDef::radial_stiffness (the paper's wording)
+};
+
+struct MethodDef {
+  double dt = 0.001;                      // time units
+  int velocity_iterations = 100;          // the paper's "typically 100"
+  int position_iterations = 100;          // stops early once overlaps are within 3 b2_linearSlop
+  double restitution_threshold = 0.0;     // d per time unit; Box2D's default 1.0 would switch e off
+  bool sleeping = false;                  // Box2D island sleeping
+  bool continuous = false;                // Box2D continuous collision against the walls
+  IntruderHold intruder_hold = IntruderHold::kJoint;
+  double radial_stiffness = 1.0e7;        // m g / d, for IntruderHold::kSpring
+  int record_interval = 100;              // steps between recorded samples
+  int snapshot_interval = 0;              // steps between grain snapshots; 0 = none
+};
+
+// Stability monitors: a run that trips one stops and is stored as unstable.
+struct MonitorDef {
+  double max_overlap = 0.1;               // d
+  double max_radius_error = 0.05;         // d, intruder off its circle
+};
+
+struct JobDef {
+  double phi = 0.7724;
+  double mu_d_pb = 0.36;
+  double mu_s_pb = 1.0;
+  std::uint64_t seed = 1;
+  std::int64_t steps = 0;                 // run length; a job file may give revolutions instead
+  CellDef cell;
+  GrainCounts counts;                     // filled from phi by ResolveCounts unless given
+  MethodDef method;
+  MonitorDef monitor;
+};
+
+// Steps for a number of drive revolutions at time step dt (one revolution = 2 pi / omega).
+std::int64_t StepsForRevolutions(double revolutions, double dt);
+
+// Every problem with a job, each naming its field; empty when the job can run.
+std::vector<std::string> ValidateJob(const JobDef& job);
+
+const char* ToString(IntruderHold hold);
+
+}  // namespace ss

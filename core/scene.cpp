@@ -1,0 +1,105 @@
+#include "core/scene.h"
+
+#include <cmath>
+
+#include "core/units.h"
+
+namespace ss {
+
+FixtureFriction FixtureFrictionForTableII() {
+  const double grain = kFrictionGrainGrain;
+  return {grain, kFrictionGrainWall * kFrictionGrainWall / grain,
+          kFrictionGrainIntruder * kFrictionGrainIntruder / grain};
+}
+
+namespace {
+
+void SetContactMaterial(b2FixtureDef& def, double friction, const MethodDef& method) {
+  def.friction = static_cast<float>(friction);
+  def.restitution = static_cast<float>(kRestitution);
+  def.restitutionThreshold = static_cast<float>(method.restitution_threshold);
+}
+
+void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method) {
+  const double height = ring.side * std::sqrt(3.0) / 2.0;
+  const double apex = ring.apex_outward ? ring.radius + height : ring.radius - height;
+  for (int i = 0; i < ring.count; ++i) {
+    const double a = 2.0 * kPi * i / ring.count;
+    const double ux = std::cos(a), uy = std::sin(a);  // radial
+    const double tx = -uy, ty = ux;                   // tangential
+    const double h = 0.5 * ring.side;
+    b2Vec2 v[3] = {
+        {static_cast<float>(ring.radius * ux - h * tx), static_cast<float>(ring.radius * uy - h * ty)},
+        {static_cast<float>(ring.radius * ux + h * tx), static_cast<float>(ring.radius * uy + h * ty)},
+        {static_cast<float>(apex * ux), static_cast<float>(apex * uy)},
+    };
+    b2PolygonShape triangle;
+    triangle.Set(v, 3);
+    b2FixtureDef def;
+    def.shape = &triangle;
+    SetContactMaterial(def, FixtureFrictionForTableII().wall, method);
+    walls->CreateFixture(&def);
+  }
+}
+
+b2Body* AddDisk(b2World& world, double x, double y, double radius, double mass, double friction,
+                const MethodDef& method, bool fixed_rotation) {
+  b2BodyDef body_def;
+  body_def.type = b2_dynamicBody;
+  body_def.position.Set(static_cast<float>(x), static_cast<float>(y));
+  body_def.allowSleep = method.sleeping;
+  body_def.bullet = false;
+  body_def.fixedRotation = fixed_rotation;
+  b2Body* body = world.CreateBody(&body_def);
+  b2CircleShape circle;
+  circle.m_radius = static_cast<float>(radius);
+  b2FixtureDef def;
+  def.shape = &circle;
+  def.density = static_cast<float>(mass / (kPi * radius * radius));
+  SetContactMaterial(def, friction, method);
+  body->CreateFixture(&def);
+  return body;
+}
+
+}  // namespace
+
+Scene BuildScene(const JobDef& job, const std::vector<GrainPlacement>& grains) {
+  const MethodDef& method = job.method;
+  Scene scene;
+  scene.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // g is normal to the plane
+  scene.world->SetAllowSleeping(method.sleeping);
+  scene.world->SetContinuousPhysics(method.continuous);
+
+  b2BodyDef static_def;
+  scene.walls = scene.world->CreateBody(&static_def);
+  AddRing(scene.walls, job.cell.inner, method);
+  AddRing(scene.walls, job.cell.outer, method);
+  scene.anchor = scene.world->CreateBody(&static_def);
+
+  const FixtureFriction friction = FixtureFrictionForTableII();
+  // The intruder is fixed to the pusher arm in the experiment, so it does not spin as a free disk.
+  scene.intruder = AddDisk(*scene.world, job.cell.intruder_orbit_radius, 0.0,
+                           0.5 * kIntruderDiameter, kIntruderMass, friction.intruder, method, true);
+  if (method.intruder_hold == IntruderHold::kJoint) {
+    b2DistanceJointDef joint;
+    joint.bodyA = scene.anchor;
+    joint.bodyB = scene.intruder;
+    joint.localAnchorA.SetZero();
+    joint.localAnchorB.SetZero();
+    joint.length = joint.minLength = joint.maxLength =
+        static_cast<float>(job.cell.intruder_orbit_radius);
+    joint.stiffness = 0.0f;  // rigid
+    scene.world->CreateJoint(&joint);
+  }
+
+  scene.grains.reserve(grains.size());
+  for (const GrainPlacement& g : grains) {
+    const double mass = kGrainDensity * kPi * g.radius * g.radius;
+    scene.grains.push_back(
+        AddDisk(*scene.world, g.x, g.y, g.radius, mass, friction.grain, method, false));
+    scene.grain_mass.push_back(scene.grains.back()->GetMass());
+  }
+  return scene;
+}
+
+}  // namespace ss

@@ -1,0 +1,17 @@
+# One GoogleTest executable per module; a test file's prefix says which module it tests.
+include(GoogleTest)
+
+function(stickslip_test_module name libs)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}_*_test.cpp)
+  if(sources)
+    add_executable(${name}_tests ${sources})
+    target_link_libraries(${name}_tests PRIVATE ${libs} GTest::gtest_main)
+    target_compile_definitions(${name}_tests PRIVATE
+      STICKSLIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STICKSLIP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endfunction()
+
+stickslip_test_module(core stickslip_core)
+stickslip_test_module(analysis stickslip_analysis)
+stickslip_test_module(campaign stickslip_campaign)

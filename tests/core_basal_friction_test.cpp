@@ -1,0 +1,83 @@
+// The paper's basal friction model against what it implies exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/simulation.h"
+#include "core/units.h"
+
+namespace ss {
+namespace {
+
+// A lone small disk far from walls and intruder, in the paper's cell.
+JobDef LoneDiskJob(double mu_d, double mu_s) {
+  JobDef job;
+  job.mu_d_pb = mu_d;
+  job.mu_s_pb = mu_s;
+  job.steps = 1;
+  return job;
+}
+const std::vector<GrainPlacement> kLoneDisk = {{0.0, 15.8, 0.5}};
+
+double SlideDistance(double mu_d, double v0) {
+  Simulation sim(LoneDiskJob(mu_d, 1.0), kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  disk->SetLinearVelocity(b2Vec2(static_cast<float>(v0), 0.0f));
+  const b2Vec2 start = disk->GetPosition();
+  for (int i = 0; i < 200000 && disk->GetLinearVelocity().LengthSquared() > 0.0f; ++i) sim.Step();
+  EXPECT_EQ(disk->GetLinearVelocity().LengthSquared(), 0.0f) << "still sliding";
+  return (disk->GetPosition() - start).Length();
+}
+
+TEST(BasalFriction, SlidingDiskStopsAfterVSquaredOverTwoMuG) {
+  for (double mu_d : {0.36, 0.1, 0.05}) {
+    for (double v0 : {0.2, 0.5}) {
+      const double expected = v0 * v0 / (2.0 * mu_d * kGravity);
+      EXPECT_NEAR(SlideDistance(mu_d, v0) / expected, 1.0, 0.01) << "mu_d " << mu_d << " v0 " << v0;
+    }
+  }
+}
+
+// Pushes the disk with a constant force F for `time` and returns its displacement.
+double PushedDisplacement(double force, double mu_d, double mu_s, double time, float* max_speed) {
+  Simulation sim(LoneDiskJob(mu_d, mu_s), kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  const b2Vec2 start = disk->GetPosition();
+  *max_speed = 0.0f;
+  const int steps = static_cast<int>(std::lround(time / sim.job().method.dt));
+  for (int i = 0; i < steps; ++i) {
+    disk->ApplyForceToCenter(b2Vec2(static_cast<float>(force), 0.0f), true);
+    sim.Step();
+    *max_speed = std::max(*max_speed, disk->GetLinearVelocity().Length());
+  }
+  return (disk->GetPosition() - start).Length();
+}
+
+TEST(BasalFriction, DiskPushedBelowStaticThresholdStays) {
+  const double mu_s = 1.0, mu_d = 0.36, time = 5.0, dt = 0.001;
+  float max_speed;
+  const double moved = PushedDisplacement(0.9 * mu_s * kGravity, mu_d, mu_s, time, &max_speed);
+  // In the model a pushed grain is stopped at the start of every step, so it can only creep by
+  // at most v' per unit time: v' = mu_s g dt, i.e. 0.005 d in 5 time units, versus ~4 d moving.
+  EXPECT_LE(max_speed, mu_s * kGravity * dt * 1.0001);
+  EXPECT_LT(moved, mu_s * kGravity * dt * time);
+}
+
+TEST(BasalFriction, DiskPushedAboveStaticThresholdAcceleratesAgainstDynamicFriction) {
+  const double mu_s = 1.0, mu_d = 0.36, time = 5.0, force = 1.1;
+  float max_speed;
+  const double moved = PushedDisplacement(force, mu_d, mu_s, time, &max_speed);
+  const double expected = 0.5 * (force - mu_d * kGravity) * time * time;  // m = 1
+  EXPECT_NEAR(moved / expected, 1.0, 0.01);
+}
+
+TEST(BasalFriction, FrictionlessBaseLetsTheDiskSlideForever) {
+  Simulation sim(LoneDiskJob(0.0, 0.0), kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  disk->SetLinearVelocity(b2Vec2(0.1f, 0.0f));
+  for (int i = 0; i < 1000; ++i) sim.Step();
+  EXPECT_FLOAT_EQ(disk->GetLinearVelocity().x, 0.1f);
+}
+
+}  // namespace
+}  // namespace ss

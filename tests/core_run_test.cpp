@@ -1,0 +1,77 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/run.h"
+#include "test_scenes.h"
+
+namespace ss {
+namespace {
+
+TEST(Run, SameSeedBitIdenticalOtherSeedDifferent) {
+  const JobDef job = test::SmallJob(0.75, 11, 3000);
+  JobDef other = job;
+  other.seed = 12;
+  const RunOutput a = RunJob(job), b = RunJob(job), c = RunJob(other);
+  ASSERT_EQ(a.status, RunStatus::kDone) << a.reason;
+  ASSERT_EQ(a.series.size(), 31u);
+  EXPECT_EQ(a.series.theta_intruder, b.series.theta_intruder);
+  EXPECT_EQ(a.series.spring_force, b.series.spring_force);
+  EXPECT_EQ(a.series.kinetic_energy, b.series.kinetic_energy);
+  EXPECT_NE(a.series.kinetic_energy, c.series.kinetic_energy);
+}
+
+TEST(Run, RecordsEveryIntervalWithSteadyDrive) {
+  JobDef job = test::SmallJob(0.7, 2, 1000);
+  job.method.record_interval = 50;
+  job.method.snapshot_interval = 500;
+  const RunOutput out = RunJob(job);
+  ASSERT_EQ(out.status, RunStatus::kDone) << out.reason;
+  ASSERT_EQ(out.series.size(), 21u);
+  for (std::size_t i = 0; i < out.series.size(); ++i) {
+    EXPECT_EQ(out.series.step[i], static_cast<std::int64_t>(50 * i));
+    EXPECT_DOUBLE_EQ(out.series.theta_drive[i], 0.00432 * 0.001 * 50 * i);
+  }
+  EXPECT_EQ(out.snapshots.step, (std::vector<std::int64_t>{0, 500, 1000}));
+  ASSERT_EQ(out.snapshots.xy.size(), 3u);
+  EXPECT_EQ(out.snapshots.xy[0].size(), 2 * out.snapshots.radius.size());
+  EXPECT_EQ(static_cast<int>(out.snapshots.radius.size()), job.counts.total());
+}
+
+TEST(StabilityMonitor, RadialSpringPastItsLimitIsUnstable) {
+  // sqrt(k/M) dt = 5 > 2: the explicit spring's integration blows up.
+  JobDef job = test::SmallJob(0.7, 1, 2000);
+  job.method.intruder_hold = IntruderHold::kSpring;
+  job.method.radial_stiffness = 25.0 * 380.0 / (job.method.dt * job.method.dt);
+  const RunOutput out = RunJob(job);
+  EXPECT_EQ(out.status, RunStatus::kUnstable);
+  EXPECT_NE(out.reason.find("off its circle"), std::string::npos) << out.reason;
+  EXPECT_LT(out.steps_done, job.steps);
+}
+
+TEST(StabilityMonitor, OverlapAboveTheLimitIsUnstable) {
+  JobDef job = test::SmallJob(0.7, 1, 500);
+  job.monitor.max_overlap = 1e-4;  // below Box2D's resting overlap of ~linear slop
+  const RunOutput out = RunJob(job);
+  EXPECT_EQ(out.status, RunStatus::kUnstable);
+  EXPECT_NE(out.reason.find("overlap"), std::string::npos) << out.reason;
+}
+
+TEST(StabilityMonitor, DefaultsOnTheReferenceSceneAreStable) {
+  // One short real run of the paper's reference point: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0.
+  JobDef job;
+  job.steps = 1500;
+  const RunOutput out = RunJob(ResolveCounts(job));
+  ASSERT_EQ(out.status, RunStatus::kDone) << out.reason;
+  EXPECT_EQ(out.series.size(), 16u);
+  for (std::size_t i = 0; i < out.series.size(); ++i) {
+    EXPECT_LT(out.series.max_overlap[i], 0.02);
+    EXPECT_NEAR(out.series.intruder_radius[i], 15.8, 1e-3);
+    EXPECT_GE(out.series.spring_force[i], 0.0);
+  }
+  EXPECT_GT(out.series.contacts.back(), 400);
+  EXPECT_GT(out.series.spring_force.back(), 0.0);
+}
+
+}  // namespace
+}  // namespace ss
