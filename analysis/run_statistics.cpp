@@ -1,0 +1,116 @@
+#include "analysis/run_statistics.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "analysis/statistics.h"
+
+namespace ss {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kTwoPi = 6.28318530717958647692;
+
+void Require(bool ok, const char* field, const char* rule) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("AnalysisDef::") + field + " " + rule);
+  }
+}
+
+std::vector<double> Tail(const std::vector<double>& x, std::size_t begin) {
+  return std::vector<double>(x.begin() + static_cast<std::ptrdiff_t>(begin), x.end());
+}
+
+}  // namespace
+
+void ValidateAnalysisDef(const AnalysisDef& def) {
+  Require(def.omega_threshold > 0.0 && std::isfinite(def.omega_threshold), "omega_threshold",
+          "must be finite and > 0");
+  Require(def.min_stick_duration > 0.0 && std::isfinite(def.min_stick_duration),
+          "min_stick_duration", "must be finite and > 0");
+  Require(def.skip_revolutions >= 0.0 && std::isfinite(def.skip_revolutions), "skip_revolutions",
+          "must be finite and >= 0");
+  Require(def.velocity_bins > 0, "velocity_bins", "must be > 0");
+  Require(std::isfinite(def.velocity_min), "velocity_min", "must be finite");
+  Require(std::isfinite(def.velocity_max) && def.velocity_min < def.velocity_max, "velocity_max",
+          "must be finite and > velocity_min");
+  Require(def.force_bins > 0, "force_bins", "must be > 0");
+  Require(std::isfinite(def.force_min), "force_min", "must be finite");
+  Require(std::isfinite(def.force_max) && def.force_min < def.force_max, "force_max",
+          "must be finite and > force_min");
+  Require(def.min_sticks_for_statistics >= 0, "min_sticks_for_statistics", "must be >= 0");
+}
+
+RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<double>& theta_drive,
+                         const std::vector<double>& omega, const std::vector<double>& force,
+                         const AnalysisDef& def) {
+  ValidateAnalysisDef(def);
+  const std::size_t n = time.size();
+  if (theta_drive.size() != n || omega.size() != n || force.size() != n) {
+    throw std::invalid_argument("AnalyzeRun: time, theta_drive, omega and force differ in length");
+  }
+  for (std::size_t i = 1; i < n; ++i) {
+    if (!(time[i] > time[i - 1])) {
+      throw std::invalid_argument("AnalyzeRun: time must be strictly increasing");
+    }
+    if (!(theta_drive[i] >= theta_drive[i - 1])) {
+      throw std::invalid_argument("AnalyzeRun: theta_drive must be non-decreasing");
+    }
+  }
+
+  // The transient cut.
+  const double cut = def.skip_revolutions * kTwoPi;
+  std::size_t begin = 0;
+  while (begin < n && theta_drive[begin] < cut) ++begin;
+
+  const std::vector<double> t = Tail(time, begin);
+  const std::vector<double> w = Tail(omega, begin);
+  const std::vector<double> f = Tail(force, begin);
+
+  RunStatistics r;
+  r.analysed_samples = t.size();
+  r.velocity_pdf = NormalizedHistogram(w, def.velocity_bins, def.velocity_min, def.velocity_max);
+  r.force_pdf = NormalizedHistogram(f, def.force_bins, def.force_min, def.force_max);
+
+  if (t.size() < 2) {
+    r.mean_force = r.force_se = r.force_p10 = r.force_p90 = kNaN;
+    r.creep_velocity = r.waiting_time = r.stuck_fraction = kNaN;
+    r.analysed_time = 0.0;
+    r.few_sticks = 0 < def.min_sticks_for_statistics;
+    return r;
+  }
+
+  r.analysed_time = t.back() - t.front();
+  r.mean_force = Mean(f);
+  const BlockingResult blocking = BlockAverage(f);
+  r.force_se = blocking.se;
+  r.force_se_converged = blocking.converged;
+  r.force_p10 = Percentile(f, 10.0);
+  r.force_p90 = Percentile(f, 90.0);
+
+  const std::vector<Stick> local = DetectSticks(t, w, def.omega_threshold, def.min_stick_duration);
+  double stuck_time = 0.0;
+  double creep_sum = 0.0;
+  for (const Stick& s : local) {
+    stuck_time += s.Duration();
+    double sum = 0.0;
+    for (std::size_t i = s.first; i <= s.last; ++i) sum += w[i];
+    creep_sum += sum / static_cast<double>(s.last - s.first + 1);
+    r.sticks.push_back(Stick{s.first + begin, s.last + begin, s.t_begin, s.t_end});
+  }
+  double wait_sum = 0.0;
+  for (std::size_t k = 1; k < local.size(); ++k) wait_sum += local[k].t_begin - local[k - 1].t_end;
+
+  r.n_sticks = static_cast<int>(local.size());
+  r.creep_velocity = local.empty() ? kNaN : creep_sum / static_cast<double>(local.size());
+  r.waiting_time =
+      local.size() < 2 ? kNaN : wait_sum / static_cast<double>(local.size() - 1);
+  r.stuck_fraction = stuck_time / r.analysed_time;
+  r.few_sticks = r.n_sticks < def.min_sticks_for_statistics;
+  return r;
+}
+
+}  // namespace ss

@@ -1,0 +1,60 @@
+// The analysis of one run: the paper's per-run quantities from its recorded series.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "analysis/analysis_settings.h"
+#include "analysis/histogram.h"
+#include "analysis/stick_detection.h"
+
+namespace ss {
+
+// Everything is computed on the kept samples only: those from the first sample with
+// theta_drive >= def.skip_revolutions * 2 pi to the end (the transient cut; theta_drive must be
+// non-decreasing, so this drops exactly the samples below the cut). Definitions:
+// - analysed_time = time[last kept] - time[first kept], the span of the kept samples. It is
+//   measured like a stick's duration (time[last] - time[first]), so a run stuck throughout is
+//   one stick lasting exactly analysed_time and stuck_fraction is exactly 1.
+// - sticks: DetectSticks on the kept samples; a stick in progress at the cut starts at the first
+//   kept sample. Indices refer to the full input series.
+// - stuck_fraction = sum of stick durations / analysed_time.
+// - mean_force, force_p10, force_p90: of spring_force over the kept samples; force_se is the
+//   block-averaging standard error of mean_force (BlockAverage; see statistics.h), and
+//   force_se_converged says whether the run was long enough for it to be reliable.
+// - creep_velocity: mean over sticks of each stick's mean omega (samples first..last inclusive).
+// - waiting_time: mean over consecutive sticks of next.t_begin - this.t_end.
+// - velocity_pdf, force_pdf: NormalizedHistogram of the kept omega and force with def's bins.
+// With fewer than 2 kept samples nothing can be measured: n_sticks = 0, the statistics are NaN,
+// analysed_time = 0, the PDFs have their edges, zero density and NaN outside_fraction (if
+// nothing was kept) or the one sample's histogram.
+struct RunStatistics {
+  int n_sticks = 0;
+  double mean_force = 0.0;        // m g
+  double force_se = 0.0;          // m g
+  bool force_se_converged = false;
+  double force_p10 = 0.0;         // m g
+  double force_p90 = 0.0;         // m g
+  double creep_velocity = 0.0;    // rad per time unit; NaN when there are no sticks
+  double waiting_time = 0.0;      // time units; NaN with fewer than 2 sticks
+  double stuck_fraction = 0.0;    // 1
+  bool few_sticks = true;         // n_sticks < def.min_sticks_for_statistics
+  double analysed_time = 0.0;     // time units
+  std::size_t analysed_samples = 0;
+  std::vector<Stick> sticks;      // indices relative to the full input series
+  Pdf velocity_pdf;               // density per (rad per time unit)
+  Pdf force_pdf;                  // density per m g
+};
+
+// Throws std::invalid_argument naming the first bad field of def: bins > 0, min < max (finite),
+// omega_threshold > 0, min_stick_duration > 0, skip_revolutions >= 0,
+// min_sticks_for_statistics >= 0.
+void ValidateAnalysisDef(const AnalysisDef& def);
+
+// Throws std::invalid_argument for a bad def, series of different lengths, time not strictly
+// increasing or theta_drive decreasing somewhere.
+RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<double>& theta_drive,
+                         const std::vector<double>& omega, const std::vector<double>& force,
+                         const AnalysisDef& def);
+
+}  // namespace ss

@@ -1,0 +1,98 @@
+#include "analysis/seed_aggregate.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace ss {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+AggregateValue Over(const std::vector<RunStatistics>& runs,
+                    const std::function<double(const RunStatistics&)>& value) {
+  std::vector<double> v;
+  v.reserve(runs.size());
+  for (const RunStatistics& r : runs) v.push_back(value(r));
+  return Aggregate(v);
+}
+
+Pdf Pool(const std::vector<RunStatistics>& runs, const Pdf RunStatistics::*member,
+         const char* name) {
+  Pdf pooled;
+  pooled.outside_fraction = kNaN;
+  if (runs.empty()) return pooled;
+  pooled.edges = (runs.front().*member).edges;
+  pooled.density.assign(pooled.edges.empty() ? 0 : pooled.edges.size() - 1, 0.0);
+  int contributing = 0;
+  std::vector<double> outside;
+  for (const RunStatistics& r : runs) {
+    const Pdf& p = r.*member;
+    if (p.edges != pooled.edges || p.density.size() != pooled.density.size()) {
+      throw std::invalid_argument(std::string("AggregateSeeds: runs have different ") + name +
+                                  " edges");
+    }
+    outside.push_back(p.outside_fraction);
+    bool any = false;
+    for (double d : p.density) any = any || d > 0.0;
+    if (!any) continue;
+    for (std::size_t i = 0; i < p.density.size(); ++i) pooled.density[i] += p.density[i];
+    ++contributing;
+  }
+  if (contributing > 0) {
+    for (double& d : pooled.density) d /= contributing;
+  }
+  pooled.outside_fraction = Aggregate(outside).mean;
+  return pooled;
+}
+
+}  // namespace
+
+AggregateValue Aggregate(const std::vector<double>& values) {
+  AggregateValue a;
+  double sum = 0.0;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++a.n;
+  }
+  if (a.n == 0) {
+    a.mean = a.se = kNaN;
+    return a;
+  }
+  a.mean = sum / a.n;
+  if (a.n < 2) {
+    a.se = kNaN;
+    return a;
+  }
+  double ss = 0.0;
+  for (double v : values) {
+    if (!std::isnan(v)) ss += (v - a.mean) * (v - a.mean);
+  }
+  a.se = std::sqrt(ss / (a.n - 1)) / std::sqrt(static_cast<double>(a.n));
+  return a;
+}
+
+PointAggregate AggregateSeeds(const std::vector<RunStatistics>& runs) {
+  PointAggregate p;
+  p.n_runs = static_cast<int>(runs.size());
+  p.mean_force = Over(runs, [](const RunStatistics& r) { return r.mean_force; });
+  p.force_p10 = Over(runs, [](const RunStatistics& r) { return r.force_p10; });
+  p.force_p90 = Over(runs, [](const RunStatistics& r) { return r.force_p90; });
+  p.creep_velocity = Over(runs, [](const RunStatistics& r) { return r.creep_velocity; });
+  p.waiting_time = Over(runs, [](const RunStatistics& r) { return r.waiting_time; });
+  p.stuck_fraction = Over(runs, [](const RunStatistics& r) { return r.stuck_fraction; });
+  p.n_sticks = Over(runs, [](const RunStatistics& r) { return static_cast<double>(r.n_sticks); });
+  for (const RunStatistics& r : runs) {
+    p.total_sticks += r.n_sticks;
+    p.few_stick_runs += r.few_sticks ? 1 : 0;
+  }
+  p.velocity_pdf = Pool(runs, &RunStatistics::velocity_pdf, "velocity_pdf");
+  p.force_pdf = Pool(runs, &RunStatistics::force_pdf, "force_pdf");
+  return p;
+}
+
+}  // namespace ss
