@@ -6,7 +6,8 @@ target_include_directories(stickslip_campaign PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_
 target_link_libraries(stickslip_campaign PUBLIC stickslip_core stickslip_analysis
   MPI::MPI_CXX ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_definitions(stickslip_campaign PRIVATE
-  STICKSLIP_VERSION="${PROJECT_VERSION}" STICKSLIP_GIT_COMMIT="${STICKSLIP_GIT_COMMIT}")
+  STICKSLIP_VERSION="${PROJECT_VERSION}" STICKSLIP_GIT_COMMIT="${STICKSLIP_GIT_COMMIT}"
+  STICKSLIP_BOX2D_VERSION="${box2d_VERSION}")
 
 add_executable(stickslip main.cpp)
 target_link_libraries(stickslip PRIVATE stickslip_campaign)

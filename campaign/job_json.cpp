@@ -150,11 +150,16 @@ JobDef JobFromJson(const json& j) {
       c.Number("intruder_orbit_radius", job.cell.intruder_orbit_radius);
     }
   }
-  if (!problems.empty()) throw JobError(problems);
-
-  if (has_revolutions) job.steps = StepsForRevolutions(revolutions, m.dt > 0 ? m.dt : 1.0);
+  if (has_revolutions && revolutions > 0.0 && m.dt > 0.0) job.steps = StepsForRevolutions(revolutions, m.dt);
+  if (has_steps == has_revolutions || (has_revolutions && !(revolutions > 0.0))) job.steps = 1;  // reported
   job = ResolveCounts(job);
-  problems = ValidateJob(job);
+  // Range checks too, for every key that parsed: the user sees all problems at once.
+  for (const std::string& problem : ValidateJob(job)) {
+    const std::string key = problem.substr(0, problem.find(':'));
+    bool seen = false;
+    for (const auto& p : problems) seen = seen || p.rfind(key + ":", 0) == 0;
+    if (!seen) problems.push_back(problem);
+  }
   if (!problems.empty()) throw JobError(problems);
   return job;
 }

@@ -1,1 +1,49 @@
-int main() { return 0; }
+// stickslip: one executable, one subcommand per job a user has.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "campaign/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
+  app.require_subcommand(1);
+
+  std::string job_path, out_path;
+  bool overwrite = false;
+  CLI::App* run = app.add_subcommand("run", "Run one job file and write its result file");
+  run->add_option("job", job_path, "job JSON file")->required();
+  run->add_option("-o,--output", out_path, "result HDF5 file")->required();
+  run->add_flag("--overwrite", overwrite, "replace an existing output file");
+
+  std::string analyze_path;
+  ss::AnalysisDef def;
+  CLI::App* analyze = app.add_subcommand("analyze", "Recompute every run's analysis in a file");
+  analyze->add_option("file", analyze_path, "run file or archive")->required()->check(CLI::ExistingFile);
+  analyze->add_option("--omega-threshold", def.omega_threshold, "stick threshold, rad per time unit")->capture_default_str();
+  analyze->add_option("--min-stick-duration", def.min_stick_duration, "time units")->capture_default_str();
+  analyze->add_option("--skip-revolutions", def.skip_revolutions, "transient excluded, drive revolutions")->capture_default_str();
+  analyze->add_option("--velocity-bins", def.velocity_bins)->capture_default_str();
+  analyze->add_option("--velocity-min", def.velocity_min)->capture_default_str();
+  analyze->add_option("--velocity-max", def.velocity_max)->capture_default_str();
+  analyze->add_option("--force-bins", def.force_bins)->capture_default_str();
+  analyze->add_option("--force-min", def.force_min)->capture_default_str();
+  analyze->add_option("--force-max", def.force_max)->capture_default_str();
+  analyze->add_option("--min-sticks", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
+
+  long long bench_steps = 3000, bench_chunk = 250;
+  CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
+  bench->add_option("--steps", bench_steps, "steps per loop and setting")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_option("--chunk", bench_chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run) return ss::RunCommand(job_path, out_path, overwrite);
+    if (*analyze) return ss::AnalyzeCommand(analyze_path, def);
+    if (*bench) return ss::BenchCommand(bench_steps, bench_chunk);
+  } catch (const std::exception& e) {
+    std::cerr << "stickslip: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,12 @@
+// Writing a file so it is either whole or absent: write a temporary beside it, fsync, rename.
+#pragma once
+
+#include <string>
+
+namespace ss {
+
+std::string TemporaryPathFor(const std::string& path);
+// fsyncs `temporary`, renames it over `path`, and fsyncs the directory so the rename survives.
+void CommitFile(const std::string& temporary, const std::string& path);
+
+}  // namespace ss

@@ -1,0 +1,71 @@
+// stickslip run JOB.json -o RUN.h5: one job, its analysis, one result file.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "campaign/atomic_file.h"
+#include "campaign/commands.h"
+#include "campaign/job_json.h"
+#include "campaign/progress_line.h"
+#include "campaign/run_file.h"
+
+namespace ss {
+
+namespace {
+
+bool Exists(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+}  // namespace
+
+int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite) {
+  // Everything is checked before any work starts, and nothing is written on a bad job.
+  JobDef job;
+  try {
+    job = ReadJobFile(job_path);
+  } catch (const JobError& e) {
+    std::cerr << "stickslip run: invalid job " << job_path << ":\n";
+    for (const auto& p : e.problems()) std::cerr << "  " << p << "\n";
+    return 1;
+  }
+  if (Exists(out_path) && !overwrite) {
+    std::cerr << "stickslip run: " << out_path << " exists; pass --overwrite to replace it\n";
+    return 1;
+  }
+  const std::string id = JobId(job);
+  std::cerr << "job " << id << ": phi " << job.phi << " (" << job.counts.large << " large + "
+            << job.counts.small << " small), mu_d_pb " << job.mu_d_pb << ", mu_s_pb " << job.mu_s_pb
+            << ", seed " << job.seed << ", " << job.steps << " steps\n";
+
+  RunHooks hooks;
+  const bool terminal = ::isatty(STDERR_FILENO);
+  if (terminal)
+    hooks.progress = [&](const RunProgress& p) { std::cerr << "\r" << ProgressLine(p, job.method.dt) << "   " << std::flush; };
+  RunMeta meta{HostName(), 0, UtcNow(), ""};
+  RunOutput out = RunJob(job, hooks);
+  meta.end_time = UtcNow();
+  if (terminal) std::cerr << "\n";
+
+  const std::string temporary = TemporaryPathFor(out_path);
+  {
+    h5::File file = h5::File::Create(temporary);
+    h5::Group root = file.Root();
+    WriteRootAttributes(root);
+    h5::Group run = WriteRun(root, job, out, meta);
+    const RunStatistics stats = AnalyzeStoredRun(run, AnalysisDef{});
+    file.Close();
+    std::cerr << "status " << ToString(out.status) << (out.reason.empty() ? "" : ": " + out.reason)
+              << "; " << out.steps_done << " steps in " << FormatDuration(out.wall_seconds) << " ("
+              << static_cast<long>(out.steps_done / std::max(out.wall_seconds, 1e-9)) << " steps/s); "
+              << stats.n_sticks << " sticks\n";
+  }
+  CommitFile(temporary, out_path);
+  std::cout << out_path << "\n";
+  return out.status == RunStatus::kDone ? 0 : 2;
+}
+
+}  // namespace ss

@@ -1,0 +1,14 @@
+// The subcommands of the one executable, each in its own file.
+#pragma once
+
+#include <string>
+
+#include "analysis/analysis_settings.h"
+
+namespace ss {
+
+int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
+int AnalyzeCommand(const std::string& path, const AnalysisDef& def);
+int BenchCommand(long long steps, long long chunk);
+
+}  // namespace ss

@@ -1,0 +1,127 @@
+// A small RAII wrapper over the HDF5 C API: files, groups, scalar attributes and numeric datasets.
+// h5file.cpp is the only file in the project that includes hdf5.h; everything else sees this header.
+//
+// Errors: every failing HDF5 call throws std::runtime_error naming the object and HDF5's own
+// innermost reason; HDF5's automatic printing of its error stack is switched off.
+// Files use HDF5's default (oldest compatible) format so h5py 3.7 and h5dump 1.10 read them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ss::h5 {
+
+// An HDF5 identifier (hid_t, which is int64_t since HDF5 1.10; checked in h5file.cpp).
+using Id = std::int64_t;
+
+// The linked HDF5 library's version, e.g. "1.10.8".
+std::string LibraryVersion();
+
+// True if path is an HDF5 file in which every group, attribute and dataset can be read back.
+// False for a missing, empty, truncated or garbage file. Never throws and never prints.
+// It reads every byte of every dataset, so it costs about one full read of the file.
+bool IsReadableHdf5(const std::string& path) noexcept;
+
+// A group in an open file. Names may be paths relative to this group ("runs/abc").
+class Group
+{
+public:
+	Group(Group&& other) noexcept;
+	Group& operator=(Group&& other) noexcept;
+	Group(const Group&) = delete;
+	Group& operator=(const Group&) = delete;
+	~Group();
+
+	Group CreateGroup(const std::string& name);
+	Group OpenGroup(const std::string& name);
+
+	// Whether a link with this name exists. Safe for paths whose intermediate groups are missing.
+	bool Has(const std::string& name) const;
+
+	// Names of the links in this group, sorted.
+	std::vector<std::string> Children() const;
+
+	// Unlinks name. HDF5 does not give the space back; h5repack would.
+	void Remove(const std::string& name);
+
+	// Scalar attributes; setting one that exists replaces it (whatever its old type).
+	// Strings are stored as variable-length UTF-8, which h5py reads back as str.
+	void SetAttr(const std::string& name, double value);
+	void SetAttr(const std::string& name, std::int64_t value);
+	void SetAttr(const std::string& name, int value);
+	void SetAttr(const std::string& name, const std::string& value);
+	void SetAttr(const std::string& name, const char* value); // so a literal does not become bool
+
+	// Reading converts between numeric types, but GetAttrInt refuses a floating-point attribute
+	// rather than truncating it. GetAttrString reads fixed- and variable-length strings.
+	double GetAttrDouble(const std::string& name) const;
+	std::int64_t GetAttrInt(const std::string& name) const;
+	std::string GetAttrString(const std::string& name) const;
+	bool HasAttr(const std::string& name) const;
+	std::vector<std::string> AttrNames() const; // sorted
+
+	// Datasets: dims empty means 1-D of data.size(); otherwise the product of dims must equal
+	// data.size() (row-major) or std::invalid_argument is thrown. Zero-length data is fine.
+	// Every dataset gets a string attribute "unit". Writing over an existing name throws.
+	void WriteDataset(const std::string& name, const std::vector<double>& data,
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+	void WriteDataset(const std::string& name, const std::vector<float>& data,
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+	void WriteDataset(const std::string& name, const std::vector<std::int64_t>& data,
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+	void WriteDataset(const std::string& name, const std::vector<std::int32_t>& data,
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+
+	// Readers return all values flattened row-major and convert through HDF5 (an int32 dataset
+	// reads as int64 or double). A value that does not fit the requested type throws instead of
+	// being clamped, and the integer readers refuse floating-point datasets.
+	std::vector<double> ReadDoubles(const std::string& name) const;
+	std::vector<float> ReadFloats(const std::string& name) const;
+	std::vector<std::int64_t> ReadInt64s(const std::string& name) const;
+	std::vector<std::int32_t> ReadInt32s(const std::string& name) const;
+	std::vector<std::uint64_t> DatasetDims(const std::string& name) const;
+	std::string DatasetUnit(const std::string& name) const;
+
+	// This group's path in the file, e.g. "/runs/abc".
+	std::string Path() const;
+
+private:
+	friend class File;
+	explicit Group(Id id);
+
+	Id m_id = -1;
+};
+
+// An open HDF5 file. Closing it (explicitly or by the destructor) also closes every group still
+// open in it, so once Close() returns the file is complete on disk (not fsynced) and a group
+// handle left over only throws.
+class File
+{
+public:
+	static File Create(const std::string& path); // truncates an existing file
+	static File OpenReadOnly(const std::string& path);
+	static File OpenReadWrite(const std::string& path);
+
+	File(File&& other) noexcept;
+	File& operator=(File&& other) noexcept;
+	File(const File&) = delete;
+	File& operator=(const File&) = delete;
+	~File();
+
+	// Writes HDF5's buffers to the operating system (no fsync).
+	void Flush();
+	void Close();
+	bool IsOpen() const { return m_id >= 0; }
+	const std::string& Path() const { return m_path; }
+
+	Group Root();
+
+private:
+	File(Id id, std::string path);
+
+	Id m_id = -1;
+	std::string m_path;
+};
+
+} // namespace ss::h5

@@ -1,0 +1,134 @@
+#include "campaign/run_file.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <ctime>
+
+#include "campaign/job_json.h"
+
+namespace ss {
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string HostName() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+void WriteRootAttributes(h5::Group& root) {
+  root.SetAttr("software", "stickslip");
+  root.SetAttr("version", STICKSLIP_VERSION);
+  root.SetAttr("git_commit", STICKSLIP_GIT_COMMIT);
+  // The installed package's version: Box2D 2.4.1's own b2_version still says 2.4.0.
+  root.SetAttr("box2d_version", STICKSLIP_BOX2D_VERSION);
+  root.SetAttr("hdf5_version", h5::LibraryVersion());
+  root.SetAttr("format_version", kArchiveFormatVersion);
+}
+
+namespace {
+
+void WriteJobAttributes(h5::Group& run, const JobDef& job) {
+  const nlohmann::json canonical = CanonicalJson(job);
+  run.SetAttr("job_json", canonical.dump());
+  // Every scalar of the canonical job as its own attribute, so h5py users filter on them directly.
+  for (auto it = canonical.begin(); it != canonical.end(); ++it) {
+    const auto& v = it.value();
+    if (v.is_boolean()) run.SetAttr(it.key(), v.get<bool>() ? 1 : 0);
+    else if (v.is_number_integer()) run.SetAttr(it.key(), v.get<std::int64_t>());
+    else if (v.is_number()) run.SetAttr(it.key(), v.get<double>());
+    else if (v.is_string()) run.SetAttr(it.key(), v.get<std::string>());
+  }
+}
+
+void WriteSeries(h5::Group& run, const Series& s) {
+  h5::Group g = run.CreateGroup("series");
+  g.WriteDataset("step", s.step, "step");
+  g.WriteDataset("time", s.time, "sqrt(d/g)");
+  g.WriteDataset("theta_drive", s.theta_drive, "rad");
+  g.WriteDataset("theta_intruder", s.theta_intruder, "rad");
+  g.WriteDataset("omega_intruder", s.omega_intruder, "rad/sqrt(d/g)");
+  g.WriteDataset("spring_force", s.spring_force, "m g");
+  g.WriteDataset("max_overlap", s.max_overlap, "d");
+  g.WriteDataset("contacts", s.contacts, "1");
+  g.WriteDataset("kinetic_energy", s.kinetic_energy, "m g d");
+  g.WriteDataset("intruder_radius", s.intruder_radius, "d");
+}
+
+void WriteSnapshots(h5::Group& run, const Snapshots& s) {
+  if (s.step.empty()) return;
+  h5::Group g = run.CreateGroup("snapshots");
+  g.WriteDataset("step", s.step, "step");
+  g.WriteDataset("radius", s.radius, "d");
+  std::vector<float> xy;
+  for (const auto& frame : s.xy) xy.insert(xy.end(), frame.begin(), frame.end());
+  g.WriteDataset("xy", xy, "d", {s.xy.size(), s.radius.size(), 2});
+}
+
+}  // namespace
+
+h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, const RunMeta& meta) {
+  h5::Group runs = root.Has("runs") ? root.OpenGroup("runs") : root.CreateGroup("runs");
+  h5::Group run = runs.CreateGroup(JobId(job));
+  run.SetAttr("job_id", JobId(job));
+  WriteJobAttributes(run, job);
+  run.SetAttr("status", ToString(out.status));
+  run.SetAttr("reason", out.reason);
+  run.SetAttr("host", meta.host);
+  run.SetAttr("rank", meta.rank);
+  run.SetAttr("start_time", meta.start_time);
+  run.SetAttr("end_time", meta.end_time);
+  run.SetAttr("wall_seconds", out.wall_seconds);
+  run.SetAttr("steps_done", out.steps_done);
+  run.SetAttr("steps_per_second", out.wall_seconds > 0 ? out.steps_done / out.wall_seconds : 0.0);
+  WriteSeries(run, out.series);
+  WriteSnapshots(run, out.snapshots);
+  return run;
+}
+
+void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& def) {
+  if (run.Has("analysis")) run.Remove("analysis");
+  h5::Group a = run.CreateGroup("analysis");
+  a.SetAttr("n_sticks", st.n_sticks);
+  a.SetAttr("mean_force", st.mean_force);
+  a.SetAttr("force_se", st.force_se);
+  a.SetAttr("force_se_converged", st.force_se_converged ? 1 : 0);
+  a.SetAttr("force_p10", st.force_p10);
+  a.SetAttr("force_p90", st.force_p90);
+  a.SetAttr("creep_velocity", st.creep_velocity);
+  a.SetAttr("waiting_time", st.waiting_time);
+  a.SetAttr("stuck_fraction", st.stuck_fraction);
+  a.SetAttr("few_sticks", st.few_sticks ? 1 : 0);
+  a.SetAttr("analysed_time", st.analysed_time);
+  a.SetAttr("analysed_samples", static_cast<std::int64_t>(st.analysed_samples));
+  a.SetAttr("omega_threshold", def.omega_threshold);
+  a.SetAttr("min_stick_duration", def.min_stick_duration);
+  a.SetAttr("skip_revolutions", def.skip_revolutions);
+  a.SetAttr("min_sticks_for_statistics", def.min_sticks_for_statistics);
+  std::vector<double> sticks;
+  for (const Stick& s : st.sticks) sticks.insert(sticks.end(), {s.t_begin, s.t_end});
+  a.WriteDataset("sticks", sticks, "sqrt(d/g)", {st.sticks.size(), 2});
+  a.WriteDataset("velocity_pdf", st.velocity_pdf.density, "sqrt(d/g)/rad");
+  a.WriteDataset("velocity_pdf_edges", st.velocity_pdf.edges, "rad/sqrt(d/g)");
+  a.WriteDataset("force_pdf", st.force_pdf.density, "1/(m g)");
+  a.WriteDataset("force_pdf_edges", st.force_pdf.edges, "m g");
+}
+
+RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
+  h5::Group series = run.OpenGroup("series");
+  const RunStatistics stats =
+      AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"),
+                 series.ReadDoubles("omega_intruder"), series.ReadDoubles("spring_force"), def);
+  WriteAnalysis(run, stats, def);
+  return stats;
+}
+
+}  // namespace ss

@@ -1,0 +1,39 @@
+// One run in the archive layout (README, "Archive layout"): /runs/<job_id> with its parameters,
+// status and metadata as attributes, its series, snapshots and analysis. A single-run file and a
+// campaign archive write runs through these same functions.
+#pragma once
+
+#include <string>
+
+#include "analysis/analysis_settings.h"
+#include "analysis/run_statistics.h"
+#include "campaign/h5file.h"
+#include "core/job.h"
+#include "core/run.h"
+
+namespace ss {
+
+constexpr int kArchiveFormatVersion = 1;
+
+struct RunMeta {
+  std::string host;
+  int rank = 0;
+  std::string start_time, end_time;  // ISO 8601, UTC
+};
+
+// Root attributes naming the software, its version and commit, Box2D and the format.
+void WriteRootAttributes(h5::Group& root);
+
+// Writes /runs/<job_id> (creating /runs if needed). The group must not exist yet.
+h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& output, const RunMeta& meta);
+
+// Replaces the run's analysis/ group with these statistics.
+void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef& def);
+
+// Analyses a stored run's series and stores the result next to it.
+RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
+
+std::string UtcNow();
+std::string HostName();
+
+}  // namespace ss
