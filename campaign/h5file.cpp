@@ -651,8 +651,8 @@ Group Group::OpenGroup(const std::string& name)
 
 bool Group::Has(const std::string& name) const
 {
-	// H5Lexists fails (rather than saying no) when a group on the way is missing or is not a
-	// group, so walk the path one link at a time.
+	// H5Lexists fails, rather than saying no, when a group on the way is missing or is not a
+	// group. Walk the path one link at a time, so that no means no and errors still throw.
 	std::string prefix = name.rfind('/', 0) == 0 ? "/" : "";
 	std::size_t begin = 0;
 	bool any = false;
@@ -667,11 +667,23 @@ bool Group::Has(const std::string& name) const
 		}
 		if (any)
 		{
-			// The link before this one must lead to a group.
-			Owned parent(H5Oopen(m_id, prefix.c_str(), H5P_DEFAULT), H5Oclose);
-			if (!parent.Valid() || H5Iget_type(parent.Get()) != H5I_GROUP)
+			// The link before this one must lead to a group (a soft link may lead nowhere).
+			htri_t resolves = H5Oexists_by_name(m_id, prefix.c_str(), H5P_DEFAULT);
+			if (resolves < 0)
 			{
-				H5Eclear2(H5E_DEFAULT);
+				Fail("cannot look up", m_id, prefix);
+			}
+			if (resolves == 0)
+			{
+				return false;
+			}
+			Owned parent(H5Oopen(m_id, prefix.c_str(), H5P_DEFAULT), H5Oclose);
+			if (!parent.Valid())
+			{
+				Fail("cannot open", m_id, prefix);
+			}
+			if (H5Iget_type(parent.Get()) != H5I_GROUP)
+			{
 				return false;
 			}
 			prefix += "/";

@@ -21,6 +21,7 @@ std::string LibraryVersion();
 // True if path is an HDF5 file in which every group, attribute and dataset can be read back.
 // False for a missing, empty, truncated or garbage file. Never throws and never prints.
 // It reads every byte of every dataset, so it costs about one full read of the file.
+// Call it on a file this process does not hold open: HDF5 would answer from its own cache.
 bool IsReadableHdf5(const std::string& path) noexcept;
 
 // A group in an open file. Names may be paths relative to this group ("runs/abc").

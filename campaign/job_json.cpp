@@ -108,7 +108,8 @@ JobDef JobFromJson(const json& j) {
   r.Number("mu_d_pb", job.mu_d_pb);
   r.Number("mu_s_pb", job.mu_s_pb);
   if (const json* seed = r.Find("seed")) {
-    if (seed->is_number_unsigned()) job.seed = seed->get<std::uint64_t>();
+    if (seed->is_number_unsigned() || (seed->is_number_integer() && seed->get<std::int64_t>() >= 0))
+      job.seed = seed->get<std::uint64_t>();
     else r.Wrong("seed", "a non-negative integer");
   }
   const bool has_steps = r.Find("steps"), has_revolutions = r.Find("revolutions");

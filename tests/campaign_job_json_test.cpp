@@ -1,0 +1,113 @@
+#include <gtest/gtest.h>
+
+#include "campaign/job_json.h"
+
+namespace ss {
+namespace {
+
+using json = nlohmann::json;
+
+json ValidJob() { return {{"phi", 0.7724}, {"mu_d_pb", 0.36}, {"mu_s_pb", 1.0}, {"seed", 3}, {"steps", 1000}}; }
+
+// The problems reported for a job with one change, as text.
+std::string ProblemsWith(const std::string& key, const json& value) {
+  json j = ValidJob();
+  if (value.is_null()) j.erase(key);
+  else j[key] = value;
+  try {
+    JobFromJson(j);
+  } catch (const JobError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(JobJson, DefaultsAreThePapers) {
+  const JobDef job = JobFromJson(ValidJob());
+  EXPECT_EQ(job.counts.large, 292);
+  EXPECT_EQ(job.counts.small, 805);
+  EXPECT_EQ(job.method.dt, 0.001);
+  EXPECT_EQ(job.method.velocity_iterations, 100);
+  EXPECT_EQ(job.method.record_interval, 100);
+  EXPECT_EQ(job.method.intruder_hold, IntruderHold::kJoint);
+}
+
+TEST(JobJson, RevolutionsBecomeSteps) {
+  json j = ValidJob();
+  j.erase("steps");
+  j["revolutions"] = 2;
+  EXPECT_EQ(JobFromJson(j).steps, 2 * 1454441);
+  j["dt"] = 0.002;
+  EXPECT_EQ(JobFromJson(j).steps, 1454441);
+}
+
+TEST(JobJson, EveryBadFieldIsRejectedByName) {
+  EXPECT_NE(ProblemsWith("bogus", 1).find("bogus: unknown key"), std::string::npos);
+  EXPECT_NE(ProblemsWith("phi", "high").find("phi: expected a number"), std::string::npos);
+  EXPECT_NE(ProblemsWith("phi", nullptr).find("phi: missing"), std::string::npos);
+  EXPECT_NE(ProblemsWith("seed", -1).find("seed: expected a non-negative integer"), std::string::npos);
+  EXPECT_NE(ProblemsWith("seed", 1.5).find("seed:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("mu_d_pb", 1.5).find("mu_d_pb: mu_d_pb (1.5) must not exceed mu_s_pb"), std::string::npos);
+  EXPECT_NE(ProblemsWith("phi", 0.9).find("phi: packing fraction"), std::string::npos);
+  EXPECT_NE(ProblemsWith("dt", 0).find("dt: must be > 0"), std::string::npos);
+  EXPECT_NE(ProblemsWith("dt", -0.001).find("dt: must be > 0"), std::string::npos);
+  EXPECT_NE(ProblemsWith("steps", 0).find("steps: run length must be positive"), std::string::npos);
+  EXPECT_NE(ProblemsWith("steps", nullptr).find("steps/revolutions"), std::string::npos);
+  EXPECT_NE(ProblemsWith("revolutions", 2).find("steps/revolutions: give exactly one"), std::string::npos);
+  EXPECT_NE(ProblemsWith("velocity_iterations", 0).find("velocity_iterations:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("position_iterations", 2.5).find("position_iterations: expected an integer"), std::string::npos);
+  EXPECT_NE(ProblemsWith("record_interval", 0).find("record_interval:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("snapshot_interval", -1).find("snapshot_interval:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("restitution_threshold", -1).find("restitution_threshold:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("sleeping", 1).find("sleeping: expected true or false"), std::string::npos);
+  EXPECT_NE(ProblemsWith("intruder_hold", "arm").find("intruder_hold: expected \"joint\" or \"spring\""), std::string::npos);
+  EXPECT_NE(ProblemsWith("radial_stiffness", -3).find("radial_stiffness:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("max_overlap", 0).find("max_overlap:"), std::string::npos);
+  EXPECT_NE(ProblemsWith("cell", json{{"inner", {{"radius", -1}}}}).find("cell.inner"), std::string::npos);
+  EXPECT_NE(ProblemsWith("cell", json{{"middle", 1}}).find("cell.middle: unknown key"), std::string::npos);
+}
+
+TEST(JobJson, AllProblemsAreReportedAtOnce) {
+  json j = ValidJob();
+  j["bogus"] = 1;
+  j["dt"] = "x";
+  j["mu_d_pb"] = 2.0;
+  try {
+    JobFromJson(j);
+    FAIL() << "accepted a bad job";
+  } catch (const JobError& e) {
+    EXPECT_EQ(e.problems().size(), 3u) << e.what();
+  }
+}
+
+TEST(JobJson, IdIsStableAndCoversWhatChangesTheResult) {
+  const JobDef a = JobFromJson(ValidJob());
+  EXPECT_EQ(JobId(a), JobId(JobFromJson(ValidJob())));
+  EXPECT_EQ(JobId(a).size(), 16u);
+  // The canonical form holds resolved values, so the same job written two ways has one id.
+  json by_revolutions = ValidJob();
+  by_revolutions.erase("steps");
+  by_revolutions["revolutions"] = 1;
+  json by_steps = ValidJob();
+  by_steps["steps"] = 1454441;
+  EXPECT_EQ(JobId(JobFromJson(by_revolutions)), JobId(JobFromJson(by_steps)));
+  for (const auto& [key, value] : std::vector<std::pair<std::string, json>>{
+           {"seed", 4}, {"phi", 0.7619}, {"mu_d_pb", 0.1}, {"dt", 0.002}, {"velocity_iterations", 10},
+           {"sleeping", true}, {"restitution_threshold", 1.0}, {"record_interval", 50}}) {
+    json j = ValidJob();
+    j[key] = value;
+    EXPECT_NE(JobId(JobFromJson(j)), JobId(a)) << key;
+  }
+}
+
+TEST(JobJson, CanonicalJsonRoundTrips) {
+  json j = ValidJob();
+  j["intruder_hold"] = "spring";
+  j["snapshot_interval"] = 500;
+  const JobDef a = JobFromJson(j);
+  const JobDef b = JobFromJson(CanonicalJson(a));
+  EXPECT_EQ(CanonicalJson(a), CanonicalJson(b));
+}
+
+}  // namespace
+}  // namespace ss

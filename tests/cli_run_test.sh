@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# stickslip run, end to end as a user runs it: a good job writes a file h5py reads with the
+# archive's names; a bad job exits non-zero and writes nothing; an existing file is not replaced.
+set -euo pipefail
+bin="$1"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+
+cat > "$dir/job.json" <<JOB
+{"phi": 0.7724, "mu_d_pb": 0.36, "mu_s_pb": 1.0, "seed": 5, "steps": 600, "snapshot_interval": 300}
+JOB
+"$bin" run "$dir/job.json" -o "$dir/run.h5"
+/usr/bin/python3 - "$dir/run.h5" <<'PY'
+import sys, h5py
+f = h5py.File(sys.argv[1], "r")
+for a in ("software", "version", "git_commit", "box2d_version", "format_version"):
+    assert a in f.attrs, a
+assert f.attrs["box2d_version"].startswith("2.4"), f.attrs["box2d_version"]
+(job_id,) = list(f["runs"])
+run = f["runs"][job_id]
+for a in ("phi", "mu_d_pb", "mu_s_pb", "seed", "dt", "velocity_iterations", "position_iterations",
+          "restitution_threshold", "sleeping", "intruder_hold", "record_interval", "status", "reason",
+          "host", "start_time", "end_time", "wall_seconds", "steps_per_second", "job_json"):
+    assert a in run.attrs, a
+assert run.attrs["status"] == "done", run.attrs["status"]
+assert run.attrs["phi"] == 0.7724 and run.attrs["seed"] == 5
+names = ["step", "time", "theta_drive", "theta_intruder", "omega_intruder", "spring_force",
+         "max_overlap", "contacts", "kinetic_energy", "intruder_radius"]
+for n in names:
+    d = run["series"][n]
+    assert d.shape == (7,), (n, d.shape)
+    assert isinstance(d.attrs["unit"], str), n
+assert list(run["series/step"][:]) == [0, 100, 200, 300, 400, 500, 600]
+assert run["snapshots/xy"].shape == (3, 1097, 2)
+for a in ("n_sticks", "mean_force", "force_se", "force_p10", "force_p90", "creep_velocity",
+          "waiting_time", "stuck_fraction"):
+    assert a in run["analysis"].attrs, a
+print("run file ok:", job_id)
+PY
+
+# A file that exists is never replaced without --overwrite, and is left as it was.
+before=$(md5sum < "$dir/run.h5")
+if "$bin" run "$dir/job.json" -o "$dir/run.h5" 2>"$dir/err"; then echo "overwrote without --overwrite"; exit 1; fi
+grep -q "exists" "$dir/err"
+[[ $(md5sum < "$dir/run.h5") == "$before" ]]
+
+# A bad job: clear message naming the key, non-zero exit, nothing written.
+echo '{"phi": 0.7724, "mu_d_pb": 0.5, "mu_s_pb": 0.4, "seed": 1, "steps": 10}' > "$dir/bad.json"
+if "$bin" run "$dir/bad.json" -o "$dir/bad.h5" 2>"$dir/err"; then echo "accepted a bad job"; exit 1; fi
+grep -q "mu_d_pb" "$dir/err"
+[[ ! -e "$dir/bad.h5" ]] && ! ls "$dir" | grep -q tmp
+echo "cli run ok"
