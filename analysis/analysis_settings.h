@@ -22,14 +22,16 @@ struct AnalysisDef {
 
   // Intruder angular velocity PDF. The drive runs at 0.00432; slips well above the range are
   // counted in Pdf::outside_fraction rather than silently dropped.
-  int velocity_bins = 120;
+  // 0.04 is about 1.1 rad/s in the experiment's units, past the fastest slips in its Fig. 4.
+  int velocity_bins = 210;
   double velocity_min = -0.002;              // rad per time unit
-  double velocity_max = 0.022;               // rad per time unit
+  double velocity_max = 0.040;               // rad per time unit
 
   // Spring force PDF. The spring only pulls, so the force is never negative.
-  int force_bins = 100;
+  // 400 m g is 3.75 N with the experiment's calibration (m g = 9.37 mN), past its Fig. 5 range.
+  int force_bins = 200;
   double force_min = 0.0;                    // m g
-  double force_max = 100.0;                  // m g
+  double force_max = 400.0;                  // m g
 
   // The paper shows creep velocity and waiting time only for runs with at least this many
   // sticks; fewer sets RunStatistics::few_sticks (the values are still computed).

@@ -716,6 +716,14 @@ void Group::Remove(const std::string& name)
 	}
 }
 
+void Group::CopyFrom(const Group& source, const std::string& name)
+{
+	if (H5Ocopy(source.m_id, name.c_str(), m_id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
+	{
+		Fail("cannot copy", source.m_id, name);
+	}
+}
+
 void Group::SetAttr(const std::string& name, double value)
 {
 	WriteScalarAttr(m_id, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);

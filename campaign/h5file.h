@@ -46,6 +46,9 @@ public:
 	// Unlinks name. HDF5 does not give the space back; h5repack would.
 	void Remove(const std::string& name);
 
+	// Copies the object `name` of source (a group with all below it) to the same name here.
+	void CopyFrom(const Group& source, const std::string& name);
+
 	// Scalar attributes; setting one that exists replaces it (whatever its old type).
 	// Strings are stored as variable-length UTF-8, which h5py reads back as str.
 	void SetAttr(const std::string& name, double value);
