@@ -41,6 +41,9 @@ AnalysisDef Plain() {
   AnalysisDef def;
   def.skip_revolutions = 0.0;
   def.min_stick_duration = 5.0;
+  // Explicit bins, so the tests do not move when the defaults do.
+  def.velocity_bins = 120, def.velocity_min = -0.002, def.velocity_max = 0.022;
+  def.force_bins = 100, def.force_min = 0.0, def.force_max = 100.0;
   return def;
 }
 
@@ -138,7 +141,7 @@ TEST(AnalyzeRun, TransientCutDropsExactlyTheFirstRevolution) {
   EXPECT_EQ(r.force_pdf.outside_fraction, 0.0);
 
   // Two revolutions skipped leaves nothing to analyse; it must not crash.
-  AnalysisDef two;
+  AnalysisDef two = Plain();
   two.skip_revolutions = 2.0;
   const Series shorter = Make(29000, 0.1, drive);  // ends just before 4 pi
   const RunStatistics none = AnalyzeRun(shorter.time, shorter.theta, shorter.omega,
