@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <iostream>
 
-#include "campaign/atomic_file.h"
 #include "campaign/commands.h"
 #include "campaign/job_json.h"
 #include "campaign/progress_line.h"
@@ -50,20 +49,11 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   meta.end_time = UtcNow();
   if (terminal) std::cerr << "\n";
 
-  const std::string temporary = TemporaryPathFor(out_path);
-  {
-    h5::File file = h5::File::Create(temporary);
-    h5::Group root = file.Root();
-    WriteRootAttributes(root);
-    h5::Group run = WriteRun(root, job, out, meta);
-    const RunStatistics stats = AnalyzeStoredRun(run, AnalysisDef{});
-    file.Close();
-    std::cerr << "status " << ToString(out.status) << (out.reason.empty() ? "" : ": " + out.reason)
-              << "; " << out.steps_done << " steps in " << FormatDuration(out.wall_seconds) << " ("
-              << static_cast<long>(out.steps_done / std::max(out.wall_seconds, 1e-9)) << " steps/s); "
-              << stats.n_sticks << " sticks\n";
-  }
-  CommitFile(temporary, out_path);
+  const RunStatistics stats = WriteRunFile(out_path, job, out, meta, AnalysisDef{});
+  std::cerr << "status " << ToString(out.status) << (out.reason.empty() ? "" : ": " + out.reason)
+            << "; " << out.steps_done << " steps in " << FormatDuration(out.wall_seconds) << " ("
+            << static_cast<long>(out.steps_done / std::max(out.wall_seconds, 1e-9)) << " steps/s); "
+            << stats.n_sticks << " sticks\n";
   std::cout << out_path << "\n";
   return out.status == RunStatus::kDone ? 0 : 2;
 }

@@ -10,5 +10,8 @@ namespace ss {
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
 int AnalyzeCommand(const std::string& path, const AnalysisDef& def);
 int BenchCommand(long long steps, long long chunk);
+int CampaignCommand(const std::string& sweep_path, const std::string& archive_path, bool retry_failed,
+                    bool dry_run);
+int StatusCommand(const std::string& archive_path);
 
 }  // namespace ss

@@ -28,7 +28,7 @@ const int kMaxGroupDepth = 64;
 // HDF5 prints its whole error stack to stderr by default; we report errors as exceptions instead.
 void SilenceErrorPrinting()
 {
-	static const bool silenced = [] {
+	thread_local const bool silenced = [] {
 		H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 		return true;
 	}();
@@ -114,7 +114,7 @@ void CloseGroupId(hid_t& id)
 {
 	if (id >= 0)
 	{
-		H5Gclose(id); // fails harmlessly if the file was closed first (strong close)
+		if (H5Iis_valid(id) > 0) H5Gclose(id); // a strong close of the file may have closed it already
 		id = -1;
 	}
 }
@@ -639,7 +639,7 @@ Group Group::CreateGroup(const std::string& name)
 	return Group(id);
 }
 
-Group Group::OpenGroup(const std::string& name)
+Group Group::OpenGroup(const std::string& name) const
 {
 	hid_t id = H5Gopen2(m_id, name.c_str(), H5P_DEFAULT);
 	if (id < 0)

@@ -35,7 +35,7 @@ public:
 	~Group();
 
 	Group CreateGroup(const std::string& name);
-	Group OpenGroup(const std::string& name);
+	Group OpenGroup(const std::string& name) const;
 
 	// Whether a link with this name exists. Safe for paths whose intermediate groups are missing.
 	bool Has(const std::string& name) const;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 
+#include "campaign/atomic_file.h"
 #include "campaign/job_json.h"
 
 namespace ss {
@@ -122,12 +123,31 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   a.WriteDataset("force_pdf_edges", st.force_pdf.edges, "m g");
 }
 
-RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
+RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
   h5::Group series = run.OpenGroup("series");
-  const RunStatistics stats =
-      AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"),
-                 series.ReadDoubles("omega_intruder"), series.ReadDoubles("spring_force"), def);
+  return AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"),
+                    series.ReadDoubles("omega_intruder"), series.ReadDoubles("spring_force"), def);
+}
+
+RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
+  const RunStatistics stats = AnalyzeSeries(run, def);
   WriteAnalysis(run, stats, def);
+  return stats;
+}
+
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
+                           const RunMeta& meta, const AnalysisDef& def) {
+  const std::string temporary = TemporaryPathFor(path);
+  RunStatistics stats;
+  {
+    h5::File file = h5::File::Create(temporary);
+    h5::Group root = file.Root();
+    WriteRootAttributes(root);
+    h5::Group run = WriteRun(root, job, output, meta);
+    stats = AnalyzeStoredRun(run, def);
+    file.Close();
+  }
+  CommitFile(temporary, path);
   return stats;
 }
 

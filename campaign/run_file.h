@@ -30,8 +30,14 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& output, 
 // Replaces the run's analysis/ group with these statistics.
 void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef& def);
 
+// Analyses a stored run's series without writing anything.
+RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
 // Analyses a stored run's series and stores the result next to it.
 RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
+
+// A whole single-run file, written to a temporary name, fsynced and renamed: whole or absent.
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
+                           const RunMeta& meta, const AnalysisDef& def);
 
 std::string UtcNow();
 std::string HostName();

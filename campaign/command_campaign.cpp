@@ -1,0 +1,160 @@
+// stickslip campaign SWEEP.json -o ARCHIVE.h5: the product's main job. Every rank runs this;
+// rank 0 checks everything before any work, then masters, the others work.
+#include <mpi.h>
+
+#include <cstdio>
+#include <iostream>
+#include <set>
+
+#include "campaign/analysis_json.h"
+#include "campaign/archive.h"
+#include "campaign/campaign_lock.h"
+#include "campaign/commands.h"
+#include "campaign/progress_line.h"
+#include "campaign/scheduler.h"
+#include "campaign/sweep.h"
+
+namespace ss {
+
+namespace {
+
+using json = nlohmann::json;
+
+// Why a sweep may not continue the stored campaign, or empty when it may: it may only add jobs.
+std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep,
+                            const std::vector<std::pair<std::string, std::string>>& runs) {
+  std::set<std::string> ids;
+  for (const JobDef& job : sweep.jobs) ids.insert(JobId(job));
+  std::vector<std::string> lost;
+  for (const JobDef& job : stored.jobs)
+    if (!ids.count(JobId(job))) lost.push_back(JobId(job));
+  for (const auto& [id, status] : runs)
+    if (!ids.count(id)) lost.push_back(id);
+  const bool analysis_changed = AnalysisToJson(stored.analysis) != AnalysisToJson(sweep.analysis);
+  if (lost.empty() && !analysis_changed) return {};
+
+  std::string why = "this sweep is not the stored campaign's, nor an extension of it:\n";
+  const json before = json::parse(stored.canonical_text), after = json::parse(sweep.canonical_text);
+  for (const json& op : json::diff(before, after)) {
+    const std::string path = op.at("path");
+    const json::json_pointer pointer(path);
+    why += "  " + op.at("op").get<std::string>() + " " + path;
+    if (before.contains(pointer)) why += ": " + before.at(pointer).dump();
+    if (op.contains("value")) why += " -> " + op.at("value").dump();
+    why += "\n";
+  }
+  if (!lost.empty())
+    why += "  " + std::to_string(lost.size()) + " stored job(s) would no longer belong to the campaign\n";
+  if (analysis_changed) why += "  the analysis settings changed (use `stickslip analyze` to recompute)\n";
+  why += "Use a new archive for a different campaign.";
+  return why;
+}
+
+void PrintDryRun(const SweepDef& sweep, const std::vector<std::pair<std::string, std::string>>& stored) {
+  std::set<std::string> done;
+  for (const auto& [id, status] : stored) done.insert(id);
+  std::printf("%-16s %7s %7s %7s %6s %11s %6s %11s  %s\n", "job_id", "phi", "mu_d_pb", "mu_s_pb", "seed",
+              "steps", "grains", "est. time", "state");
+  double total = 0.0;
+  for (const JobDef& job : sweep.jobs) {
+    const std::string id = JobId(job);
+    const bool stored_run = done.count(id) > 0;
+    if (!stored_run) total += EstimatedSeconds(job);
+    std::printf("%-16s %7.4f %7.3f %7.3f %6llu %11lld %6d %11s  %s\n", id.c_str(), job.phi, job.mu_d_pb,
+                job.mu_s_pb, static_cast<unsigned long long>(job.seed), static_cast<long long>(job.steps),
+                job.counts.total(), FormatDuration(EstimatedSeconds(job)).c_str(),
+                stored_run ? "stored" : "to run");
+  }
+  std::printf("%zu jobs, %zu stored; about %s of one core to run the rest\n", sweep.jobs.size(), done.size(),
+              FormatDuration(total).c_str());
+}
+
+int Master(const std::string& sweep_path, const std::string& archive_path, bool retry_failed, bool dry_run,
+           bool& scheduled) {
+  SweepDef sweep;
+  try {
+    sweep = ReadSweepFile(sweep_path);
+  } catch (const SweepError& e) {
+    std::cerr << "stickslip campaign: invalid sweep " << sweep_path << ":\n";
+    for (const auto& p : e.problems()) std::cerr << "  " << p << "\n";
+    return 1;
+  }
+  RunStore store(archive_path + ".runs");
+  if (dry_run) {
+    PrintDryRun(sweep, store.StoredRuns());
+    return 0;
+  }
+  CampaignLock lock(archive_path + ".lock");
+  const auto runs = store.StoredRuns();
+  if (const auto stored_text = store.ReadSweepText()) {
+    const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);
+    if (!why.empty()) {
+      std::cerr << "stickslip campaign: " << why << "\n";
+      return 1;
+    }
+  } else if (!runs.empty()) {
+    std::cerr << "stickslip campaign: " << store.directory() << " holds runs but no sweep.json; refusing to guess\n";
+    return 1;
+  }
+
+  store.CreateDirectory();
+  store.WriteSweepText(sweep.canonical_text);
+  if (retry_failed) {
+    for (const auto& [id, status] : runs)
+      if (status != "done") store.SetAside(id);
+  }
+  Archive archive(archive_path, store, sweep);
+  std::cerr << archive.Synchronize() << "\n";
+
+  std::set<std::string> stored;
+  for (const auto& [id, status] : store.StoredRuns()) stored.insert(id);
+  std::vector<JobDef> pending;
+  for (const JobDef& job : sweep.jobs)
+    if (!stored.count(JobId(job))) pending.push_back(job);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  std::cerr << "campaign " << sweep.name << ": " << sweep.jobs.size() << " jobs, " << stored.size()
+            << " stored, " << pending.size() << " to run on " << ranks << " rank(s)\n";
+
+  std::size_t failed = 0;
+  SchedulerEvents events;
+  events.stored = [&](const std::string& id, const std::string& status) {
+    archive.Add(id);
+    if (status != "done") ++failed;
+    if (status != "done") std::cerr << "job " << id << " " << status << " (see status)\n";
+  };
+  scheduled = true;  // from here on the scheduler tells the workers when to stop
+  RunMaster(pending, store, sweep.analysis, events);
+  std::cerr << "campaign " << sweep.name << " complete: " << sweep.jobs.size() << " jobs in " << archive_path
+            << (failed ? ", " + std::to_string(failed) + " of this session's runs failed or unstable" : "")
+            << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int CampaignCommand(const std::string& sweep_path, const std::string& archive_path, bool retry_failed,
+                    bool dry_run) {
+  int provided = 0;
+  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int rc = 0;
+  if (rank == 0) {
+    bool scheduled = false;
+    try {
+      rc = Master(sweep_path, archive_path, retry_failed, dry_run, scheduled);
+    } catch (const std::exception& e) {
+      std::cerr << "stickslip campaign: " << e.what() << "\n";
+      rc = 1;
+    }
+    if (!scheduled) StopWorkers();  // after a refusal, the workers' only word
+    else if (rc != 0) MPI_Abort(MPI_COMM_WORLD, rc);
+  } else {
+    RunWorker(RunStore(archive_path + ".runs"));
+  }
+  MPI_Finalize();
+  return rc;
+}
+
+}  // namespace ss

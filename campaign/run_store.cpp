@@ -1,0 +1,93 @@
+#include "campaign/run_store.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "campaign/atomic_file.h"
+
+namespace ss {
+
+RunStore::RunStore(std::string directory) : directory_(std::move(directory)) {}
+
+std::string RunStore::PathOf(const std::string& job_id) const { return directory_ + "/" + job_id + ".h5"; }
+
+void RunStore::CreateDirectory() const {
+  if (::mkdir(directory_.c_str(), 0755) != 0 && errno != EEXIST)
+    throw std::runtime_error(directory_ + ": " + std::strerror(errno));
+}
+
+std::optional<std::string> StoredRunStatus(const std::string& path, const std::string& job_id) {
+  if (!h5::IsReadableHdf5(path)) return std::nullopt;
+  try {
+    h5::File file = h5::File::OpenReadOnly(path);
+    h5::Group root = file.Root();
+    const std::string run_path = "runs/" + job_id;
+    if (!root.Has(run_path)) return std::nullopt;
+    h5::Group run = root.OpenGroup(run_path);
+    if (!run.HasAttr("status") || !run.Has("series") || !run.Has("analysis")) return std::nullopt;
+    return run.GetAttrString("status");
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> RunStore::StoredRuns() const {
+  std::vector<std::pair<std::string, std::string>> runs;
+  DIR* dir = ::opendir(directory_.c_str());
+  if (!dir) return runs;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.size() != 19 || name.compare(16, 3, ".h5") != 0) continue;  // <16 hex>.h5 only
+    const std::string id = name.substr(0, 16);
+    if (auto status = StoredRunStatus(PathOf(id), id)) runs.emplace_back(id, *status);
+  }
+  ::closedir(dir);
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
+void RunStore::Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
+                     const AnalysisDef& analysis) const {
+  WriteRunFile(PathOf(JobId(job)), job, output, meta, analysis);
+}
+
+void RunStore::SetAside(const std::string& job_id) const {
+  const std::string path = PathOf(job_id);
+  for (int n = 1;; ++n) {
+    const std::string aside = path + ".retried-" + std::to_string(n);
+    struct stat st;
+    if (::stat(aside.c_str(), &st) == 0) continue;
+    if (std::rename(path.c_str(), aside.c_str()) != 0)
+      throw std::runtime_error("rename " + path + ": " + std::strerror(errno));
+    return;
+  }
+}
+
+std::optional<std::string> RunStore::ReadSweepText() const {
+  std::ifstream in(directory_ + "/sweep.json");
+  if (!in) return std::nullopt;
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void RunStore::WriteSweepText(const std::string& text) const {
+  const std::string path = directory_ + "/sweep.json";
+  const std::string temporary = TemporaryPathFor(path);
+  {
+    std::ofstream out(temporary);
+    out << text;
+    if (!out) throw std::runtime_error(temporary + ": cannot write");
+  }
+  CommitFile(temporary, path);
+}
+
+}  // namespace ss

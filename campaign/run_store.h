@@ -1,0 +1,43 @@
+// The durable record of a campaign: one HDF5 file per finished job in ARCHIVE.runs/, each
+// written under a temporary name, fsynced and renamed. A job is done when its file is valid;
+// the archive is only ever built from these files, so losing the archive loses nothing.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis_settings.h"
+#include "campaign/job_json.h"
+#include "campaign/run_file.h"
+
+namespace ss {
+
+class RunStore {
+ public:
+  explicit RunStore(std::string directory);
+
+  const std::string& directory() const { return directory_; }
+  std::string PathOf(const std::string& job_id) const;
+
+  void CreateDirectory() const;
+  // Job ids with a valid run file, and the status stored in each.
+  std::vector<std::pair<std::string, std::string>> StoredRuns() const;
+  // Runs the job's analysis and writes its file atomically. Never leaves a partial file.
+  void Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
+             const AnalysisDef& analysis) const;
+  // Moves a stored run aside (kept as <id>.h5.retried-N) so the job runs again.
+  void SetAside(const std::string& job_id) const;
+
+  // The sweep text the stored runs belong to, kept beside them.
+  std::optional<std::string> ReadSweepText() const;
+  void WriteSweepText(const std::string& text) const;
+
+ private:
+  std::string directory_;
+};
+
+// Status of a valid run file, or nothing when the file is missing, damaged or incomplete.
+std::optional<std::string> StoredRunStatus(const std::string& path, const std::string& job_id);
+
+}  // namespace ss

@@ -1,0 +1,33 @@
+// The MPI master and its workers. Rank 0 hands out jobs, longest first, and alone writes the
+// archive; it also runs jobs itself on a second thread, because a master that only waited would
+// leave one of N cores idle. Waiting is MPI_Iprobe and a short sleep, never a busy MPI_Recv.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis_settings.h"
+#include "campaign/run_store.h"
+#include "core/job.h"
+
+namespace ss {
+
+struct SchedulerEvents {
+  // A job's run file is stored (status "done", "failed" or "unstable").
+  std::function<void(const std::string& job_id, const std::string& status)> stored;
+};
+
+// Rank 0: runs `pending` over every rank (itself included) and returns when all are stored.
+void RunMaster(const std::vector<JobDef>& pending, const RunStore& store, const AnalysisDef& analysis,
+               const SchedulerEvents& events);
+// Ranks > 0: run what the master sends until it says stop.
+void RunWorker(const RunStore& store);
+// Rank 0 on a refusal before any work: tells every worker to exit.
+void StopWorkers();
+
+// Runs one job and stores its file; an exception becomes a stored run with status "failed".
+std::string ExecuteJob(const JobDef& job, const AnalysisDef& analysis, const RunStore& store, int rank,
+                       const std::function<void(double fraction)>& progress);
+
+}  // namespace ss

@@ -1,0 +1,477 @@
+#include "campaign/sweep.h"
+
+#include <algorithm>
+#include <fstream>
+#include <map>
+
+#include "analysis/run_statistics.h"
+#include "campaign/job_json.h"
+
+namespace ss {
+
+namespace {
+
+using json = nlohmann::json;
+using Problems = std::vector<std::string>;
+
+// A sweep may not expand beyond this: a typo such as "seeds": 1000000000 must fail in a
+// second, not fill the memory.
+constexpr std::size_t kMaxJobs = 1000000;
+
+std::string JoinLines(const Problems& lines) {
+  std::string text;
+  for (const auto& line : lines) text += (text.empty() ? "" : "\n") + line;
+  return text;
+}
+
+// A value as shown in a message: its JSON text, cut short when long.
+std::string Shown(const json& value) {
+  std::string text = value.dump();
+  return text.size() <= 60 ? text : text.substr(0, 57) + "...";
+}
+
+bool Contains(const std::vector<std::string>& list, const std::string& item) {
+  return std::find(list.begin(), list.end(), item) != list.end();
+}
+
+// A JSON integer >= 0, whether parsed from text (unsigned) or built in code (signed).
+bool IsNonNegativeInteger(const json& value) {
+  return value.is_number_unsigned() || (value.is_number_integer() && value.get<std::int64_t>() >= 0);
+}
+
+// --- The top level --------------------------------------------------------------------------
+
+void CheckTopLevelKeys(const json& sweep, Problems& problems) {
+  for (auto it = sweep.begin(); it != sweep.end(); ++it) {
+    if (Contains(SweepKeys(), it.key())) continue;
+    if (Contains(JobKeys(), it.key()))  // most likely a job file given where a sweep belongs
+      problems.push_back(it.key() + ": unknown key; job keys go in \"defaults\" or a grid");
+    else
+      problems.push_back(it.key() + ": unknown key (a sweep holds name, description, defaults, "
+                         "seeds, grids, analysis)");
+  }
+}
+
+std::string ReadName(const json& sweep, Problems& problems) {
+  auto it = sweep.find("name");
+  if (it == sweep.end()) {
+    problems.push_back("name: missing");
+    return "";
+  }
+  if (!it->is_string() || it->get<std::string>().empty()) {
+    problems.push_back("name: expected a non-empty string, got " + Shown(*it));
+    return "";
+  }
+  return it->get<std::string>();
+}
+
+void CheckDescription(const json& sweep, Problems& problems) {
+  auto it = sweep.find("description");
+  if (it != sweep.end() && !it->is_string())
+    problems.push_back("description: expected a string, got " + Shown(*it));
+}
+
+std::vector<std::uint64_t> SeedsFromCount(const json& count, Problems& problems) {
+  if (!IsNonNegativeInteger(count) || count.get<std::uint64_t>() == 0) {
+    problems.push_back("seeds: a count must be a positive integer, got " + Shown(count));
+    return {};
+  }
+  const std::uint64_t n = count.get<std::uint64_t>();
+  if (n > kMaxJobs) {
+    problems.push_back("seeds: " + std::to_string(n) + " seeds, more than a sweep may hold (" +
+                       std::to_string(kMaxJobs) + " jobs)");
+    return {};
+  }
+  std::vector<std::uint64_t> seeds;
+  for (std::uint64_t s = 1; s <= n; ++s) seeds.push_back(s);
+  return seeds;
+}
+
+std::vector<std::uint64_t> SeedsFromList(const json& list, Problems& problems) {
+  if (list.empty()) {
+    problems.push_back("seeds: empty list");
+    return {};
+  }
+  std::vector<std::uint64_t> seeds;
+  bool ok = true;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "seeds[" + std::to_string(i) + "]";
+    if (!IsNonNegativeInteger(list[i])) {
+      problems.push_back(where + ": expected a non-negative integer, got " + Shown(list[i]));
+      ok = false;
+      continue;
+    }
+    const std::uint64_t seed = list[i].get<std::uint64_t>();
+    if (std::find(seeds.begin(), seeds.end(), seed) != seeds.end()) {
+      problems.push_back(where + ": seed " + std::to_string(seed) + " is listed twice");
+      ok = false;
+    }
+    seeds.push_back(seed);
+  }
+  return ok ? seeds : std::vector<std::uint64_t>{};
+}
+
+// "seeds": N means seeds 1..N; a list gives the seeds themselves.
+std::vector<std::uint64_t> ReadSeeds(const json& sweep, Problems& problems) {
+  auto it = sweep.find("seeds");
+  if (it == sweep.end()) {
+    problems.push_back("seeds: missing (a count N for seeds 1..N, or a list of seeds)");
+    return {};
+  }
+  if (it->is_number()) return SeedsFromCount(*it, problems);
+  if (it->is_array()) return SeedsFromList(*it, problems);
+  problems.push_back("seeds: expected a positive integer or a list of non-negative integers, got " +
+                     Shown(*it));
+  return {};
+}
+
+// A key of `defaults` or of a grid must be a job key; seeds come only from "seeds".
+bool CheckJobKey(const std::string& where, const std::string& key, Problems& problems) {
+  if (key == "seed") {
+    problems.push_back(where + ".seed: seeds are set by the top-level \"seeds\", not here");
+    return false;
+  }
+  if (!Contains(JobKeys(), key)) {
+    problems.push_back(where + "." + key + ": not a job key");
+    return false;
+  }
+  return true;
+}
+
+json ReadDefaults(const json& sweep, Problems& problems) {
+  json defaults = json::object();
+  auto it = sweep.find("defaults");
+  if (it == sweep.end()) return defaults;
+  if (!it->is_object()) {
+    problems.push_back("defaults: expected an object of job keys, got " + Shown(*it));
+    return defaults;
+  }
+  for (auto entry = it->begin(); entry != it->end(); ++entry)
+    if (CheckJobKey("defaults", entry.key(), problems)) defaults[entry.key()] = entry.value();
+  return defaults;
+}
+
+// --- The analysis block ---------------------------------------------------------------------
+
+// ValidateAnalysisDef says "AnalysisDef::force_max must be ..."; the user wrote analysis.force_max.
+std::string LocatedAnalysisProblem(const std::string& what) {
+  const std::string prefix = "AnalysisDef::";
+  if (what.rfind(prefix, 0) != 0) return "analysis: " + what;
+  const std::string rest = what.substr(prefix.size());
+  const std::size_t space = rest.find(' ');
+  return "analysis." + rest.substr(0, space) + ":" + rest.substr(space);
+}
+
+class AnalysisReader {
+ public:
+  AnalysisReader(const json& block, Problems& problems) : block_(block), problems_(problems) {}
+
+  void Number(const char* key, double& out) {
+    if (const json* v = Find(key)) {
+      if (v->is_number()) out = v->get<double>();
+      else Wrong(key, "a number", *v);
+    }
+  }
+  void Integer(const char* key, int& out) {
+    if (const json* v = Find(key)) {
+      if (v->is_number_integer()) out = v->get<int>();
+      else Wrong(key, "an integer", *v);
+    }
+  }
+  void OnlyKeys(const std::vector<std::string>& allowed) {
+    for (auto it = block_.begin(); it != block_.end(); ++it)
+      if (!Contains(allowed, it.key())) problems_.push_back("analysis." + it.key() + ": unknown key");
+  }
+
+ private:
+  const json* Find(const char* key) const {
+    auto it = block_.find(key);
+    return it == block_.end() ? nullptr : &*it;
+  }
+  void Wrong(const char* key, const char* expected, const json& got) {
+    problems_.push_back(std::string("analysis.") + key + ": expected " + expected + ", got " + Shown(got));
+  }
+
+  const json& block_;
+  Problems& problems_;
+};
+
+AnalysisDef ReadAnalysis(const json& sweep, Problems& problems) {
+  AnalysisDef def;
+  auto it = sweep.find("analysis");
+  if (it == sweep.end()) return def;
+  if (!it->is_object()) {
+    problems.push_back("analysis: expected an object of analysis settings, got " + Shown(*it));
+    return def;
+  }
+  const std::size_t before = problems.size();
+  AnalysisReader r(*it, problems);
+  r.OnlyKeys({"omega_threshold", "min_stick_duration", "skip_revolutions", "velocity_bins",
+              "velocity_min", "velocity_max", "force_bins", "force_min", "force_max",
+              "min_sticks_for_statistics"});
+  r.Number("omega_threshold", def.omega_threshold);
+  r.Number("min_stick_duration", def.min_stick_duration);
+  r.Number("skip_revolutions", def.skip_revolutions);
+  r.Integer("velocity_bins", def.velocity_bins);
+  r.Number("velocity_min", def.velocity_min);
+  r.Number("velocity_max", def.velocity_max);
+  r.Integer("force_bins", def.force_bins);
+  r.Number("force_min", def.force_min);
+  r.Number("force_max", def.force_max);
+  r.Integer("min_sticks_for_statistics", def.min_sticks_for_statistics);
+  if (problems.size() != before) return def;  // ranges mean little once a type is wrong
+  try {
+    ValidateAnalysisDef(def);
+  } catch (const std::invalid_argument& e) {
+    problems.push_back(LocatedAnalysisProblem(e.what()));
+  }
+  return def;
+}
+
+// --- Grids ----------------------------------------------------------------------------------
+
+// One key of a grid and the values it takes (a scalar is a list of one).
+struct Axis {
+  std::string key;
+  std::vector<json> values;
+};
+
+struct Grid {
+  std::size_t index = 0;
+  std::vector<Axis> axes;  // sorted by key, so the key order in the file does not matter
+};
+
+std::string GridName(std::size_t index) { return "grids[" + std::to_string(index) + "]"; }
+
+// A grid with a bad key is left out whole: its jobs would only repeat the same problem.
+bool ReadGrid(const json& object, std::size_t index, Grid& grid, Problems& problems) {
+  const std::string where = GridName(index);
+  if (!object.is_object()) {
+    problems.push_back(where + ": expected an object of job keys, got " + Shown(object));
+    return false;
+  }
+  grid.index = index;
+  bool ok = true;
+  for (auto it = object.begin(); it != object.end(); ++it) {
+    if (!CheckJobKey(where, it.key(), problems)) {
+      ok = false;
+      continue;
+    }
+    Axis axis{it.key(), {}};
+    if (!it->is_array()) axis.values.push_back(*it);
+    else for (const json& value : *it) axis.values.push_back(value);
+    if (axis.values.empty()) {
+      problems.push_back(where + "." + it.key() + ": empty list");
+      ok = false;
+    }
+    grid.axes.push_back(std::move(axis));
+  }
+  std::sort(grid.axes.begin(), grid.axes.end(),
+            [](const Axis& a, const Axis& b) { return a.key < b.key; });
+  return ok;
+}
+
+std::vector<Grid> ReadGrids(const json& sweep, Problems& problems) {
+  auto it = sweep.find("grids");
+  if (it == sweep.end()) {
+    problems.push_back("grids: missing");
+    return {};
+  }
+  if (!it->is_array()) {
+    problems.push_back("grids: expected a list of objects, got " + Shown(*it));
+    return {};
+  }
+  if (it->empty()) {
+    problems.push_back("grids: empty list; the sweep has no jobs");
+    return {};
+  }
+  std::vector<Grid> grids;
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    Grid grid;
+    if (ReadGrid((*it)[i], i, grid, problems)) grids.push_back(std::move(grid));
+  }
+  return grids;
+}
+
+std::size_t CombinationCount(const Grid& grid) {
+  std::size_t count = 1;
+  for (const Axis& axis : grid.axes) count = std::min(count * axis.values.size(), kMaxJobs + 1);
+  return count;
+}
+
+// The i-th combination of a grid, the first key slowest (an odometer).
+json Combination(const Grid& grid, std::size_t i) {
+  json combination = json::object();
+  for (std::size_t a = grid.axes.size(); a-- > 0;) {
+    const Axis& axis = grid.axes[a];
+    combination[axis.key] = axis.values[i % axis.values.size()];
+    i /= axis.values.size();
+  }
+  return combination;
+}
+
+// "grids[1] {mu_d_pb: 0.5, phi: 0.9}"
+std::string CombinationLabel(std::size_t grid_index, const json& combination) {
+  std::string label = GridName(grid_index) + " {";
+  for (auto it = combination.begin(); it != combination.end(); ++it)
+    label += (it == combination.begin() ? "" : ", ") + it.key() + ": " + Shown(it.value());
+  return label + "}";
+}
+
+// --- Job problems, each reported once -------------------------------------------------------
+
+// The problems of one grid's jobs. A problem usually has nothing to do with the seed, and often
+// nothing to do with the combination (a bad default): each distinct text is reported once, at
+// the combination where it first appeared, saying how far it reaches.
+class JobProblemLog {
+ public:
+  void Add(const std::string& label, std::uint64_t seed, const std::string& text) {
+    auto it = std::find_if(entries_.begin(), entries_.end(),
+                           [&](const Entry& e) { return e.text == text; });
+    if (it == entries_.end()) {
+      entries_.push_back({text, label, {seed}, 1, label});
+    } else if (it->last_label != label) {
+      ++it->combinations;
+      it->last_label = label;
+    } else if (label == it->first_label) {
+      it->seeds.push_back(seed);
+    }
+  }
+
+  void AppendTo(Problems& problems, std::size_t seed_count) const {
+    for (const Entry& e : entries_) {
+      std::string where = e.first_label + SeedPhrase(e.seeds, seed_count);
+      if (e.combinations > 1)
+        where += " and " + std::to_string(e.combinations - 1) + " more combination" +
+                 (e.combinations > 2 ? "s" : "");
+      problems.push_back(where + ": " + e.text);
+    }
+  }
+
+ private:
+  struct Entry {
+    std::string text;
+    std::string first_label;
+    std::vector<std::uint64_t> seeds;  // the seeds of first_label that have it
+    std::size_t combinations;    // combinations that have it, first_label included
+    std::string last_label;
+  };
+
+  static std::string SeedPhrase(const std::vector<std::uint64_t>& seeds, std::size_t seed_count) {
+    if (seeds.size() == seed_count && seed_count > 1) return ", all seeds";
+    std::string phrase = seeds.size() == 1 ? " seed " : " seeds ";
+    for (std::size_t i = 0; i < seeds.size(); ++i) phrase += (i ? ", " : "") + std::to_string(seeds[i]);
+    return phrase;
+  }
+
+  std::vector<Entry> entries_;
+};
+
+// Expands every grid into jobs: defaults, then the combination, then the seed, each parsed
+// like a job file. Two jobs with the same JobId are reported as duplicates.
+std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& grids,
+                               const std::vector<std::uint64_t>& seeds, Problems& problems) {
+  std::size_t total = 0;
+  for (const Grid& grid : grids) total = std::min(total + CombinationCount(grid) * seeds.size(), kMaxJobs + 1);
+  if (total > kMaxJobs) {
+    problems.push_back("grids: more than " + std::to_string(kMaxJobs) + " jobs");
+    return {};
+  }
+  std::vector<JobDef> jobs;
+  std::map<std::string, std::string> label_of_id;  // JobId -> combination that first gave it
+  for (const Grid& grid : grids) {
+    JobProblemLog log;
+    for (std::size_t c = 0; c < CombinationCount(grid); ++c) {
+      const json combination = Combination(grid, c);
+      const std::string label = CombinationLabel(grid.index, combination);
+      for (const std::uint64_t seed : seeds) {
+        json object = defaults;
+        object.update(combination);
+        object["seed"] = seed;
+        try {
+          jobs.push_back(JobFromJson(object));
+        } catch (const JobError& e) {
+          for (const std::string& p : e.problems()) log.Add(label, seed, p);
+          continue;
+        }
+        const auto [it, fresh] = label_of_id.emplace(JobId(jobs.back()), label);
+        if (!fresh)
+          log.Add(label, seed, "duplicate job: the same job (same JobId) as " + it->second +
+                                   (it->second == label ? " (a value listed twice)" : ""));
+      }
+    }
+    log.AppendTo(problems, seeds.size());
+  }
+  return jobs;
+}
+
+}  // namespace
+
+SweepError::SweepError(const std::vector<std::string>& problems)
+    : std::runtime_error(JoinLines(problems)), problems_(problems) {}
+
+const std::vector<std::string>& SweepKeys() {
+  static const std::vector<std::string> keys = {"name",  "description", "defaults",
+                                                "seeds", "grids",       "analysis"};
+  return keys;
+}
+
+SweepDef ParseSweep(const json& sweep) {
+  if (!sweep.is_object()) throw SweepError({"sweep: expected a JSON object, got " + Shown(sweep)});
+  Problems problems;
+  SweepDef def;
+  CheckTopLevelKeys(sweep, problems);
+  def.name = ReadName(sweep, problems);
+  CheckDescription(sweep, problems);
+  const json defaults = ReadDefaults(sweep, problems);
+  std::vector<std::uint64_t> seeds = ReadSeeds(sweep, problems);
+  // With the seeds in error the jobs are still checked, under seed 1: their problems are their own.
+  if (seeds.empty()) seeds = {1};
+  const std::vector<Grid> grids = ReadGrids(sweep, problems);
+  def.analysis = ReadAnalysis(sweep, problems);
+  def.jobs = ExpandJobs(defaults, grids, seeds, problems);
+  if (problems.empty() && def.jobs.empty()) problems.push_back("grids: the sweep has no jobs");
+  if (!problems.empty()) throw SweepError(problems);
+  def.canonical_text = sweep.dump();  // nlohmann::json keeps object keys sorted
+  def.hash = Fnv1a64Hex(def.canonical_text);
+  return def;
+}
+
+SweepDef ReadSweepFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SweepError({path + ": cannot open"});
+  json sweep;
+  try {
+    in >> sweep;
+  } catch (const json::parse_error& e) {
+    throw SweepError({path + ": not valid JSON: " + e.what()});
+  }
+  return ParseSweep(sweep);
+}
+
+// Box2D's step costs about (bodies + velocity iterations x touching contacts), and the contacts
+// grow with the grains, so a job costs steps x grains x (1 + velocity_iterations / 10).
+// Position iterations stop early once overlaps are within the slop and barely count: 2000 steps
+// of the reference scene at 10 velocity iterations ran as fast with 100 position iterations as
+// with 10. Measured ratio of 100 to 10 velocity iterations: 5.2 (the model says 5.5).
+double EstimatedCost(const JobDef& job) {
+  const double grains = job.counts.total();
+  return static_cast<double>(job.steps) * grains * (1.0 + job.method.velocity_iterations / 10.0);
+}
+
+// Measured with `stickslip run` on a 2-core machine shared with builds (so on the slow side):
+//   reference scene, phi 0.7724 (1097 grains), 20000 steps:
+//     100 velocity iterations  342-445 steps/s  -> 2.2-2.9 ms/step, 1.9-2.4e-7 s per cost unit
+//      10 velocity iterations  1777 steps/s     -> 0.56 ms/step,    2.6e-7 s per cost unit
+//   small cells (181 and 426 grains), 10 velocity iterations: 2.5-3.1e-7 s per cost unit.
+// Lower packing fractions run faster than this (phi 0.6480: 2.5 times at 100 iterations, with
+// fewer contacts per grain), so the estimate errs long there.
+// Each job also packs its grains and writes its file: about a second.
+constexpr double kSecondsPerCostUnit = 2.5e-7;
+constexpr double kSecondsPerJobSetup = 1.0;
+
+double EstimatedSeconds(const JobDef& job) {
+  return kSecondsPerJobSetup + kSecondsPerCostUnit * EstimatedCost(job);
+}
+
+}  // namespace ss

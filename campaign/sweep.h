@@ -1,0 +1,49 @@
+// Sweep files: a campaign's parameter points, expanded into the list of jobs it runs.
+// The format is documented in sweeps/README.md.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/analysis_settings.h"
+#include "core/job.h"
+
+namespace ss {
+
+// Every problem found in one go, each line naming where it is ("grids[1] {phi: 0.9}: ...").
+class SweepError : public std::runtime_error {
+ public:
+  explicit SweepError(const std::vector<std::string>& problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+struct SweepDef {
+  std::string name;
+  // Grid by grid, combination by combination (first key in sorted order slowest), seed fastest.
+  std::vector<JobDef> jobs;
+  AnalysisDef analysis;         // campaign-wide; AnalysisDef's defaults where the file says nothing
+  std::string canonical_text;   // the sweep's JSON dumped canonically (sorted keys, no whitespace)
+  std::string hash;             // Fnv1a64Hex(canonical_text)
+};
+
+// The keys a sweep file may hold at its top level.
+const std::vector<std::string>& SweepKeys();
+
+// Validates the whole sweep and every job in it before anything runs; throws SweepError
+// listing every problem found.
+SweepDef ParseSweep(const nlohmann::json& sweep);
+SweepDef ReadSweepFile(const std::string& path);
+
+// Relative cost of a job, for scheduling the longest first and for dry runs:
+// steps * grains * (1 + velocity_iterations / 10). See sweep.cpp for the measurements.
+double EstimatedCost(const JobDef& job);
+// Rough single-core wall time of a job, calibrated on this project's reference runs.
+double EstimatedSeconds(const JobDef& job);
+
+}  // namespace ss

@@ -1,0 +1,446 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "campaign/job_json.h"
+#include "campaign/sweep.h"
+
+namespace ss {
+namespace {
+
+using json = nlohmann::json;
+
+// The smallest valid sweep: one grid of one point, two seeds.
+json ValidSweep() {
+  return json::parse(R"({
+    "name": "test",
+    "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 1000},
+    "seeds": 2,
+    "grids": [{"phi": 0.7724}]
+  })");
+}
+
+// Every problem ParseSweep reports, one per line; empty when the sweep parses.
+std::string ProblemsOf(const json& sweep) {
+  try {
+    ParseSweep(sweep);
+  } catch (const SweepError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool Has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::size_t CountOf(const std::string& text, const std::string& part) {
+  std::size_t count = 0;
+  for (std::size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++count;
+  return count;
+}
+
+// --- Expansion ------------------------------------------------------------------------------
+
+TEST(SweepExpansion, ProductOfListsFirstSortedKeySlowestSeedFastest) {
+  json sweep = ValidSweep();
+  sweep["grids"] = json::parse(R"([{"phi": [0.7724, 0.7619], "mu_d_pb": [0.1, 0.2, 0.3]}])");
+  const SweepDef def = ParseSweep(sweep);
+  ASSERT_EQ(def.jobs.size(), 3u * 2u * 2u);
+  // Sorted keys: mu_d_pb before phi, so mu_d_pb is the slowest; then phi; the seed fastest.
+  std::size_t i = 0;
+  for (double mu_d : {0.1, 0.2, 0.3})
+    for (double phi : {0.7724, 0.7619})
+      for (std::uint64_t seed : {1u, 2u}) {
+        SCOPED_TRACE(i);
+        EXPECT_EQ(def.jobs[i].mu_d_pb, mu_d);
+        EXPECT_EQ(def.jobs[i].phi, phi);
+        EXPECT_EQ(def.jobs[i].seed, seed);
+        ++i;
+      }
+}
+
+TEST(SweepExpansion, KeyOrderInTheFileDoesNotChangeTheJobOrder) {
+  const char* a = R"({"name": "t", "seeds": 1, "defaults": {"steps": 10},
+      "grids": [{"phi": [0.7724, 0.7619], "mu_d_pb": [0.1, 0.2], "mu_s_pb": 1.0}]})";
+  const char* b = R"({"grids": [{"mu_s_pb": 1.0, "mu_d_pb": [0.1, 0.2], "phi": [0.7724, 0.7619]}],
+      "defaults": {"steps": 10}, "seeds": 1, "name": "t"})";
+  const SweepDef da = ParseSweep(json::parse(a)), db = ParseSweep(json::parse(b));
+  ASSERT_EQ(da.jobs.size(), 4u);
+  ASSERT_EQ(db.jobs.size(), 4u);
+  for (std::size_t i = 0; i < da.jobs.size(); ++i) EXPECT_EQ(JobId(da.jobs[i]), JobId(db.jobs[i]));
+}
+
+TEST(SweepExpansion, ScalarsAreFixedAndGridsAreJoinedInOrder) {
+  json sweep = ValidSweep();
+  sweep["seeds"] = 1;
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724, "mu_d_pb": [0.0, 0.1]},
+                                   {"phi": [0.6480, 0.6589, 0.6691], "mu_d_pb": 0.2}])");
+  const SweepDef def = ParseSweep(sweep);
+  ASSERT_EQ(def.jobs.size(), 2u + 3u);
+  const std::vector<std::pair<double, double>> expected = {
+      {0.7724, 0.0}, {0.7724, 0.1}, {0.6480, 0.2}, {0.6589, 0.2}, {0.6691, 0.2}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(def.jobs[i].phi, expected[i].first) << i;
+    EXPECT_EQ(def.jobs[i].mu_d_pb, expected[i].second) << i;
+  }
+}
+
+TEST(SweepExpansion, SeedsAsACountAreOneToN) {
+  json sweep = ValidSweep();
+  sweep["seeds"] = 4;
+  const SweepDef def = ParseSweep(sweep);
+  ASSERT_EQ(def.jobs.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(def.jobs[i].seed, i + 1);
+}
+
+TEST(SweepExpansion, SeedsAsAListKeepTheirOrder) {
+  json sweep = ValidSweep();
+  sweep["seeds"] = {7, 0, 3};
+  const SweepDef def = ParseSweep(sweep);
+  ASSERT_EQ(def.jobs.size(), 3u);
+  EXPECT_EQ(def.jobs[0].seed, 7u);
+  EXPECT_EQ(def.jobs[1].seed, 0u);
+  EXPECT_EQ(def.jobs[2].seed, 3u);
+}
+
+TEST(SweepExpansion, GridValuesOverrideDefaults) {
+  json sweep = ValidSweep();
+  sweep["defaults"]["velocity_iterations"] = 10;
+  sweep["defaults"]["phi"] = 0.6480;
+  sweep["grids"] = json::parse(R"([{"mu_d_pb": 0.1}, {"phi": 0.7724}])");
+  sweep["seeds"] = 1;
+  const SweepDef def = ParseSweep(sweep);
+  ASSERT_EQ(def.jobs.size(), 2u);
+  EXPECT_EQ(def.jobs[0].mu_d_pb, 0.1);    // from the grid
+  EXPECT_EQ(def.jobs[0].phi, 0.6480);     // from the defaults
+  EXPECT_EQ(def.jobs[1].mu_d_pb, 0.36);   // from the defaults
+  EXPECT_EQ(def.jobs[1].phi, 0.7724);     // from the grid
+  for (const JobDef& job : def.jobs) {
+    EXPECT_EQ(job.method.velocity_iterations, 10);
+    EXPECT_EQ(job.steps, 1000);
+  }
+}
+
+TEST(SweepExpansion, JobsAreParsedLikeJobFiles) {
+  json sweep = ValidSweep();
+  sweep["defaults"].erase("steps");
+  sweep["defaults"]["revolutions"] = 2;
+  const SweepDef def = ParseSweep(sweep);
+  json job = json::parse(R"({"phi": 0.7724, "mu_d_pb": 0.36, "mu_s_pb": 1.0, "revolutions": 2, "seed": 2})");
+  EXPECT_EQ(JobId(def.jobs[1]), JobId(JobFromJson(job)));
+  EXPECT_EQ(def.jobs[1].counts.large, 292);  // resolved from phi, as for a job file
+}
+
+TEST(SweepExpansion, AnalysisBlockIsRead) {
+  json sweep = ValidSweep();
+  EXPECT_EQ(ParseSweep(sweep).analysis.skip_revolutions, AnalysisDef{}.skip_revolutions);
+  sweep["analysis"] = {{"skip_revolutions", 0.02}, {"force_max", 400.0}, {"force_bins", 80},
+                       {"min_sticks_for_statistics", 3}};
+  const AnalysisDef a = ParseSweep(sweep).analysis;
+  EXPECT_EQ(a.skip_revolutions, 0.02);
+  EXPECT_EQ(a.force_max, 400.0);
+  EXPECT_EQ(a.force_bins, 80);
+  EXPECT_EQ(a.min_sticks_for_statistics, 3);
+  EXPECT_EQ(a.omega_threshold, AnalysisDef{}.omega_threshold);  // untouched fields keep defaults
+}
+
+TEST(SweepExpansion, CanonicalTextAndHashIgnoreKeyOrderAndWhitespace) {
+  const SweepDef a = ParseSweep(json::parse(R"({"name": "t", "seeds": 2,
+      "defaults": {"mu_s_pb": 1.0, "mu_d_pb": 0.36, "steps": 1000}, "grids": [{"phi": 0.7724}]})"));
+  const SweepDef b = ParseSweep(json::parse(R"({"grids":[{"phi":0.7724}],
+      "defaults":{"steps":1000,"mu_d_pb":0.36,"mu_s_pb":1.0},"seeds":2,"name":"t"})"));
+  EXPECT_EQ(a.canonical_text, b.canonical_text);
+  EXPECT_EQ(a.hash, b.hash);
+  EXPECT_EQ(a.canonical_text,
+            R"({"defaults":{"mu_d_pb":0.36,"mu_s_pb":1.0,"steps":1000},"grids":[{"phi":0.7724}],"name":"t","seeds":2})");
+  EXPECT_EQ(a.hash, Fnv1a64Hex(a.canonical_text));
+  EXPECT_EQ(a.hash.size(), 16u);
+  EXPECT_EQ(a.name, "t");
+}
+
+TEST(SweepExpansion, HashChangesWithAnyValue) {
+  const SweepDef base = ParseSweep(ValidSweep());
+  json changed = ValidSweep();
+  changed["defaults"]["steps"] = 1001;
+  EXPECT_NE(ParseSweep(changed).hash, base.hash);
+  changed = ValidSweep();
+  changed["seeds"] = 3;
+  EXPECT_NE(ParseSweep(changed).hash, base.hash);
+  changed = ValidSweep();
+  changed["analysis"] = {{"skip_revolutions", 0.5}};  // analysis settings are part of the campaign
+  EXPECT_NE(ParseSweep(changed).hash, base.hash);
+}
+
+// --- Errors: each names its place ------------------------------------------------------------
+
+TEST(SweepErrors, NotAnObject) { EXPECT_TRUE(Has(ProblemsOf(json::array()), "sweep: expected a JSON object")); }
+
+TEST(SweepErrors, UnknownTopLevelKey) {
+  json sweep = ValidSweep();
+  sweep["grid"] = json::array();
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grid: unknown key (a sweep holds"));
+  // A job file given as a sweep: its keys are told where they belong.
+  sweep["phi"] = 0.7724;
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "phi: unknown key; job keys go in \"defaults\" or a grid"));
+}
+
+TEST(SweepErrors, NameMissingOrNotAString) {
+  json sweep = ValidSweep();
+  sweep.erase("name");
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "name: missing"));
+  sweep["name"] = 3;
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "name: expected a non-empty string"));
+}
+
+TEST(SweepErrors, SeedsOfTheWrongKind) {
+  json sweep = ValidSweep();
+  for (const json& bad : {json(0), json(-2), json(1.5), json("3")}) {
+    sweep["seeds"] = bad;
+    EXPECT_TRUE(Has(ProblemsOf(sweep), "seeds:")) << bad;
+  }
+  sweep["seeds"] = json::array();
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "seeds: empty list"));
+  sweep["seeds"] = {1, -1};
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "seeds[1]: expected a non-negative integer"));
+  sweep["seeds"] = {1, 2, 1};
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "seeds[2]: seed 1 is listed twice"));
+  sweep.erase("seeds");
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "seeds: missing"));
+}
+
+TEST(SweepErrors, GridsNotAListOrAGridNotAnObject) {
+  json sweep = ValidSweep();
+  sweep["grids"] = {{"phi", 0.7724}};
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids: expected a list of objects"));
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724}, [0.7619]])");
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids[1]: expected an object"));
+  sweep.erase("grids");
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids: missing"));
+}
+
+TEST(SweepErrors, GridKeyThatIsNoJobKeyOrIsTheSeed) {
+  json sweep = ValidSweep();
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724}, {"phii": [0.7724], "seed": [1, 2]}])");
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "grids[1].phii: not a job key"));
+  EXPECT_TRUE(Has(problems, "grids[1].seed: seeds are set by the top-level \"seeds\""));
+}
+
+TEST(SweepErrors, DefaultsKeyThatIsNoJobKeyOrIsTheSeed) {
+  json sweep = ValidSweep();
+  sweep["defaults"]["seed"] = 4;
+  sweep["defaults"]["mu_pb"] = 0.3;
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "defaults.seed: seeds are set by the top-level"));
+  EXPECT_TRUE(Has(problems, "defaults.mu_pb: not a job key"));
+  EXPECT_EQ(CountOf(problems, "mu_pb"), 1u);  // not repeated by every job
+  sweep["defaults"] = json::array();
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "defaults: expected an object"));
+}
+
+TEST(SweepErrors, EmptyListInAGrid) {
+  json sweep = ValidSweep();
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724, "mu_d_pb": []}])");
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids[0].mu_d_pb: empty list"));
+}
+
+TEST(SweepErrors, EmptySweep) {
+  json sweep = ValidSweep();
+  sweep["grids"] = json::array();
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids: empty list; the sweep has no jobs"));
+}
+
+TEST(SweepErrors, TooManyJobsFailsFast) {
+  json sweep = ValidSweep();
+  sweep["seeds"] = 100000;
+  std::vector<double> mu(20, 0.1);
+  sweep["grids"] = {{{"phi", 0.7724}, {"mu_d_pb", mu}}};
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids: more than 1000000 jobs"));
+}
+
+TEST(SweepErrors, InvalidJobNamesItsGridCombinationOnce) {
+  json sweep = ValidSweep();
+  sweep["seeds"] = 3;
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724}, {"phi": [0.7619, 0.9], "mu_d_pb": 0.1}])");
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "grids[1] {mu_d_pb: 0.1, phi: 0.9}, all seeds: phi: packing fraction"))
+      << problems;
+  EXPECT_EQ(CountOf(problems, "packing fraction"), 1u) << problems;  // once, not once per seed
+  EXPECT_FALSE(Has(problems, "0.7619")) << problems;
+}
+
+TEST(SweepErrors, DynamicAboveStaticFriction) {
+  json sweep = ValidSweep();
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724, "mu_d_pb": [0.36, 0.5], "mu_s_pb": 0.4}])");
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "grids[0] {mu_d_pb: 0.5, mu_s_pb: 0.4, phi: 0.7724}, all seeds: "
+                            "mu_d_pb: mu_d_pb (0.5) must not exceed mu_s_pb (0.4)"))
+      << problems;
+  EXPECT_EQ(CountOf(problems, "must not exceed"), 1u) << problems;
+}
+
+TEST(SweepErrors, ABadDefaultIsReportedOncePerGrid) {
+  json sweep = ValidSweep();
+  sweep["defaults"]["dt"] = -0.001;
+  sweep["grids"] = json::parse(R"([{"phi": [0.7724, 0.7619, 0.7513]}])");
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "grids[0] {phi: 0.7724}, all seeds and 2 more combinations: dt: must be > 0"))
+      << problems;
+  EXPECT_EQ(CountOf(problems, "dt:"), 1u) << problems;
+}
+
+TEST(SweepErrors, DuplicateJobsNameBothCombinations) {
+  json sweep = ValidSweep();
+  sweep["grids"] = json::parse(R"([{"phi": [0.7724, 0.7619]},
+                                   {"phi": 0.7619, "mu_s_pb": 1.0, "steps": 1000},
+                                   {"phi": 0.7513, "mu_d_pb": [0.2, 0.2]}])");
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "grids[1] {mu_s_pb: 1.0, phi: 0.7619, steps: 1000}, all seeds: duplicate job: "
+                            "the same job (same JobId) as grids[0] {phi: 0.7619}"))
+      << problems;
+  EXPECT_TRUE(Has(problems, "grids[2] {mu_d_pb: 0.2, phi: 0.7513}, all seeds: duplicate job: "
+                            "the same job (same JobId) as grids[2] {mu_d_pb: 0.2, phi: 0.7513} (a value listed twice)"))
+      << problems;
+  EXPECT_EQ(CountOf(problems, "duplicate job"), 2u) << problems;
+}
+
+TEST(SweepErrors, RevolutionsAndTheirStepsAreTheSameJob) {
+  // Two revolutions are 2 * 1454441 steps at the default dt: the same job under two spellings.
+  json sweep = ValidSweep();
+  sweep["defaults"].erase("steps");
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724, "revolutions": 2}, {"phi": 0.7724, "steps": 2908882}])");
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids[1] {phi: 0.7724, steps: 2908882}, all seeds: duplicate job"));
+}
+
+TEST(SweepErrors, AnalysisBlock) {
+  json sweep = ValidSweep();
+  sweep["analysis"] = 3;
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "analysis: expected an object"));
+  sweep["analysis"] = {{"skip", 0.1}, {"force_bins", 2.5}};
+  std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "analysis.skip: unknown key"));
+  EXPECT_TRUE(Has(problems, "analysis.force_bins: expected an integer"));
+  sweep["analysis"] = {{"force_min", 10.0}, {"force_max", 5.0}};
+  problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "analysis.force_max: must be finite and > force_min")) << problems;
+}
+
+TEST(SweepErrors, EveryProblemIsReportedInOneGo) {
+  json sweep = ValidSweep();
+  sweep["extra"] = 1;
+  sweep["seeds"] = 0;
+  sweep["grids"] = json::parse(R"([{"phi": [0.9]}, {"bogus": 1}])");
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "extra: unknown key"));
+  EXPECT_TRUE(Has(problems, "seeds: a count must be a positive integer"));
+  EXPECT_TRUE(Has(problems, "grids[0] {phi: 0.9} seed 1: phi: packing fraction")) << problems;
+  EXPECT_TRUE(Has(problems, "grids[1].bogus: not a job key"));
+}
+
+TEST(SweepErrors, UnreadableFiles) {
+  EXPECT_THROW(ReadSweepFile("/nonexistent/sweep.json"), SweepError);
+  const std::string path = ::testing::TempDir() + "sweep_not_json.json";
+  { std::ofstream(path) << "{\"name\": "; }
+  try {
+    ReadSweepFile(path);
+    FAIL();
+  } catch (const SweepError& e) {
+    EXPECT_TRUE(Has(e.what(), "not valid JSON"));
+  }
+}
+
+// --- Cost -----------------------------------------------------------------------------------
+
+TEST(SweepCost, GrowsWithStepsGrainsAndVelocityIterations) {
+  JobDef job = JobFromJson(json::parse(R"({"phi": 0.7724, "mu_d_pb": 0.36, "mu_s_pb": 1.0, "seed": 1,
+      "steps": 1000, "velocity_iterations": 100})"));
+  EXPECT_DOUBLE_EQ(EstimatedCost(job), 1000.0 * 1097 * 11);
+  JobDef fewer_iterations = job;
+  fewer_iterations.method.velocity_iterations = 10;
+  EXPECT_DOUBLE_EQ(EstimatedCost(job) / EstimatedCost(fewer_iterations), 5.5);
+  JobDef longer = job;
+  longer.steps *= 3;
+  EXPECT_DOUBLE_EQ(EstimatedCost(longer), 3 * EstimatedCost(job));
+  // The calibration: 2000 reference steps at 100 iterations took 4.5 to 6 s.
+  job.steps = 2000;
+  EXPECT_GT(EstimatedSeconds(job), 4.0);
+  EXPECT_LT(EstimatedSeconds(job), 8.0);
+}
+
+// --- The shipped sweep files ----------------------------------------------------------------
+
+const std::string kSweepsDir = std::string(STICKSLIP_SOURCE_DIR) + "/sweeps";
+
+// Single-core seconds of a sweep, and the wall time on `cores` cores when each core takes the
+// longest job left (a bound good enough for "does it finish overnight").
+double WallSeconds(const SweepDef& sweep, int cores) {
+  std::vector<double> seconds;
+  for (const JobDef& job : sweep.jobs) seconds.push_back(EstimatedSeconds(job));
+  std::sort(seconds.rbegin(), seconds.rend());
+  std::vector<double> busy(cores, 0.0);
+  for (double s : seconds) *std::min_element(busy.begin(), busy.end()) += s;
+  return *std::max_element(busy.begin(), busy.end());
+}
+
+TEST(SweepFiles, EveryShippedFileParses) {
+  std::size_t sweeps = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kSweepsDir)) {
+    const std::string path = entry.path().string();
+    if (entry.path().extension() != ".json") continue;
+    SCOPED_TRACE(path);
+    // A single job for `stickslip run` may live here too; it is named *_job.json.
+    if (path.size() >= 9 && path.compare(path.size() - 9, 9, "_job.json") == 0) {
+      EXPECT_NO_THROW(ReadJobFile(path));
+      continue;
+    }
+    try {
+      const SweepDef def = ReadSweepFile(path);
+      EXPECT_EQ(def.name + ".json", entry.path().filename().string()) << "name the file after the sweep";
+      ++sweeps;
+    } catch (const SweepError& e) {
+      ADD_FAILURE() << e.what();
+    }
+  }
+  EXPECT_GE(sweeps, 9u);
+}
+
+TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
+  const std::map<std::string, std::size_t> jobs = {
+      {"phi_frictional", 14 * 3}, {"phi_frictional_reduced", 8},
+      {"phi_frictionless", 14 * 3}, {"phi_frictionless_reduced", 8},
+      {"mu_d", 14 * 3},           {"mu_d_reduced", 8},
+      {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
+      {"demo", 3 * 2}};
+  for (const auto& [name, count] : jobs) {
+    SCOPED_TRACE(name);
+    const SweepDef def = ReadSweepFile(kSweepsDir + "/" + name + ".json");
+    EXPECT_EQ(def.jobs.size(), count);
+  }
+}
+
+TEST(SweepFiles, ReducedSweepsFinishOvernightOnFourCores) {
+  for (const char* name : {"phi_frictional_reduced", "phi_frictionless_reduced", "mu_d_reduced", "mu_s_reduced"}) {
+    SCOPED_TRACE(name);
+    const SweepDef def = ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json");
+    EXPECT_LT(WallSeconds(def, 4), 10 * 3600.0);
+  }
+}
+
+TEST(SweepFiles, DemoTakesAFewMinutesOnTwoCores) {
+  const SweepDef demo = ReadSweepFile(kSweepsDir + "/demo.json");
+  EXPECT_LT(WallSeconds(demo, 2), 180.0);
+  EXPECT_LT(demo.analysis.skip_revolutions, 0.1);  // the demo is far shorter than a revolution
+}
+
+TEST(SweepFiles, FrictionlessBaseHasNoStaticFrictionEither) {
+  for (const char* name : {"phi_frictionless", "phi_frictionless_reduced"})
+    for (const JobDef& job : ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json").jobs) {
+      EXPECT_EQ(job.mu_d_pb, 0.0);
+      EXPECT_EQ(job.mu_s_pb, 0.0);
+    }
+}
+
+}  // namespace
+}  // namespace ss
