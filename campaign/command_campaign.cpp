@@ -12,6 +12,7 @@
 #include "campaign/commands.h"
 #include "campaign/progress_line.h"
 #include "campaign/scheduler.h"
+#include "campaign/stop_request.h"
 #include "campaign/sweep.h"
 
 namespace ss {
@@ -69,8 +70,9 @@ void PrintDryRun(const SweepDef& sweep, const std::vector<std::pair<std::string,
               FormatDuration(total).c_str());
 }
 
-int Master(const std::string& sweep_path, const std::string& archive_path, bool retry_failed, bool dry_run,
-           bool& scheduled) {
+int Master(const CampaignOptions& o, bool& scheduled) {
+  const std::string& sweep_path = o.sweep_path;
+  const std::string& archive_path = o.archive_path;
   SweepDef sweep;
   try {
     sweep = ReadSweepFile(sweep_path);
@@ -80,7 +82,7 @@ int Master(const std::string& sweep_path, const std::string& archive_path, bool 
     return 1;
   }
   RunStore store(archive_path + ".runs");
-  if (dry_run) {
+  if (o.dry_run) {
     PrintDryRun(sweep, store.StoredRuns());
     return 0;
   }
@@ -99,7 +101,7 @@ int Master(const std::string& sweep_path, const std::string& archive_path, bool 
 
   store.CreateDirectory();
   store.WriteSweepText(sweep.canonical_text);
-  if (retry_failed) {
+  if (o.retry_failed) {
     for (const auto& [id, status] : runs)
       if (status != "done") store.SetAside(id);
   }
@@ -124,7 +126,12 @@ int Master(const std::string& sweep_path, const std::string& archive_path, bool 
     if (status != "done") std::cerr << "job " << id << " " << status << " (see status)\n";
   };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
-  RunMaster(pending, store, sweep.analysis, events);
+  const std::size_t unfinished = RunMaster(pending, store, {sweep.analysis, o.checkpoint_seconds}, events);
+  if (unfinished > 0) {
+    std::cerr << "campaign " << sweep.name << " stopped on request: " << unfinished
+              << " job(s) unfinished, running ones saved at checkpoints; run the same command to resume\n";
+    return kInterruptedExitCode;
+  }
   std::cerr << "campaign " << sweep.name << " complete: " << sweep.jobs.size() << " jobs in " << archive_path
             << (failed ? ", " + std::to_string(failed) + " of this session's runs failed or unstable" : "")
             << "\n";
@@ -133,8 +140,8 @@ int Master(const std::string& sweep_path, const std::string& archive_path, bool 
 
 }  // namespace
 
-int CampaignCommand(const std::string& sweep_path, const std::string& archive_path, bool retry_failed,
-                    bool dry_run) {
+int CampaignCommand(const CampaignOptions& options) {
+  InstallStopHandlers();
   int provided = 0;
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   int rank = 0;
@@ -143,15 +150,15 @@ int CampaignCommand(const std::string& sweep_path, const std::string& archive_pa
   if (rank == 0) {
     bool scheduled = false;
     try {
-      rc = Master(sweep_path, archive_path, retry_failed, dry_run, scheduled);
+      rc = Master(options, scheduled);
     } catch (const std::exception& e) {
       std::cerr << "stickslip campaign: " << e.what() << "\n";
       rc = 1;
     }
     if (!scheduled) StopWorkers();  // after a refusal, the workers' only word
-    else if (rc != 0) MPI_Abort(MPI_COMM_WORLD, rc);
+    else if (rc != 0 && rc != kInterruptedExitCode) MPI_Abort(MPI_COMM_WORLD, rc);
   } else {
-    RunWorker(RunStore(archive_path + ".runs"));
+    RunWorker(RunStore(options.archive_path + ".runs"));
   }
   MPI_Finalize();
   return rc;

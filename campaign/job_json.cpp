@@ -90,7 +90,7 @@ const std::vector<std::string>& JobKeys() {
   static const std::vector<std::string> keys = {
       "phi", "mu_d_pb", "mu_s_pb", "seed", "steps", "revolutions", "dt", "velocity_iterations",
       "position_iterations", "restitution_threshold", "sleeping", "continuous", "intruder_hold",
-      "radial_stiffness", "record_interval", "snapshot_interval", "max_overlap", "max_radius_error",
+      "radial_stiffness", "record_interval", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
       "n_large", "n_small", "cell"};
   return keys;
 }
@@ -133,6 +133,7 @@ JobDef JobFromJson(const json& j) {
   r.Number("radial_stiffness", m.radial_stiffness);
   r.Integer("record_interval", m.record_interval);
   r.Integer("snapshot_interval", m.snapshot_interval);
+  r.Integer("save_interval", m.save_interval);
   r.Number("max_overlap", job.monitor.max_overlap);
   r.Number("max_radius_error", job.monitor.max_radius_error);
   if (r.Find("n_large") || r.Find("n_small")) {
@@ -186,7 +187,8 @@ json CanonicalJson(const JobDef& job) {
       {"position_iterations", m.position_iterations}, {"restitution_threshold", m.restitution_threshold},
       {"sleeping", m.sleeping}, {"continuous", m.continuous}, {"intruder_hold", ToString(m.intruder_hold)},
       {"radial_stiffness", m.radial_stiffness}, {"record_interval", m.record_interval},
-      {"snapshot_interval", m.snapshot_interval}, {"max_overlap", job.monitor.max_overlap},
+      {"snapshot_interval", m.snapshot_interval}, {"save_interval", m.save_interval},
+      {"max_overlap", job.monitor.max_overlap},
       {"max_radius_error", job.monitor.max_radius_error}, {"n_large", job.counts.large},
       {"n_small", job.counts.small},
       {"cell", {{"inner", ring(job.cell.inner)}, {"outer", ring(job.cell.outer)},

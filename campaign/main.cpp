@@ -36,13 +36,15 @@ int main(int argc, char** argv) {
   bench->add_option("--steps", bench_steps, "steps per loop and setting")->capture_default_str()->check(CLI::PositiveNumber);
   bench->add_option("--chunk", bench_chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
 
-  std::string sweep_path, archive_path;
-  bool retry_failed = false, dry_run = false;
+  ss::CampaignOptions c;
   CLI::App* campaign = app.add_subcommand("campaign", "Run a sweep, alone or under mpirun; resumes where it stopped");
-  campaign->add_option("sweep", sweep_path, "sweep JSON file")->required();
-  campaign->add_option("-o,--output", archive_path, "campaign archive (HDF5)")->required();
-  campaign->add_flag("--retry-failed", retry_failed, "run failed and unstable jobs again");
-  campaign->add_flag("--dry-run", dry_run, "list the jobs and their estimated cost; run nothing");
+  campaign->add_option("sweep", c.sweep_path, "sweep JSON file")->required();
+  campaign->add_option("-o,--output", c.archive_path, "campaign archive (HDF5)")->required();
+  campaign->add_flag("--retry-failed", c.retry_failed, "run failed and unstable jobs again");
+  campaign->add_flag("--dry-run", c.dry_run, "list the jobs and their estimated cost; run nothing");
+  campaign->add_option("--checkpoint-seconds", c.checkpoint_seconds,
+                       "wall time between a running job's checkpoints (taken at save points)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
 
   std::string status_path;
   CLI::App* status = app.add_subcommand("status", "Counts and a per-point table from an archive");
@@ -53,7 +55,7 @@ int main(int argc, char** argv) {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite);
     if (*analyze) return ss::AnalyzeCommand(analyze_path, def);
     if (*bench) return ss::BenchCommand(bench_steps, bench_chunk);
-    if (*campaign) return ss::CampaignCommand(sweep_path, archive_path, retry_failed, dry_run);
+    if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
   } catch (const std::exception& e) {
     std::cerr << "stickslip: " << e.what() << "\n";

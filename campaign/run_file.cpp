@@ -50,8 +50,10 @@ void WriteJobAttributes(h5::Group& run, const JobDef& job) {
   }
 }
 
-void WriteSeries(h5::Group& run, const Series& s) {
-  h5::Group g = run.CreateGroup("series");
+}  // namespace
+
+void WriteSeriesGroup(h5::Group& parent, const Series& s) {
+  h5::Group g = parent.CreateGroup("series");
   g.WriteDataset("step", s.step, "step");
   g.WriteDataset("time", s.time, "sqrt(d/g)");
   g.WriteDataset("theta_drive", s.theta_drive, "rad");
@@ -64,9 +66,24 @@ void WriteSeries(h5::Group& run, const Series& s) {
   g.WriteDataset("intruder_radius", s.intruder_radius, "d");
 }
 
-void WriteSnapshots(h5::Group& run, const Snapshots& s) {
-  if (s.step.empty()) return;
-  h5::Group g = run.CreateGroup("snapshots");
+Series ReadSeriesGroup(const h5::Group& parent) {
+  const h5::Group g = parent.OpenGroup("series");
+  Series s;
+  s.step = g.ReadInt64s("step");
+  s.time = g.ReadDoubles("time");
+  s.theta_drive = g.ReadDoubles("theta_drive");
+  s.theta_intruder = g.ReadDoubles("theta_intruder");
+  s.omega_intruder = g.ReadDoubles("omega_intruder");
+  s.spring_force = g.ReadDoubles("spring_force");
+  s.max_overlap = g.ReadDoubles("max_overlap");
+  s.contacts = g.ReadInt32s("contacts");
+  s.kinetic_energy = g.ReadDoubles("kinetic_energy");
+  s.intruder_radius = g.ReadDoubles("intruder_radius");
+  return s;
+}
+
+void WriteSnapshotsGroup(h5::Group& parent, const Snapshots& s) {
+  h5::Group g = parent.CreateGroup("snapshots");
   g.WriteDataset("step", s.step, "step");
   g.WriteDataset("radius", s.radius, "d");
   std::vector<float> xy;
@@ -74,7 +91,17 @@ void WriteSnapshots(h5::Group& run, const Snapshots& s) {
   g.WriteDataset("xy", xy, "d", {s.xy.size(), s.radius.size(), 2});
 }
 
-}  // namespace
+Snapshots ReadSnapshotsGroup(const h5::Group& parent) {
+  const h5::Group g = parent.OpenGroup("snapshots");
+  Snapshots s;
+  s.step = g.ReadInt64s("step");
+  s.radius = g.ReadDoubles("radius");
+  const std::vector<float> xy = g.ReadFloats("xy");
+  const std::size_t frame = 2 * s.radius.size();
+  for (std::size_t i = 0; frame > 0 && i + frame <= xy.size(); i += frame)
+    s.xy.emplace_back(xy.begin() + i, xy.begin() + i + frame);
+  return s;
+}
 
 h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, const RunMeta& meta) {
   h5::Group runs = root.Has("runs") ? root.OpenGroup("runs") : root.CreateGroup("runs");
@@ -90,8 +117,8 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, con
   run.SetAttr("wall_seconds", out.wall_seconds);
   run.SetAttr("steps_done", out.steps_done);
   run.SetAttr("steps_per_second", out.wall_seconds > 0 ? out.steps_done / out.wall_seconds : 0.0);
-  WriteSeries(run, out.series);
-  WriteSnapshots(run, out.snapshots);
+  WriteSeriesGroup(run, out.series);
+  if (!out.snapshots.step.empty()) WriteSnapshotsGroup(run, out.snapshots);
   return run;
 }
 

@@ -27,6 +27,12 @@ void WriteRootAttributes(h5::Group& root);
 // Writes /runs/<job_id> (creating /runs if needed). The group must not exist yet.
 h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& output, const RunMeta& meta);
 
+// The series/ and snapshots/ groups, shared by run files and checkpoints.
+void WriteSeriesGroup(h5::Group& parent, const Series& series);
+Series ReadSeriesGroup(const h5::Group& parent);
+void WriteSnapshotsGroup(h5::Group& parent, const Snapshots& snapshots);
+Snapshots ReadSnapshotsGroup(const h5::Group& parent);
+
 // Replaces the run's analysis/ group with these statistics.
 void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef& def);
 

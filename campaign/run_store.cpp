@@ -19,6 +19,10 @@ RunStore::RunStore(std::string directory) : directory_(std::move(directory)) {}
 
 std::string RunStore::PathOf(const std::string& job_id) const { return directory_ + "/" + job_id + ".h5"; }
 
+std::string RunStore::CheckpointPathOf(const std::string& job_id) const {
+  return directory_ + "/" + job_id + ".checkpoint.h5";
+}
+
 void RunStore::CreateDirectory() const {
   if (::mkdir(directory_.c_str(), 0755) != 0 && errno != EEXIST)
     throw std::runtime_error(directory_ + ": " + std::strerror(errno));

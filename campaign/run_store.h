@@ -19,6 +19,7 @@ class RunStore {
 
   const std::string& directory() const { return directory_; }
   std::string PathOf(const std::string& job_id) const;
+  std::string CheckpointPathOf(const std::string& job_id) const;
 
   void CreateDirectory() const;
   // Job ids with a valid run file, and the status stored in each.

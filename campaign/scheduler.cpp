@@ -15,6 +15,8 @@
 #include "campaign/analysis_json.h"
 #include "campaign/job_json.h"
 #include "campaign/progress_line.h"
+#include "campaign/resumable_run.h"
+#include "campaign/stop_request.h"
 #include "campaign/sweep.h"
 
 namespace ss {
@@ -57,8 +59,8 @@ int WorldSize() {
 // calls MPI (MPI_THREAD_FUNNELED).
 class LocalWorker {
  public:
-  LocalWorker(const RunStore& store, const AnalysisDef& analysis)
-      : store_(store), analysis_(analysis), thread_([this] { Loop(); }) {}
+  LocalWorker(const RunStore& store, const ScheduleDef& def)
+      : store_(store), def_(def), thread_([this] { Loop(); }) {}
   ~LocalWorker() {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -98,7 +100,7 @@ class LocalWorker {
         busy_ = true;
       }
       const std::string id = JobId(job);
-      const std::string status = ExecuteJob(job, analysis_, store_, 0, [&](double fraction) {
+      const std::string status = ExecuteJob(job, def_, store_, 0, [&](double fraction) {
         std::lock_guard<std::mutex> lock(mutex_);
         events_.push_back({0, kProgress, id + " " + std::to_string(fraction)});
       });
@@ -109,7 +111,7 @@ class LocalWorker {
   }
 
   const RunStore& store_;
-  AnalysisDef analysis_;
+  ScheduleDef def_;
   std::mutex mutex_;
   std::condition_variable wake_;
   std::optional<JobDef> job_;
@@ -120,7 +122,7 @@ class LocalWorker {
 
 // What the master knows of the campaign, printed as one status line.
 struct Board {
-  std::size_t total = 0, done = 0, failed = 0, pending = 0;
+  std::size_t total = 0, done = 0, failed = 0, interrupted = 0, pending = 0;
   std::map<std::string, double> running;  // job id -> fraction
   double cost_total = 0.0, cost_done = 0.0;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
@@ -141,26 +143,33 @@ struct Board {
 
 }  // namespace
 
-std::string ExecuteJob(const JobDef& job, const AnalysisDef& analysis, const RunStore& store, int rank,
+std::string ExecuteJob(const JobDef& job, const ScheduleDef& def, const RunStore& store, int rank,
                        const std::function<void(double)>& progress) {
+  const std::string id = JobId(job);
   RunMeta meta{HostName(), rank, UtcNow(), ""};
+  ResumableRunDef resumable;
+  resumable.checkpoint_path = store.CheckpointPathOf(id);
+  resumable.checkpoint_seconds = def.checkpoint_seconds;
+  resumable.progress = [&](const RunProgress& p) { progress(double(p.step) / p.total_steps); };
+  resumable.log = [&](const std::string& line) { std::fprintf(stderr, "job %s: %s\n", id.c_str(), line.c_str()); };
   RunOutput out;
   try {
-    RunHooks hooks;
-    hooks.progress = [&](const RunProgress& p) { progress(double(p.step) / p.total_steps); };
-    out = RunJob(job, hooks);
+    std::optional<RunOutput> finished = RunResumable(job, resumable);
+    if (!finished) return "interrupted";
+    out = std::move(*finished);
   } catch (const std::exception& e) {
     out = RunOutput{};
     out.status = RunStatus::kFailed;
     out.reason = e.what();
   }
   meta.end_time = UtcNow();
-  store.Write(job, out, meta, analysis);
+  store.Write(job, out, meta, def.analysis);
+  RemoveCheckpoints(resumable.checkpoint_path);
   return ToString(out.status);
 }
 
-void RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, const AnalysisDef& analysis,
-               const SchedulerEvents& events) {
+std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, const ScheduleDef& def,
+                      const SchedulerEvents& events) {
   std::vector<JobDef> pending = pending_in;
   // Longest first, so the campaign does not end waiting on one long job.
   std::stable_sort(pending.begin(), pending.end(),
@@ -171,11 +180,12 @@ void RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, con
   for (const JobDef& job : queue) board.cost_total += EstimatedCost(job);
   std::map<std::string, double> cost_of;
   for (const JobDef& job : queue) cost_of[JobId(job)] = EstimatedCost(job);
-  const json analysis_json = AnalysisToJson(analysis);
+  const json settings = {{"analysis", AnalysisToJson(def.analysis)}, {"checkpoint_seconds", def.checkpoint_seconds}};
 
   const int size = WorldSize();
   int stopped_workers = 0;
-  LocalWorker local(store, analysis);
+  LocalWorker local(store, def);
+  bool stopping = false;
   auto last_print = std::chrono::steady_clock::now() - std::chrono::hours(1);
 
   auto handle = [&](const Message& m) {
@@ -183,6 +193,9 @@ void RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, con
     const std::string id = m.text.substr(0, space), rest = m.text.substr(space + 1);
     if (m.tag == kProgress) {
       board.running[id] = std::stod(rest);
+    } else if (m.tag == kStored && rest == "interrupted") {
+      board.running.erase(id);
+      ++board.interrupted;
     } else if (m.tag == kStored) {
       board.running.erase(id);
       ++(rest == "done" ? board.done : board.failed);
@@ -194,6 +207,13 @@ void RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, con
 
   while (!queue.empty() || !board.running.empty() || stopped_workers < size - 1) {
     bool busy = false;
+    if (StopRequested() && !stopping) {
+      // Hand out nothing more; running jobs stop at their next save point and report back.
+      stopping = true;
+      board.pending = queue.size();
+      queue.clear();
+      last_print = {};
+    }
     for (const Message& m : local.TakeEvents()) handle(m), busy = true;
     if (!queue.empty() && local.idle()) {
       // Rank 0's own thread takes a job too.
@@ -215,7 +235,9 @@ void RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, con
           queue.pop_front();
           --board.pending;
           board.running[JobId(job)] = 0.0;
-          Send(m->source, kJob, json{{"job", CanonicalJson(job)}, {"analysis", analysis_json}}.dump());
+          json message = settings;
+          message["job"] = CanonicalJson(job);
+          Send(m->source, kJob, message.dump());
         }
       } else {
         handle(*m);
@@ -228,6 +250,7 @@ void RunMaster(const std::vector<JobDef>& pending_in, const RunStore& store, con
     }
     if (!busy) std::this_thread::sleep_for(kPollInterval);
   }
+  return board.pending + board.interrupted;
 }
 
 void RunWorker(const RunStore& store) {
@@ -242,7 +265,10 @@ void RunWorker(const RunStore& store) {
     const JobDef job = JobFromJson(message.at("job"));
     const std::string id = JobId(job);
     auto last = std::chrono::steady_clock::now();
-    const std::string status = ExecuteJob(job, AnalysisFromJson(message.at("analysis")), store, rank,
+    ScheduleDef def;
+    def.analysis = AnalysisFromJson(message.at("analysis"));
+    def.checkpoint_seconds = message.at("checkpoint_seconds");
+    const std::string status = ExecuteJob(job, def, store, rank,
                                           [&](double fraction) {
                                             const auto now = std::chrono::steady_clock::now();
                                             if (now - last < std::chrono::seconds(2)) return;

@@ -18,16 +18,24 @@ struct SchedulerEvents {
   std::function<void(const std::string& job_id, const std::string& status)> stored;
 };
 
-// Rank 0: runs `pending` over every rank (itself included) and returns when all are stored.
-void RunMaster(const std::vector<JobDef>& pending, const RunStore& store, const AnalysisDef& analysis,
-               const SchedulerEvents& events);
+struct ScheduleDef {
+  AnalysisDef analysis;
+  double checkpoint_seconds = 600;  // wall time between a running job's checkpoints
+};
+
+// Rank 0: runs `pending` over every rank (itself included) and returns when all are stored, or,
+// after a stop request, once every running job has saved its checkpoint. Returns the number of
+// jobs left unfinished.
+std::size_t RunMaster(const std::vector<JobDef>& pending, const RunStore& store, const ScheduleDef& def,
+                      const SchedulerEvents& events);
 // Ranks > 0: run what the master sends until it says stop.
 void RunWorker(const RunStore& store);
 // Rank 0 on a refusal before any work: tells every worker to exit.
 void StopWorkers();
 
-// Runs one job and stores its file; an exception becomes a stored run with status "failed".
-std::string ExecuteJob(const JobDef& job, const AnalysisDef& analysis, const RunStore& store, int rank,
+// Runs one job (from its checkpoint if it has one) and stores its file; an exception becomes a
+// stored run with status "failed". Returns the status, or "interrupted" after a stop request.
+std::string ExecuteJob(const JobDef& job, const ScheduleDef& def, const RunStore& store, int rank,
                        const std::function<void(double fraction)>& progress);
 
 }  // namespace ss

@@ -338,9 +338,10 @@ class JobProblemLog {
     }
   }
 
-  void AppendTo(Problems& problems, std::size_t seed_count) const {
+  // With the seeds themselves in error, the jobs were checked under a stand-in seed: name none.
+  void AppendTo(Problems& problems, std::size_t seed_count, bool seeds_valid) const {
     for (const Entry& e : entries_) {
-      std::string where = e.first_label + SeedPhrase(e.seeds, seed_count);
+      std::string where = e.first_label + (seeds_valid ? SeedPhrase(e.seeds, seed_count) : "");
       if (e.combinations > 1)
         where += " and " + std::to_string(e.combinations - 1) + " more combination" +
                  (e.combinations > 2 ? "s" : "");
@@ -370,7 +371,8 @@ class JobProblemLog {
 // Expands every grid into jobs: defaults, then the combination, then the seed, each parsed
 // like a job file. Two jobs with the same JobId are reported as duplicates.
 std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& grids,
-                               const std::vector<std::uint64_t>& seeds, Problems& problems) {
+                               const std::vector<std::uint64_t>& seeds, bool seeds_valid,
+                               Problems& problems) {
   std::size_t total = 0;
   for (const Grid& grid : grids) total = std::min(total + CombinationCount(grid) * seeds.size(), kMaxJobs + 1);
   if (total > kMaxJobs) {
@@ -400,7 +402,7 @@ std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& gr
                                    (it->second == label ? " (a value listed twice)" : ""));
       }
     }
-    log.AppendTo(problems, seeds.size());
+    log.AppendTo(problems, seeds.size(), seeds_valid);
   }
   return jobs;
 }
@@ -426,10 +428,11 @@ SweepDef ParseSweep(const json& sweep) {
   const json defaults = ReadDefaults(sweep, problems);
   std::vector<std::uint64_t> seeds = ReadSeeds(sweep, problems);
   // With the seeds in error the jobs are still checked, under seed 1: their problems are their own.
-  if (seeds.empty()) seeds = {1};
+  const bool seeds_valid = !seeds.empty();
+  if (!seeds_valid) seeds = {1};
   const std::vector<Grid> grids = ReadGrids(sweep, problems);
   def.analysis = ReadAnalysis(sweep, problems);
-  def.jobs = ExpandJobs(defaults, grids, seeds, problems);
+  def.jobs = ExpandJobs(defaults, grids, seeds, seeds_valid, problems);
   if (problems.empty() && def.jobs.empty()) problems.push_back("grids: the sweep has no jobs");
   if (!problems.empty()) throw SweepError(problems);
   def.canonical_text = sweep.dump();  // nlohmann::json keeps object keys sorted
@@ -459,15 +462,21 @@ double EstimatedCost(const JobDef& job) {
   return static_cast<double>(job.steps) * grains * (1.0 + job.method.velocity_iterations / 10.0);
 }
 
-// Measured with `stickslip run` on a 2-core machine shared with builds (so on the slow side):
-//   reference scene, phi 0.7724 (1097 grains), 20000 steps:
-//     100 velocity iterations  342-445 steps/s  -> 2.2-2.9 ms/step, 1.9-2.4e-7 s per cost unit
-//      10 velocity iterations  1777 steps/s     -> 0.56 ms/step,    2.6e-7 s per cost unit
-//   small cells (181 and 426 grains), 10 velocity iterations: 2.5-3.1e-7 s per cost unit.
-// Lower packing fractions run faster than this (phi 0.6480: 2.5 times at 100 iterations, with
-// fewer contacts per grain), so the estimate errs long there.
+// Calibrated with `stickslip run` on this project's 2-core build machine, shared with other
+// builds and tests (load 2 to 6), so the numbers are on the slow side:
+//   reference scene, phi 0.7724 (1097 grains), 100 velocity iterations:
+//     2000 steps    445 steps/s   2.2 ms/step   1.9e-7 s per cost unit
+//     100000 steps  356 steps/s   2.8 ms/step   2.3e-7 s per cost unit
+//   the same at 10 velocity (and 10 position) iterations:
+//     20000 steps   1777 steps/s  0.56 ms/step  2.6e-7 s per cost unit
+//     200000 steps  1496 steps/s  0.67 ms/step  3.0e-7 s per cost unit
+//   the demo's cell (386-426 grains, 10 iterations), two jobs at a time: 2.2-2.9e-7.
+// Touching contacts keep growing through the first 200 time units (500 -> 1200 in the reference
+// scene), so later steps cost more than these early ones: 3.0e-7 is taken, the slow end.
+// Lower packing fractions run faster (phi 0.6480 took 0.4 of the time per step of phi 0.7724 at
+// 100 iterations: fewer contacts per grain), so the estimate errs long there.
 // Each job also packs its grains and writes its file: about a second.
-constexpr double kSecondsPerCostUnit = 2.5e-7;
+constexpr double kSecondsPerCostUnit = 3.0e-7;
 constexpr double kSecondsPerJobSetup = 1.0;
 
 double EstimatedSeconds(const JobDef& job) {

@@ -48,6 +48,7 @@ std::vector<std::string> ValidateJob(const JobDef& job) {
   if (!Positive(m.radial_stiffness)) fail("radial_stiffness", "must be > 0");
   if (m.record_interval <= 0) fail("record_interval", "must be > 0");
   if (m.snapshot_interval < 0) fail("snapshot_interval", "must be >= 0 (0 = no snapshots)");
+  if (m.save_interval < 0) fail("save_interval", "must be >= 0 (0 = no save points)");
   if (!Positive(job.monitor.max_overlap)) fail("max_overlap", "must be > 0");
   if (!Positive(job.monitor.max_radius_error)) fail("max_radius_error", "must be > 0");
 

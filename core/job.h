@@ -27,6 +27,9 @@ struct MethodDef {
   double radial_stiffness = 1.0e7;        // m g / d, for IntruderHold::kSpring
   int record_interval = 100;              // steps between recorded samples
   int snapshot_interval = 0;              // steps between grain snapshots; 0 = none
+  // Steps between save points, where the world is rebuilt from its captured state and may be
+  // saved to disk (core/run_state.h says why); 0 = none. 100 time units at the default dt.
+  std::int64_t save_interval = 100000;
 };
 
 // Stability monitors: a run that trips one stops and is stored as unstable.

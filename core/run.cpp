@@ -33,6 +33,16 @@ RunLoop::RunLoop(const JobDef& job) : job_(ResolveCounts(job)), sim_(job_) {
   if (job_.method.snapshot_interval > 0) Snapshot();
 }
 
+RunLoop::RunLoop(const JobDef& job, RunState state)
+    : job_(ResolveCounts(job)), sim_(job_, state.world), wall_seconds_(state.wall_seconds) {
+  out_.series = std::move(state.series);
+  out_.snapshots = std::move(state.snapshots);
+}
+
+RunState RunLoop::State() const {
+  return {sim_.Capture(), out_.series, out_.snapshots, wall_seconds_};
+}
+
 bool RunLoop::finished() const {
   return sim_.step() >= job_.steps || out_.status != RunStatus::kDone;
 }
@@ -65,7 +75,7 @@ void RunLoop::Snapshot() {
 
 bool RunLoop::Advance(std::int64_t until_step, const RunHooks& hooks) {
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
+  auto start = Clock::now();
   const auto elapsed = [&] {
     return wall_seconds_ + std::chrono::duration<double>(Clock::now() - start).count();
   };
@@ -82,6 +92,12 @@ bool RunLoop::Advance(std::int64_t until_step, const RunHooks& hooks) {
       }
     }
     if (m.snapshot_interval > 0 && sim_.step() % m.snapshot_interval == 0) Snapshot();
+    if (m.save_interval > 0 && sim_.step() % m.save_interval == 0 && !finished()) {
+      sim_ = Simulation(job_, sim_.Capture());
+      wall_seconds_ = elapsed();  // so State() carries the time spent so far
+      start = Clock::now();
+      if (hooks.save_point && hooks.save_point(*this)) return true;
+    }
   }
   wall_seconds_ = elapsed();
   return !finished();

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/job.h"
+#include "core/run_state.h"
 #include "core/series.h"
 #include "core/simulation.h"
 
@@ -15,9 +16,13 @@ struct RunProgress {
   double wall_seconds;
 };
 
+class RunLoop;
+
 struct RunHooks {
   // Called about once per wall second with how far the run is.
   std::function<void(const RunProgress&)> progress;
+  // Called at every save point, after the world was rebuilt; returning true stops the run there.
+  std::function<bool(const RunLoop&)> save_point;
 };
 
 struct RunOutput {
@@ -36,12 +41,16 @@ JobDef ResolveCounts(JobDef job);
 class RunLoop {
  public:
   explicit RunLoop(const JobDef& job);
+  // Goes on from a save point's state, exactly as the run that saved it would have.
+  RunLoop(const JobDef& job, RunState state);
 
   // Steps until `until_step` (at most job.steps) or until a monitor trips. False once finished.
   bool Advance(std::int64_t until_step, const RunHooks& hooks = {});
   bool finished() const;
 
   const Simulation& simulation() const { return sim_; }
+  const JobDef& job() const { return job_; }
+  RunState State() const;
   const RunOutput& output() const { return out_; }
   RunOutput TakeOutput();
 

@@ -42,11 +42,14 @@ void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method) {
   }
 }
 
-b2Body* AddDisk(b2World& world, double x, double y, double radius, double mass, double friction,
+b2Body* AddDisk(b2World& world, const BodyState& state, double radius, double mass, double friction,
                 const MethodDef& method, bool fixed_rotation) {
   b2BodyDef body_def;
   body_def.type = b2_dynamicBody;
-  body_def.position.Set(static_cast<float>(x), static_cast<float>(y));
+  body_def.position.Set(state.x, state.y);
+  body_def.angle = state.angle;
+  body_def.linearVelocity.Set(state.vx, state.vy);
+  body_def.angularVelocity = state.omega;
   body_def.allowSleep = method.sleeping;
   body_def.bullet = false;
   body_def.fixedRotation = fixed_rotation;
@@ -63,7 +66,26 @@ b2Body* AddDisk(b2World& world, double x, double y, double radius, double mass, 
 
 }  // namespace
 
+BodyState CaptureBody(const b2Body* body) {
+  const b2Vec2 p = body->GetPosition(), v = body->GetLinearVelocity();
+  return {p.x, p.y, body->GetAngle(), v.x, v.y, body->GetAngularVelocity()};
+}
+
 Scene BuildScene(const JobDef& job, const std::vector<GrainPlacement>& grains) {
+  BodyState intruder;
+  intruder.x = static_cast<float>(job.cell.intruder_orbit_radius);
+  std::vector<BodyState> states(grains.size());
+  std::vector<double> radius(grains.size());
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    states[i].x = static_cast<float>(grains[i].x);
+    states[i].y = static_cast<float>(grains[i].y);
+    radius[i] = grains[i].radius;
+  }
+  return BuildScene(job, intruder, states, radius);
+}
+
+Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector<BodyState>& grains,
+                 const std::vector<double>& grain_radius) {
   const MethodDef& method = job.method;
   Scene scene;
   scene.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // g is normal to the plane
@@ -78,8 +100,8 @@ Scene BuildScene(const JobDef& job, const std::vector<GrainPlacement>& grains) {
 
   const FixtureFriction friction = FixtureFrictionForTableII();
   // The intruder is fixed to the pusher arm in the experiment, so it does not spin as a free disk.
-  scene.intruder = AddDisk(*scene.world, job.cell.intruder_orbit_radius, 0.0,
-                           0.5 * kIntruderDiameter, kIntruderMass, friction.intruder, method, true);
+  scene.intruder = AddDisk(*scene.world, intruder, 0.5 * kIntruderDiameter, kIntruderMass,
+                           friction.intruder, method, true);
   if (method.intruder_hold == IntruderHold::kJoint) {
     b2DistanceJointDef joint;
     joint.bodyA = scene.anchor;
@@ -93,10 +115,10 @@ Scene BuildScene(const JobDef& job, const std::vector<GrainPlacement>& grains) {
   }
 
   scene.grains.reserve(grains.size());
-  for (const GrainPlacement& g : grains) {
-    const double mass = kGrainDensity * kPi * g.radius * g.radius;
-    scene.grains.push_back(
-        AddDisk(*scene.world, g.x, g.y, g.radius, mass, friction.grain, method, false));
+  for (std::size_t i = 0; i < grains.size(); ++i) {
+    const double r = grain_radius[i];
+    scene.grains.push_back(AddDisk(*scene.world, grains[i], r, kGrainDensity * kPi * r * r,
+                                   friction.grain, method, false));
     scene.grain_mass.push_back(scene.grains.back()->GetMass());
   }
   return scene;

@@ -26,6 +26,17 @@ struct Scene {
   std::vector<double> grain_mass;   // m, per grain
 };
 
+// The mutable state of one body. Floats, as Box2D holds them, so a rebuilt world is exact.
+struct BodyState {
+  float x = 0, y = 0, angle = 0;
+  float vx = 0, vy = 0, omega = 0;
+};
+BodyState CaptureBody(const b2Body* body);
+
+// Builds the scene from every body's state (a world rebuilt from a save point).
+Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector<BodyState>& grains,
+                 const std::vector<double>& grain_radius);
+
 // Builds the scene in a fixed creation order: walls, anchor, intruder, then grains as placed.
 // An empty `grains` is allowed: tests watch the intruder alone in the cell.
 Scene BuildScene(const JobDef& job, const std::vector<GrainPlacement>& grains);

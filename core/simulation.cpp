@@ -19,6 +19,26 @@ Simulation::Simulation(const JobDef& job, const std::vector<GrainPlacement>& gra
   theta_intruder_ = std::atan2(p.y, p.x);
 }
 
+Simulation::Simulation(const JobDef& job, const WorldState& state)
+    : job_(job),
+      scene_(BuildScene(job, state.intruder, state.grains, state.grain_radius)),
+      basal_(MakeBasalFriction(job.mu_d_pb, job.mu_s_pb, job.method.dt)),
+      step_(state.step),
+      theta_intruder_(state.theta_intruder) {}
+
+WorldState Simulation::Capture() const {
+  WorldState state;
+  state.step = step_;
+  state.theta_intruder = theta_intruder_;
+  state.intruder = CaptureBody(scene_.intruder);
+  state.grains.reserve(scene_.grains.size());
+  for (const b2Body* g : scene_.grains) {
+    state.grains.push_back(CaptureBody(g));
+    state.grain_radius.push_back(g->GetFixtureList()->GetShape()->m_radius);
+  }
+  return state;
+}
+
 double Simulation::theta_drive() const { return DriveAngle(kDriveOmega, job_.method.dt, step_); }
 
 double Simulation::spring_torque() const {

@@ -6,6 +6,7 @@
 
 #include "core/basal_friction.h"
 #include "core/job.h"
+#include "core/run_state.h"
 #include "core/scene.h"
 
 namespace ss {
@@ -25,6 +26,10 @@ class Simulation {
   explicit Simulation(const JobDef& job);
   // A given placement instead of a random packing (tests: a lone disk, an empty cell).
   Simulation(const JobDef& job, const std::vector<GrainPlacement>& grains);
+  // A world rebuilt from a save point.
+  Simulation(const JobDef& job, const WorldState& state);
+
+  WorldState Capture() const;
 
   void Step();
   Sample Measure() const;  // walks the contacts: call at the record interval, not every step

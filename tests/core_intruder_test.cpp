@@ -30,7 +30,7 @@ void ExpectFollowsDriveOnCircle(IntruderHold hold, double max_radius_error) {
   JobDef job;
   job.method.intruder_hold = hold;
   job.steps = 40000;
-  Simulation sim(job, {});
+  Simulation sim(job, std::vector<GrainPlacement>{});
   const double omega_n = std::sqrt(kSpringConstant / (kIntruderMass * 15.8 * 15.8));
   double worst_radius_error = 0.0, max_lag = 0.0, release_time = -1.0;
   while (sim.step() < job.steps) {

@@ -75,3 +75,49 @@ TEST(StabilityMonitor, DefaultsOnTheReferenceSceneAreStable) {
 
 }  // namespace
 }  // namespace ss
+
+namespace ss {
+namespace {
+
+// Save points: a run resumed from a captured state in a fresh RunLoop must go on bit for bit
+// like the run that never stopped, at any save point it stops at.
+TEST(SavePoint, ResumedRunIsBitIdenticalToTheUninterruptedOne) {
+  JobDef job = test::SmallJob(0.75, 21, 3000);
+  job.method.save_interval = 700;
+  const RunOutput whole = RunJob(job);
+  ASSERT_EQ(whole.status, RunStatus::kDone);
+  for (int stop_at_save_point : {1, 2, 4}) {
+    RunState state;
+    {
+      RunLoop first(job);
+      int seen = 0;
+      RunHooks hooks;
+      hooks.save_point = [&](const RunLoop& loop) {
+        if (++seen < stop_at_save_point) return false;
+        state = loop.State();
+        return true;
+      };
+      first.Advance(job.steps, hooks);
+      ASSERT_FALSE(first.finished());
+      EXPECT_EQ(state.world.step, 700 * stop_at_save_point);
+    }
+    RunLoop resumed(job, state);
+    resumed.Advance(job.steps);
+    const RunOutput out = resumed.TakeOutput();
+    EXPECT_EQ(out.series.step, whole.series.step);
+    EXPECT_EQ(out.series.theta_intruder, whole.series.theta_intruder) << "stopped at save point " << stop_at_save_point;
+    EXPECT_EQ(out.series.kinetic_energy, whole.series.kinetic_energy);
+    EXPECT_EQ(out.series.spring_force, whole.series.spring_force);
+  }
+}
+
+TEST(SavePoint, RebuildingChangesTheTrajectorySoTheSpacingIsPartOfTheJob) {
+  JobDef job = test::SmallJob(0.75, 21, 3000);
+  job.method.save_interval = 0;
+  JobDef with_saves = job;
+  with_saves.method.save_interval = 700;
+  EXPECT_NE(RunJob(job).series.kinetic_energy, RunJob(with_saves).series.kinetic_energy);
+}
+
+}  // namespace
+}  // namespace ss

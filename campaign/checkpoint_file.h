@@ -1,0 +1,21 @@
+// A run's saved state on disk, beside its future run file: <id>.checkpoint.h5, the one before
+// kept as <id>.checkpoint.prev.h5. Each is written under a temporary name, fsynced and renamed,
+// so a checkpoint is whole or absent; a damaged one is reported and the older one (or the start)
+// is used instead — never a crash, never wrong data.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/job.h"
+#include "core/run_state.h"
+
+namespace ss {
+
+void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state);
+
+// The state in `path` if it is whole and belongs to `job`; otherwise nothing, and `problem`
+// says why (empty when the file is simply absent).
+std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem);
+
+}  // namespace ss

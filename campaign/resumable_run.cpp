@@ -1,0 +1,57 @@
+#include "campaign/resumable_run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
+#include "campaign/checkpoint_file.h"
+#include "campaign/stop_request.h"
+
+namespace ss {
+
+namespace {
+
+// The newest whole checkpoint of this job: the current one, else the one before it.
+std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDef& def) {
+  for (const std::string& path : {def.checkpoint_path, def.checkpoint_path + ".prev"}) {
+    std::string problem;
+    if (auto state = ReadCheckpoint(path, job, &problem)) return state;
+    if (!problem.empty() && def.log) def.log("checkpoint not used: " + problem);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def) {
+  std::unique_ptr<RunLoop> loop;
+  if (auto state = NewestCheckpoint(job, def)) {
+    if (def.log) def.log("resuming from the checkpoint at step " + std::to_string(state->world.step));
+    loop = std::make_unique<RunLoop>(job, std::move(*state));
+  } else {
+    loop = std::make_unique<RunLoop>(job);
+  }
+  using Clock = std::chrono::steady_clock;
+  auto last_saved = Clock::now();
+  RunHooks hooks;
+  hooks.progress = def.progress;
+  hooks.save_point = [&](const RunLoop& at) {
+    const bool stop = StopRequested();
+    const double since = std::chrono::duration<double>(Clock::now() - last_saved).count();
+    if (stop || since >= def.checkpoint_seconds) {
+      WriteCheckpoint(def.checkpoint_path, job, at.State());
+      last_saved = Clock::now();
+    }
+    return stop;
+  };
+  loop->Advance(loop->job().steps, hooks);
+  if (!loop->finished()) return std::nullopt;
+  return loop->TakeOutput();
+}
+
+void RemoveCheckpoints(const std::string& checkpoint_path) {
+  std::remove(checkpoint_path.c_str());
+  std::remove((checkpoint_path + ".prev").c_str());
+}
+
+}  // namespace ss

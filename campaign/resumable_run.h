@@ -1,0 +1,27 @@
+// One job run so that it survives being stopped: it starts from its newest good checkpoint, saves
+// one at save points (every `checkpoint_seconds` of wall time, and whenever a stop is requested),
+// and stops at the first save point after a stop request.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "core/run.h"
+
+namespace ss {
+
+struct ResumableRunDef {
+  std::string checkpoint_path;       // <path> and <path>.prev are used
+  double checkpoint_seconds = 600;   // wall time between checkpoints
+  std::function<void(const RunProgress&)> progress;
+  std::function<void(const std::string&)> log;  // checkpoint problems and resumptions
+};
+
+// The finished run, or nothing when it stopped at a save point on request (its state saved).
+std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def);
+
+// Removes a finished run's checkpoints.
+void RemoveCheckpoints(const std::string& checkpoint_path);
+
+}  // namespace ss
