@@ -29,5 +29,6 @@ void InstallStopHandlers() {
 
 bool StopRequested() { return g_signals.load() > 0; }
 void RequestStop() { g_signals.fetch_add(1); }
+void ClearStopRequests() { g_signals.store(0); }
 
 }  // namespace ss

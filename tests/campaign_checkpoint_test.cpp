@@ -1,0 +1,145 @@
+// Checkpoints on disk: a run stopped at a save point and resumed from its file ends bit for bit
+// like the run never stopped; damaged checkpoints are reported and never used.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "campaign/checkpoint_file.h"
+#include "campaign/resumable_run.h"
+#include "campaign/stop_request.h"
+#include "test_scenes.h"
+
+namespace ss {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CheckpointTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("stickslip_ckpt_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    job_ = test::SmallJob(0.75, 31, 3000);
+    job_.method.save_interval = 500;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Runs the job to its save point number `n` and leaves the state there on disk.
+  RunState SaveAt(int n, const std::string& path) {
+    RunLoop loop(job_);
+    int seen = 0;
+    RunState state;
+    RunHooks hooks;
+    hooks.save_point = [&](const RunLoop& at) {
+      if (++seen < n) return false;
+      state = at.State();
+      WriteCheckpoint(path, job_, state);
+      return true;
+    };
+    loop.Advance(job_.steps, hooks);
+    return state;
+  }
+
+  fs::path dir_;
+  JobDef job_;
+};
+
+TEST_F(CheckpointTest, RoundTripIsExact) {
+  const std::string path = dir_ / "a.checkpoint.h5";
+  const RunState saved = SaveAt(2, path);
+  std::string problem;
+  const auto read = ReadCheckpoint(path, job_, &problem);
+  ASSERT_TRUE(read) << problem;
+  EXPECT_EQ(read->world.step, 1000);
+  EXPECT_EQ(read->world.theta_intruder, saved.world.theta_intruder);
+  ASSERT_EQ(read->world.grains.size(), saved.world.grains.size());
+  for (std::size_t i = 0; i < saved.world.grains.size(); ++i) {
+    EXPECT_EQ(read->world.grains[i].x, saved.world.grains[i].x);
+    EXPECT_EQ(read->world.grains[i].vy, saved.world.grains[i].vy);
+    EXPECT_EQ(read->world.grains[i].omega, saved.world.grains[i].omega);
+  }
+  EXPECT_EQ(read->series.kinetic_energy, saved.series.kinetic_energy);
+  EXPECT_EQ(read->series.contacts, saved.series.contacts);
+}
+
+TEST_F(CheckpointTest, ResumedFromFileAtEverySavePointIsBitIdentical) {
+  const RunOutput whole = RunJob(job_);
+  for (int n : {1, 3, 5}) {
+    const std::string path = dir_ / ("r" + std::to_string(n) + ".checkpoint.h5");
+    SaveAt(n, path);
+    ResumableRunDef def;
+    def.checkpoint_path = path;
+    std::string log;
+    def.log = [&](const std::string& line) { log += line + "\n"; };
+    const auto out = RunResumable(job_, def);
+    ASSERT_TRUE(out);
+    EXPECT_NE(log.find("resuming from the checkpoint at step " + std::to_string(500 * n)), std::string::npos) << log;
+    EXPECT_EQ(out->series.theta_intruder, whole.series.theta_intruder) << "save point " << n;
+    EXPECT_EQ(out->series.spring_force, whole.series.spring_force);
+    EXPECT_EQ(out->series.kinetic_energy, whole.series.kinetic_energy);
+  }
+}
+
+void Truncate(const std::string& path, double fraction) {
+  fs::resize_file(path, static_cast<std::uintmax_t>(fs::file_size(path) * fraction));
+}
+
+TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
+  const std::string path = dir_ / "d.checkpoint.h5";
+  SaveAt(1, path);
+  // A second checkpoint, written after the first, pushes it to .prev.
+  fs::copy_file(path, path + ".first");
+  SaveAt(3, path);
+  ASSERT_TRUE(fs::exists(path + ".prev"));
+  Truncate(path, 0.5);
+  ResumableRunDef def;
+  def.checkpoint_path = path;
+  std::string log;
+  def.log = [&](const std::string& line) { log += line + "\n"; };
+  const auto out = RunResumable(job_, def);
+  ASSERT_TRUE(out);
+  EXPECT_NE(log.find("damaged or truncated"), std::string::npos) << log;
+  EXPECT_EQ(out->series.theta_intruder, RunJob(job_).series.theta_intruder);
+}
+
+TEST_F(CheckpointTest, GarbageAndForeignCheckpointsAreNeverUsed) {
+  const std::string path = dir_ / "g.checkpoint.h5";
+  { std::ofstream(path) << "not an hdf5 file at all"; }
+  std::string problem;
+  EXPECT_FALSE(ReadCheckpoint(path, job_, &problem));
+  EXPECT_NE(problem.find("damaged"), std::string::npos);
+  SaveAt(1, path);
+  JobDef other = job_;
+  other.seed = 99;
+  EXPECT_FALSE(ReadCheckpoint(path, other, &problem));
+  EXPECT_NE(problem.find("another job"), std::string::npos);
+  // With nothing usable the run starts over, and still ends exactly as an uninterrupted run.
+  ResumableRunDef def;
+  def.checkpoint_path = path;
+  const auto out = RunResumable(other, def);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->series.kinetic_energy, RunJob(other).series.kinetic_energy);
+}
+
+TEST_F(CheckpointTest, StopRequestStopsAtTheNextSavePointWithItsStateSaved) {
+  const std::string path = dir_ / "s.checkpoint.h5";
+  ResumableRunDef def;
+  def.checkpoint_path = path;
+  def.checkpoint_seconds = 1e9;  // only the stop request makes it save
+  RequestStop();
+  const bool finished = RunResumable(job_, def).has_value();
+  ClearStopRequests();
+  EXPECT_FALSE(finished);
+  std::string problem;
+  const auto saved = ReadCheckpoint(path, job_, &problem);
+  ASSERT_TRUE(saved) << problem;
+  EXPECT_EQ(saved->world.step, 500);
+}
+
+}  // namespace
+}  // namespace ss
