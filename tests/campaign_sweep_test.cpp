@@ -269,6 +269,8 @@ TEST(SweepErrors, InvalidJobNamesItsGridCombinationOnce) {
       << problems;
   EXPECT_EQ(CountOf(problems, "packing fraction"), 1u) << problems;  // once, not once per seed
   EXPECT_FALSE(Has(problems, "0.7619")) << problems;
+  sweep["seeds"] = {5};
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "grids[1] {mu_d_pb: 0.1, phi: 0.9} seed 5: phi: packing fraction"));
 }
 
 TEST(SweepErrors, DynamicAboveStaticFriction) {
@@ -335,7 +337,8 @@ TEST(SweepErrors, EveryProblemIsReportedInOneGo) {
   const std::string problems = ProblemsOf(sweep);
   EXPECT_TRUE(Has(problems, "extra: unknown key"));
   EXPECT_TRUE(Has(problems, "seeds: a count must be a positive integer"));
-  EXPECT_TRUE(Has(problems, "grids[0] {phi: 0.9} seed 1: phi: packing fraction")) << problems;
+  // The jobs are still checked, and no seed is named: the seeds are what is wrong.
+  EXPECT_TRUE(Has(problems, "grids[0] {phi: 0.9}: phi: packing fraction")) << problems;
   EXPECT_TRUE(Has(problems, "grids[1].bogus: not a job key"));
 }
 
@@ -363,10 +366,11 @@ TEST(SweepCost, GrowsWithStepsGrainsAndVelocityIterations) {
   JobDef longer = job;
   longer.steps *= 3;
   EXPECT_DOUBLE_EQ(EstimatedCost(longer), 3 * EstimatedCost(job));
-  // The calibration: 2000 reference steps at 100 iterations took 4.5 to 6 s.
-  job.steps = 2000;
-  EXPECT_GT(EstimatedSeconds(job), 4.0);
-  EXPECT_LT(EstimatedSeconds(job), 8.0);
+  // The calibration: 100000 reference steps at 100 iterations took 280 s (2.8 ms/step); the
+  // estimate may err long (contacts grow later in a run), not short.
+  job.steps = 100000;
+  EXPECT_GT(EstimatedSeconds(job), 280.0);
+  EXPECT_LT(EstimatedSeconds(job), 1.5 * 280.0);
 }
 
 // --- The shipped sweep files ----------------------------------------------------------------
