@@ -40,24 +40,17 @@ void Archive::RememberStatistics(const std::string& job_id, const h5::Group& run
 }
 
 std::string Archive::Synchronize() {
-  const bool matches = MatchesStore();
-  std::string what = matches ? "archive checked" : "archive missing or out of step: rebuilt";
-  if (!matches) {
+  if (!MatchesStore()) {
     Rebuild();
+    return "archive missing or out of step with the run files: rebuilt from " +
+           std::to_string(stats_.size()) + " stored runs";
   }
   stats_.clear();
   status_.clear();
-  h5::File file = h5::File::OpenReadWrite(path_);
-  h5::Group root = file.Root();
-  h5::Group runs = root.OpenGroup("runs");
+  h5::File file = h5::File::OpenReadOnly(path_);
+  const h5::Group runs = file.Root().OpenGroup("runs");
   for (const std::string& id : runs.Children()) RememberStatistics(id, runs.OpenGroup(id));
-  if (matches) {
-    // The sweep text may have grown (an extended sweep): keep /campaign current.
-    root.Remove("campaign");
-    WriteCampaignGroup(root);
-  }
-  file.Close();
-  return what + " (" + std::to_string(stats_.size()) + " stored runs)";
+  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)";
 }
 
 void Archive::Rebuild() {
@@ -68,6 +61,7 @@ void Archive::Rebuild() {
     WriteRootAttributes(root);
     h5::Group runs = root.CreateGroup("runs");
     stats_.clear();
+    status_.clear();
     for (const auto& [id, status] : store_.StoredRuns()) {
       h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(id));
       h5::Group source = run_file.Root().OpenGroup("runs");
@@ -93,6 +87,29 @@ void Archive::Add(const std::string& job_id) {
   root.Remove("campaign");
   WriteCampaignGroup(root);
   file.Close();
+}
+
+std::size_t ImportArchive(const std::string& archive_path, const RunStore& store) {
+  h5::File file = h5::File::OpenReadOnly(archive_path);
+  const h5::Group root = file.Root();
+  store.CreateDirectory();
+  std::size_t imported = 0;
+  const h5::Group runs = root.OpenGroup("runs");
+  for (const std::string& id : runs.Children()) {
+    const std::string path = store.PathOf(id);
+    const std::string temporary = TemporaryPathFor(path);
+    {
+      h5::File run_file = h5::File::Create(temporary);
+      h5::Group run_root = run_file.Root();
+      WriteRootAttributes(run_root);
+      run_root.CreateGroup("runs").CopyFrom(runs, id);
+      run_file.Close();
+    }
+    CommitFile(temporary, path);
+    ++imported;
+  }
+  store.WriteSweepText(root.OpenGroup("campaign").GetAttrString("sweep_json"));
+  return imported;
 }
 
 namespace {

@@ -12,6 +12,10 @@
 
 namespace ss {
 
+// Recovers a run store from an archive alone (copied without its run folder): every run becomes
+// its own run file again and the campaign's sweep text is restored. Returns the runs imported.
+std::size_t ImportArchive(const std::string& archive_path, const RunStore& store);
+
 class Archive {
  public:
   Archive(std::string path, const RunStore& store, const SweepDef& sweep);

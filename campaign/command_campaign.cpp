@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <set>
 
@@ -21,16 +22,29 @@ namespace {
 
 using json = nlohmann::json;
 
+bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
+
+bool IsCampaignArchive(const std::string& path) {
+  if (!h5::IsReadableHdf5(path)) return false;
+  try {
+    h5::File file = h5::File::OpenReadOnly(path);
+    const h5::Group root = file.Root();
+    return root.Has("runs") && root.Has("campaign") && root.OpenGroup("campaign").HasAttr("sweep_json");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 // Why a sweep may not continue the stored campaign, or empty when it may: it may only add jobs.
 std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep,
                             const std::vector<std::pair<std::string, std::string>>& runs) {
   std::set<std::string> ids;
   for (const JobDef& job : sweep.jobs) ids.insert(JobId(job));
-  std::vector<std::string> lost;
+  std::set<std::string> lost;
   for (const JobDef& job : stored.jobs)
-    if (!ids.count(JobId(job))) lost.push_back(JobId(job));
+    if (!ids.count(JobId(job))) lost.insert(JobId(job));
   for (const auto& [id, status] : runs)
-    if (!ids.count(id)) lost.push_back(id);
+    if (!ids.count(id)) lost.insert(id);
   const bool analysis_changed = AnalysisToJson(stored.analysis) != AnalysisToJson(sweep.analysis);
   if (lost.empty() && !analysis_changed) return {};
 
@@ -87,6 +101,17 @@ int Master(const CampaignOptions& o, bool& scheduled) {
     return 0;
   }
   CampaignLock lock(archive_path + ".lock");
+  store.RemoveLeftovers();
+  if (!store.ReadSweepText() && store.StoredRuns().empty() && FileExists(archive_path)) {
+    // An archive without its run folder: recover the folder from it rather than replace it.
+    if (!IsCampaignArchive(archive_path)) {
+      std::cerr << "stickslip campaign: " << archive_path
+                << " exists and is not a stickslip campaign archive; refusing to replace it\n";
+      return 1;
+    }
+    std::cerr << "recovered " << ImportArchive(archive_path, store) << " runs from " << archive_path
+              << " into " << store.directory() << "\n";
+  }
   const auto runs = store.StoredRuns();
   if (const auto stored_text = store.ReadSweepText()) {
     const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);

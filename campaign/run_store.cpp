@@ -63,6 +63,18 @@ void RunStore::Write(const JobDef& job, const RunOutput& output, const RunMeta& 
   WriteRunFile(PathOf(JobId(job)), job, output, meta, analysis);
 }
 
+void RunStore::RemoveLeftovers() const {
+  DIR* dir = ::opendir(directory_.c_str());
+  if (!dir) return;
+  std::vector<std::string> leftovers;
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.find(".tmp.") != std::string::npos) leftovers.push_back(directory_ + "/" + name);
+  }
+  ::closedir(dir);
+  for (const std::string& path : leftovers) std::remove(path.c_str());
+}
+
 void RunStore::SetAside(const std::string& job_id) const {
   const std::string path = PathOf(job_id);
   for (int n = 1;; ++n) {

@@ -27,6 +27,8 @@ class RunStore {
   // Runs the job's analysis and writes its file atomically. Never leaves a partial file.
   void Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
              const AnalysisDef& analysis) const;
+  // Removes temporary files left by a process killed while writing (call under the lock).
+  void RemoveLeftovers() const;
   // Moves a stored run aside (kept as <id>.h5.retried-N) so the job runs again.
   void SetAside(const std::string& job_id) const;
 
