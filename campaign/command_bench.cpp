@@ -45,7 +45,36 @@ LoopTimes TimeLoops(JobDef job, long long steps, long long chunk) {
 
 }  // namespace
 
-int BenchCommand(long long steps, long long chunk) {
+// Cost against grain count (Table I's range) and velocity iterations, on the paper's cell.
+int ScalingTable(long long steps) {
+  std::printf("ms per step (%lld steps each, after packing), reference method but velocity iterations:\n", steps);
+  std::printf("%7s %7s", "phi", "grains");
+  const int iterations[] = {10, 30, 100};
+  for (int vi : iterations) std::printf(" %9s", ("vi " + std::to_string(vi)).c_str());
+  std::printf(" %9s\n", "contacts");
+  for (double phi : {0.6480, 0.6998, 0.7414, 0.7724, 0.7824}) {
+    JobDef job;
+    job.phi = phi;
+    job.steps = steps;
+    job = ResolveCounts(job);
+    std::printf("%7.4f %7d", phi, job.counts.total());
+    int contacts = 0;
+    for (int vi : iterations) {
+      job.method.velocity_iterations = vi;
+      Simulation sim(job);
+      const auto start = std::chrono::steady_clock::now();
+      while (sim.step() < steps) sim.Step();
+      std::printf(" %9.3f", 1e3 * Seconds(start) / steps);
+      std::fflush(stdout);
+      contacts = sim.Measure().contacts;
+    }
+    std::printf(" %9d\n", contacts);
+  }
+  return 0;
+}
+
+int BenchCommand(long long steps, long long chunk, bool scaling) {
+  if (scaling) return ScalingTable(steps);
   JobDef job;  // the reference scene: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0, paper's method
   std::printf("reference scene, phi %.4f, %lld steps per loop, alternating every %lld steps\n",
               job.phi, steps, chunk);

@@ -49,6 +49,17 @@ TEST(StabilityMonitor, RadialSpringPastItsLimitIsUnstable) {
   EXPECT_LT(out.steps_done, job.steps);
 }
 
+TEST(StabilityMonitor, TimeStepFarTooLargeIsUnstable) {
+  // Hard contacts have no stiffness limit on dt, but at dt = 1 a step moves grains by more than
+  // Box2D's position correction undoes: overlaps pass the monitor's 0.1 d within 1000 time units.
+  JobDef job = test::SmallJob(0.75, 1, 1000);
+  job.method.dt = 1.0;
+  job.method.record_interval = 1;
+  const RunOutput out = RunJob(job);
+  EXPECT_EQ(out.status, RunStatus::kUnstable);
+  EXPECT_NE(out.reason.find("overlap"), std::string::npos) << out.reason;
+}
+
 TEST(StabilityMonitor, OverlapAboveTheLimitIsUnstable) {
   JobDef job = test::SmallJob(0.7, 1, 500);
   job.monitor.max_overlap = 1e-4;  // below Box2D's resting overlap of ~linear slop
