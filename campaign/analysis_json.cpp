@@ -1,6 +1,6 @@
 #include "campaign/analysis_json.h"
 
-#include <stdexcept>
+#include <type_traits>
 
 namespace ss {
 
@@ -30,17 +30,21 @@ nlohmann::json AnalysisToJson(const AnalysisDef& def) {
   return j;
 }
 
-AnalysisDef AnalysisFromJson(const nlohmann::json& j) {
+AnalysisDef AnalysisFromJson(const nlohmann::json& j, std::vector<std::string>& problems) {
   AnalysisDef def;
-  std::size_t known = 0;
+  const nlohmann::json known = AnalysisToJson(def);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!known.contains(it.key())) problems.push_back("analysis." + it.key() + ": unknown key");
   ForEachField(def, [&](const char* key, auto& value) {
-    if (j.contains(key)) value = j.at(key).get<std::decay_t<decltype(value)>>(), ++known;
+    if (!j.contains(key)) return;
+    const nlohmann::json& v = j.at(key);
+    constexpr bool is_int = std::is_integral_v<std::decay_t<decltype(value)>>;
+    if (is_int ? v.is_number_integer() : v.is_number())
+      value = v.get<std::decay_t<decltype(value)>>();
+    else
+      problems.push_back(std::string("analysis.") + key + ": expected " + (is_int ? "an integer" : "a number") +
+                         ", got " + v.dump());
   });
-  if (known != j.size()) {
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (!AnalysisToJson(AnalysisDef{}).contains(it.key()))
-        throw std::invalid_argument("analysis." + it.key() + ": unknown key");
-  }
   return def;
 }
 

@@ -1,6 +1,9 @@
 // Analysis settings as JSON: the sweep's "analysis" block and what the master sends a worker.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "analysis/analysis_settings.h"
@@ -8,7 +11,8 @@
 namespace ss {
 
 nlohmann::json AnalysisToJson(const AnalysisDef& def);
-// Fields not given keep their defaults; throws std::invalid_argument naming an unknown key.
-AnalysisDef AnalysisFromJson(const nlohmann::json& j);
+// Fields not given keep their defaults. Every unknown key and wrong type is added to `problems`
+// as "analysis.<key>: ..."; the field keeps its default then.
+AnalysisDef AnalysisFromJson(const nlohmann::json& j, std::vector<std::string>& problems);
 
 }  // namespace ss

@@ -266,7 +266,8 @@ void RunWorker(const RunStore& store) {
     const std::string id = JobId(job);
     auto last = std::chrono::steady_clock::now();
     ScheduleDef def;
-    def.analysis = AnalysisFromJson(message.at("analysis"));
+    std::vector<std::string> problems;  // none: the master sends what it parsed
+    def.analysis = AnalysisFromJson(message.at("analysis"), problems);
     def.checkpoint_seconds = message.at("checkpoint_seconds");
     const std::string status = ExecuteJob(job, def, store, rank,
                                           [&](double fraction) {

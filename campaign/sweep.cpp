@@ -5,6 +5,7 @@
 #include <map>
 
 #include "analysis/run_statistics.h"
+#include "campaign/analysis_json.h"
 #include "campaign/job_json.h"
 
 namespace ss {
@@ -162,40 +163,6 @@ std::string LocatedAnalysisProblem(const std::string& what) {
   return "analysis." + rest.substr(0, space) + ":" + rest.substr(space);
 }
 
-class AnalysisReader {
- public:
-  AnalysisReader(const json& block, Problems& problems) : block_(block), problems_(problems) {}
-
-  void Number(const char* key, double& out) {
-    if (const json* v = Find(key)) {
-      if (v->is_number()) out = v->get<double>();
-      else Wrong(key, "a number", *v);
-    }
-  }
-  void Integer(const char* key, int& out) {
-    if (const json* v = Find(key)) {
-      if (v->is_number_integer()) out = v->get<int>();
-      else Wrong(key, "an integer", *v);
-    }
-  }
-  void OnlyKeys(const std::vector<std::string>& allowed) {
-    for (auto it = block_.begin(); it != block_.end(); ++it)
-      if (!Contains(allowed, it.key())) problems_.push_back("analysis." + it.key() + ": unknown key");
-  }
-
- private:
-  const json* Find(const char* key) const {
-    auto it = block_.find(key);
-    return it == block_.end() ? nullptr : &*it;
-  }
-  void Wrong(const char* key, const char* expected, const json& got) {
-    problems_.push_back(std::string("analysis.") + key + ": expected " + expected + ", got " + Shown(got));
-  }
-
-  const json& block_;
-  Problems& problems_;
-};
-
 AnalysisDef ReadAnalysis(const json& sweep, Problems& problems) {
   AnalysisDef def;
   auto it = sweep.find("analysis");
@@ -205,20 +172,7 @@ AnalysisDef ReadAnalysis(const json& sweep, Problems& problems) {
     return def;
   }
   const std::size_t before = problems.size();
-  AnalysisReader r(*it, problems);
-  r.OnlyKeys({"omega_threshold", "min_stick_duration", "skip_revolutions", "velocity_bins",
-              "velocity_min", "velocity_max", "force_bins", "force_min", "force_max",
-              "min_sticks_for_statistics"});
-  r.Number("omega_threshold", def.omega_threshold);
-  r.Number("min_stick_duration", def.min_stick_duration);
-  r.Number("skip_revolutions", def.skip_revolutions);
-  r.Integer("velocity_bins", def.velocity_bins);
-  r.Number("velocity_min", def.velocity_min);
-  r.Number("velocity_max", def.velocity_max);
-  r.Integer("force_bins", def.force_bins);
-  r.Number("force_min", def.force_min);
-  r.Number("force_max", def.force_max);
-  r.Integer("min_sticks_for_statistics", def.min_sticks_for_statistics);
+  def = AnalysisFromJson(*it, problems);
   if (problems.size() != before) return def;  // ranges mean little once a type is wrong
   try {
     ValidateAnalysisDef(def);
