@@ -124,15 +124,15 @@ class LocalWorker {
 struct Board {
   std::size_t total = 0, done = 0, failed = 0, interrupted = 0, pending = 0;
   std::map<std::string, double> running;  // job id -> fraction
+  std::map<std::string, double> cost_of;  // job id -> EstimatedCost
   double cost_total = 0.0, cost_done = 0.0;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   void Print() const {
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    double in_flight = 0.0;
-    for (const auto& [id, f] : running) in_flight += f;
-    const double mean_cost = total ? cost_total / total : 0.0;
-    const double progress = cost_total > 0 ? (cost_done + in_flight * mean_cost) / cost_total : 1.0;
+    double in_flight = 0.0;  // estimated cost already spent on running jobs
+    for (const auto& [id, f] : running) in_flight += f * cost_of.at(id);
+    const double progress = cost_total > 0 ? (cost_done + in_flight) / cost_total : 1.0;
     std::fprintf(stderr, "[%s] done %zu  failed %zu  running %zu  pending %zu", FormatDuration(elapsed).c_str(),
                  done, failed, running.size(), pending);
     for (const auto& [id, f] : running) std::fprintf(stderr, "  %.6s %3.0f%%", id.c_str(), 100.0 * f);
@@ -178,8 +178,7 @@ std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& sto
   Board board;
   board.total = board.pending = queue.size();
   for (const JobDef& job : queue) board.cost_total += EstimatedCost(job);
-  std::map<std::string, double> cost_of;
-  for (const JobDef& job : queue) cost_of[JobId(job)] = EstimatedCost(job);
+  for (const JobDef& job : queue) board.cost_of[JobId(job)] = EstimatedCost(job);
   const json settings = {{"analysis", AnalysisToJson(def.analysis)}, {"checkpoint_seconds", def.checkpoint_seconds}};
 
   const int size = WorldSize();
@@ -199,7 +198,7 @@ std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& sto
     } else if (m.tag == kStored) {
       board.running.erase(id);
       ++(rest == "done" ? board.done : board.failed);
-      board.cost_done += cost_of[id];
+      board.cost_done += board.cost_of[id];
       if (events.stored) events.stored(id, rest);
       last_print = {};
     }
