@@ -16,14 +16,6 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 
-# The git commit is stamped into every archive so a result can be traced to its source.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE STICKSLIP_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT STICKSLIP_GIT_COMMIT)
-  set(STICKSLIP_GIT_COMMIT unknown)
-endif()
-
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(campaign)

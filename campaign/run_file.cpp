@@ -6,6 +6,7 @@
 #include <ctime>
 
 #include "campaign/atomic_file.h"
+#include "git_commit.h"
 #include "campaign/job_json.h"
 
 namespace ss {
