@@ -3,11 +3,17 @@
 // Both worlds are built from the same job and seed, so they follow the same trajectory and
 // cost the same per step. The bare loop is Simulation::Step alone (basal friction, the spring,
 // b2World::Step); the product's loop adds recording, monitors and the progress hook. They run
-// alternately in chunks so that machine noise falls on both alike.
+// alternately in chunks so that machine noise falls on both alike. --scaling and --save-points
+// print the cost table against grain count and the cost of save points with checkpoints.
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
 #include "campaign/commands.h"
+#include "campaign/checkpoint_file.h"
+#include "campaign/resumable_run.h"
 #include "core/run.h"
 
 namespace ss {
@@ -73,8 +79,49 @@ int ScalingTable(long long steps) {
   return 0;
 }
 
-int BenchCommand(long long steps, long long chunk, bool scaling) {
+// The cost of save points with a checkpoint written at each, against the same world without
+// them, alternating: the overhead per save point, and what it is at the default spacing.
+int SavePointCost(long long steps, long long chunk) {
+  JobDef job;
+  job.steps = steps;
+  job.method.save_interval = 0;
+  RunLoop plain(job);
+  job.method.save_interval = chunk;
+  RunLoop saving(job);
+  const std::string path = "/tmp/stickslip_bench_" + std::to_string(::getpid()) + ".checkpoint.h5";
+  RunHooks hooks;
+  hooks.save_point = [&](const RunLoop& at) {
+    WriteCheckpoint(path, at.job(), at.State());
+    return false;
+  };
+  double t_plain = 0.0, t_saving = 0.0;
+  long long save_points = 0;
+  for (long long done = 0; done < steps; done += chunk) {
+    const long long until = std::min(steps, done + chunk);
+    auto start = std::chrono::steady_clock::now();
+    plain.Advance(until);
+    t_plain += Seconds(start);
+    start = std::chrono::steady_clock::now();
+    saving.Advance(until, hooks);
+    t_saving += Seconds(start);
+    if (until < steps) ++save_points;
+  }
+  RemoveCheckpoints(path);
+  const double per_save_point = (t_saving - t_plain) / std::max(1LL, save_points);
+  const double default_interval_seconds = t_plain / steps * MethodDef{}.save_interval;
+  std::printf("reference scene, %lld steps, a save point with a checkpoint every %lld steps (%lld of them)\n",
+              steps, chunk, save_points);
+  std::printf("without: %.3f ms/step   with: %.3f ms/step   cost per save point + checkpoint: %.1f ms\n",
+              1e3 * t_plain / steps, 1e3 * t_saving / steps, 1e3 * per_save_point);
+  std::printf("at the default save_interval (%lld steps, %.0f s of run time here): %.3f%% of run time\n",
+              static_cast<long long>(MethodDef{}.save_interval), default_interval_seconds,
+              100.0 * per_save_point / default_interval_seconds);
+  return 0;
+}
+
+int BenchCommand(long long steps, long long chunk, bool scaling, bool save_points) {
   if (scaling) return ScalingTable(steps);
+  if (save_points) return SavePointCost(steps, chunk);
   JobDef job;  // the reference scene: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0, paper's method
   std::printf("reference scene, phi %.4f, %lld steps per loop, alternating every %lld steps\n",
               job.phi, steps, chunk);

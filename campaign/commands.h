@@ -9,7 +9,7 @@ namespace ss {
 
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
 int AnalyzeCommand(const std::string& path, const AnalysisDef& def);
-int BenchCommand(long long steps, long long chunk, bool scaling);
+int BenchCommand(long long steps, long long chunk, bool scaling, bool save_points);
 struct CampaignOptions {
   std::string sweep_path, archive_path;
   bool retry_failed = false, dry_run = false;

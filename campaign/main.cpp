@@ -32,11 +32,12 @@ int main(int argc, char** argv) {
   analyze->add_option("--min-sticks", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
 
   long long bench_steps = 3000, bench_chunk = 250;
-  bool bench_scaling = false;
+  bool bench_scaling = false, bench_save_points = false;
   CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
   bench->add_option("--steps", bench_steps, "steps per loop and setting")->capture_default_str()->check(CLI::PositiveNumber);
   bench->add_option("--chunk", bench_chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
   bench->add_flag("--scaling", bench_scaling, "ms per step against grain count and iterations instead");
+  bench->add_flag("--save-points", bench_save_points, "the cost of save points and checkpoints (one per chunk) instead");
 
   ss::CampaignOptions c;
   CLI::App* campaign = app.add_subcommand("campaign", "Run a sweep, alone or under mpirun; resumes where it stopped");
@@ -56,7 +57,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite);
     if (*analyze) return ss::AnalyzeCommand(analyze_path, def);
-    if (*bench) return ss::BenchCommand(bench_steps, bench_chunk, bench_scaling);
+    if (*bench) return ss::BenchCommand(bench_steps, bench_chunk, bench_scaling, bench_save_points);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
   } catch (const std::exception& e) {
