@@ -177,8 +177,10 @@ std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& sto
   std::deque<JobDef> queue(pending.begin(), pending.end());
   Board board;
   board.total = board.pending = queue.size();
-  for (const JobDef& job : queue) board.cost_total += EstimatedCost(job);
-  for (const JobDef& job : queue) board.cost_of[JobId(job)] = EstimatedCost(job);
+  for (const JobDef& job : queue) {
+    board.cost_of[JobId(job)] = EstimatedCost(job);
+    board.cost_total += EstimatedCost(job);
+  }
   const json settings = {{"analysis", AnalysisToJson(def.analysis)}, {"checkpoint_seconds", def.checkpoint_seconds}};
 
   const int size = WorldSize();
@@ -204,6 +206,14 @@ std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& sto
     }
   };
 
+  auto take_next = [&] {
+    const JobDef job = queue.front();
+    queue.pop_front();
+    --board.pending;
+    board.running[JobId(job)] = 0.0;
+    return job;
+  };
+
   while (!queue.empty() || !board.running.empty() || stopped_workers < size - 1) {
     bool busy = false;
     if (StopRequested() && !stopping) {
@@ -215,12 +225,7 @@ std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& sto
     }
     for (const Message& m : local.TakeEvents()) handle(m), busy = true;
     if (!queue.empty() && local.idle()) {
-      // Rank 0's own thread takes a job too.
-      const JobDef job = queue.front();
-      queue.pop_front();
-      --board.pending;
-      board.running[JobId(job)] = 0.0;
-      local.Give(job);
+      local.Give(take_next());  // rank 0's own thread takes a job too
       busy = true;
     }
     while (auto m = Poll()) {
@@ -230,12 +235,8 @@ std::size_t RunMaster(const std::vector<JobDef>& pending_in, const RunStore& sto
           Send(m->source, kStop, "");
           ++stopped_workers;
         } else {
-          const JobDef job = queue.front();
-          queue.pop_front();
-          --board.pending;
-          board.running[JobId(job)] = 0.0;
           json message = settings;
-          message["job"] = CanonicalJson(job);
+          message["job"] = CanonicalJson(take_next());
           Send(m->source, kJob, message.dump());
         }
       } else {
