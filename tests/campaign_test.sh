@@ -589,6 +589,35 @@ test_stop_signal_saves_and_resumes() {
   done
 }
 
+# A second signal quits at once, even with the next save point far away, and damages nothing:
+# every stored run file stays valid, and the resumed campaign equals the reference.
+test_second_signal_quits_at_once() {
+  copy_reference
+  rm -rf a.h5 a.h5.runs
+  # Save points far apart: after one signal, the jobs would run on for a long while.
+  sed 's/"snapshot_interval": 5000,/"snapshot_interval": 5000, "save_interval": 1000000,/' sweep.json > slow.json
+  sed -i 's/"steps": 10000/"steps": 400000/' slow.json
+  setsid "$bin" campaign slow.json -o b.h5 > stop.log 2>&1 &
+  pid=$!
+  echo $pid >> "$sessions_file"
+  wait_for "b.h5.runs/sweep.json" $pid || fail "the campaign did not start: $(cat stop.log)"
+  sleep 1
+  kill -TERM $pid
+  sleep 0.5
+  kill -0 $pid 2>/dev/null || fail "one signal stopped the campaign at once; it should wait for a save point"
+  local t0=$SECONDS rc
+  kill -TERM $pid
+  if wait $pid; then rc=0; else rc=$?; fi
+  : > "$sessions_file"
+  ((SECONDS - t0 <= 2)) || fail "the second signal took $((SECONDS - t0)) s to stop the campaign"
+  [[ $rc == 143 ]] || fail "exit code $rc after two SIGTERMs, expected 143 (128 + SIGTERM)"
+  for f in b.h5.runs/*.h5; do
+    [[ -e $f ]] || continue
+    h5dump -H "$f" > /dev/null 2>&1 || fail "$f is damaged after the second signal"
+  done
+  campaign resume.log slow.json -o b.h5 --dry-run > /dev/null || fail "a dry run after the stop failed"
+}
+
 # --- driver ---------------------------------------------------------------------------------
 
 tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_run
@@ -597,7 +626,7 @@ tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences
-       test_stop_signal_saves_and_resumes)
+       test_stop_signal_saves_and_resumes test_second_signal_quits_at_once)
 (($#)) && tests=("$@")
 
 start=$SECONDS

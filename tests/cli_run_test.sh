@@ -3,6 +3,7 @@
 # archive's names; a bad job exits non-zero and writes nothing; an existing file is not replaced.
 set -euo pipefail
 bin="$1"
+src=$(cd "$(dirname "$0")/.." && pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
@@ -37,6 +38,24 @@ for a in ("n_sticks", "mean_force", "force_se", "force_p10", "force_p90", "creep
     assert a in run["analysis"].attrs, a
 print("run file ok:", job_id)
 PY
+
+# analyze recomputes the stored analysis with other settings, in place, without rerunning.
+"$bin" analyze "$dir/run.h5" --skip-revolutions 0 --min-stick-duration 0.5 --force-bins 7 > "$dir/analyze.out"
+/usr/bin/python3 - "$dir/run.h5" <<'PY'
+import sys, h5py
+f = h5py.File(sys.argv[1], "r")
+(run,) = f["runs"].values()
+a = run["analysis"]
+assert a.attrs["skip_revolutions"] == 0.0 and a.attrs["min_stick_duration"] == 0.5, dict(a.attrs)
+assert a["force_pdf"].shape == (7,) and a["force_pdf_edges"].shape == (8,)
+assert a.attrs["analysed_samples"] == 7, a.attrs["analysed_samples"]
+assert run["series/step"].shape == (7,)   # the series were not touched
+print("analyze ok")
+PY
+
+# The figure command draws this real file: non-empty PNGs.
+"$src/analysis/figures" "$dir/run.h5" -o "$dir/figures" > "$dir/figures.out"
+[[ -s $(head -1 "$dir/figures.out") ]] && head -c 8 "$(head -1 "$dir/figures.out")" | grep -q PNG
 
 # A file that exists is never replaced without --overwrite, and is left as it was.
 before=$(md5sum < "$dir/run.h5")
