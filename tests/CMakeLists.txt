@@ -27,3 +27,5 @@ add_test(NAME campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TA
 add_test(NAME campaign_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "integration;mpi")
+add_test(NAME method_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
+set_tests_properties(method_chart PROPERTIES TIMEOUT 600)
