@@ -84,6 +84,7 @@ STATISTICS = SCALARS + PDFS
 SHORT = {"mean_force": "mean F", "stuck_fraction": "stuck frac", "creep_velocity": "creep v",
          "waiting_time": "wait t", "force_pdf": "F PDF", "velocity_pdf": "v PDF"}
 REGIME_NAMES = {0.36: "stick-slip", 0.05: "intermittent"}
+FEW_SAMPLES = 100                   # analysed samples per run below which a setting is flagged
 
 
 def note(message):
@@ -593,6 +594,10 @@ class Row:
     unstable_elsewhere: list = field(default_factory=list)   # other regimes where it failed
 
     @property
+    def few_samples(self):
+        return np.isfinite(self.samples) and self.samples < FEW_SAMPLES
+
+    @property
     def is_unstable(self):
         """Unstable in any run, in any regime: such a setting has no accuracy anywhere."""
         return bool(self.unstable or self.unstable_elsewhere)
@@ -856,7 +861,8 @@ def write_table(regimes, verdict, missing_lines, path):
                 accuracy = f"**{accuracy}**" if row.accuracy > 1 else accuracy
             else:
                 accuracy = "—"
-            cells = [row.setting.name + (" (ref)" if row.setting.reference else ""),
+            cells = [row.setting.name + (" (ref)" if row.setting.reference else "")
+                     + ("\\*" if row.few_samples else ""),
                      f"{len(row.done)}/{row.total}", fmt(row.cost, 3),
                      f"{s:.2f}×" if np.isfinite(s) and not row.unstable else "—"]
             cells += [deviation_cell(row, n, regime) if not row.unstable else "—"
@@ -865,6 +871,14 @@ def write_table(regimes, verdict, missing_lines, path):
                       fmt(row.radius_error, 2),
                       f"{row.samples:.0f}" if np.isfinite(row.samples) else "—", row.status()]
             lines.append("| " + " | ".join(cells) + " |")
+        starved = [row for row in regime.rows if row.few_samples]
+        if starved:
+            lines += ["", f"\\* Fewer than {FEW_SAMPLES} analysed samples per run (the series is "
+                      "recorded every record_interval steps, so a large dt records few samples): "
+                      "these statistics rest on few points, and the stability monitors, which "
+                      "run at recorded samples, checked these runs only that often: "
+                      + ", ".join(f"{row.setting.name} ({row.samples:.0f})" for row in starved)
+                      + "."]
         front = pareto(regime.rows)
         lines.append("")
         if front:
@@ -975,17 +989,26 @@ def place_labels(fig, ax, items):
     boxes = [matplotlib.transforms.Bbox.from_bounds(mx - 7 * scale, my - 7 * scale,
                                                     14 * scale, 14 * scale)
              for mx, my in markers]
-    candidates = [(6, 3, "left"), (6, -12, "left"), (-6, 3, "right"), (-6, -12, "right"),
-                  (6, 13, "left"), (-6, 13, "right"), (6, -22, "left"), (-6, -22, "right"),
-                  (6, 23, "left"), (6, -32, "left"), (-6, 23, "right"), (-6, -32, "right")]
+    # Beside the marker first, then further up or down (with a leader line), nearest first.
+    candidates = []
+    for ring in range(9):
+        for dy in ((3 + 10 * ring, -12 - 10 * ring) if ring else (3, -12)):
+            for dx, ha in ((6, "left"), (-6, "right")):
+                candidates.append((dx, dy, ha))
+        if ring:
+            candidates += [(0, 8 + 10 * ring, "center"), (0, -17 - 10 * ring, "center")]
     order = sorted(range(len(items)), key=lambda i: (markers[i][1], markers[i][0]))
     placed = []
     for i in order:
         x, y, label, colour = items[i]
         best, best_score = None, math.inf
         for dx, dy, ha in candidates:
+            far = abs(dy) > 14 or dx == 0
             annotation = ax.annotate(label, (x, y), xytext=(dx, dy), textcoords="offset points",
-                                     fontsize=7.5, color=colour, ha=ha, va="bottom", zorder=5)
+                                     fontsize=7, color=colour, ha=ha, va="bottom", zorder=5,
+                                     arrowprops=dict(arrowstyle="-", lw=0.5, color=colour,
+                                                     alpha=0.6, shrinkA=0, shrinkB=5)
+                                     if far else None)
             box = annotation.get_window_extent(renderer)
             score = sum(overlap(box, b) for b in placed)
             score += sum(overlap(box, b) for j, b in enumerate(boxes) if j != i)
@@ -1011,7 +1034,7 @@ def overlap(a, b):
 
 def chart_figure(regimes, outdir, written):
     n = max(len(regimes), 1)
-    fig, axes = plt.subplots(1, n, figsize=(7.4 * n, 6.8), squeeze=False)
+    fig, axes = plt.subplots(1, n, figsize=(9.0 * n, 7.8), squeeze=False)
     all_costs = [r.cost for regime in regimes for r in regime.rows
                  if np.isfinite(r.cost) and r.cost > 0]
     to_label = []
@@ -1032,15 +1055,20 @@ def chart_figure(regimes, outdir, written):
             partial = len(r.done) < r.total
             if partial:
                 used.add("partial")
+            colour = "lightsteelblue" if r.few_samples else "tab:blue"
+            if r.few_samples:
+                used.add("few")
             ax.plot(r.cost, r.accuracy, ls="none",
                     marker="*" if ref else "o", ms=14 if ref else 8,
-                    mfc="white" if partial else ("gold" if ref else "tab:blue"),
-                    mec="darkgoldenrod" if ref else "tab:blue", mew=1.5, zorder=4)
+                    mfc="white" if partial else ("gold" if ref else colour),
+                    mec="darkgoldenrod" if ref else colour, mew=1.5, zorder=4)
             if id(r) in on_front:
                 ax.plot(r.cost, r.accuracy, ls="none", marker="o", ms=15, mfc="none",
                         mec="tab:green", mew=1.5, zorder=3)
             labelled.append((r.cost, r.accuracy, r.setting.name
-                             + (f" ({len(r.done)}/{r.total})" if partial else ""), "0.15"))
+                             + (f" ({len(r.done)}/{r.total})" if partial else "")
+                             + ("*" if r.few_samples else ""),
+                             "0.45" if r.few_samples else "0.1"))
         if len(front) >= 1:
             xs = [r.cost for r in front]
             ys = [r.accuracy for r in front]
@@ -1103,6 +1131,11 @@ def chart_figure(regimes, outdir, written):
             messages.append("no runs yet")
         # What is missing goes under the panel, where it hides no point.
         messages = messages or ["all planned runs of this regime are in"]
+        starved = sorted(r.setting.name for r in rows if r.few_samples)
+        if starved:
+            messages.append(f"* fewer than {FEW_SAMPLES} analysed samples per run (record_interval "
+                            f"steps at a large dt): statistics rest on few points, and the "
+                            f"stability monitors ran only that often: " + ", ".join(starved))
         ax.text(0.0, -0.13, "\n".join(wrap(m, 95) for m in messages), transform=ax.transAxes,
                 fontsize=7.5, color="0.3", va="top", ha="left")
     handles = [
@@ -1120,9 +1153,11 @@ def chart_figure(regimes, outdir, written):
                label="unstable (no accuracy)"),
         Line2D([], [], ls="none", marker="o", ms=8, mfc="white", mec="0.5",
                label="no accuracy (no usable statistic)"),
+        Line2D([], [], ls="none", marker="o", ms=8, mfc="lightsteelblue", mec="lightsteelblue",
+               label=f"* < {FEW_SAMPLES} samples per run"),
     ]
     handles = [h for h, kind in zip(handles, ("ref", "done", "partial", "front", "front",
-                                               "floor", "unstable", "unknown"))
+                                               "floor", "unstable", "unknown", "few"))
                if kind in used or kind in ("ref", "done", "front", "floor")]
     fig.legend(handles=handles, loc="upper center", ncol=4, fontsize=8.5, frameon=False)
     fig.tight_layout(rect=(0, 0, 1, 0.9))
@@ -1177,45 +1212,52 @@ def hold_marker(method, markers):
 
 
 def stability_figure(settings, outdir, written):
-    fig, (ax, ax_key, ax_k) = plt.subplots(1, 3, figsize=(16.5, 6.4),
-                                           gridspec_kw=dict(width_ratios=[2.2, 1.05, 1.35]))
+    fig, (ax, ax_key, ax_k) = plt.subplots(1, 3, figsize=(18.0, 7.0),
+                                           gridspec_kw=dict(width_ratios=[2.2, 1.25, 1.45]))
     ax_key.axis("off")
     markers = {"joint": "o"}
     cells = {}
+    resolved = {id(s): normal(dict(JOB_DEFAULTS, **s.method)) for s in settings}
     for s in settings:
-        m = normal(dict(JOB_DEFAULTS, **s.method))
+        m = resolved[id(s)]
         cells.setdefault((m["dt"], m["velocity_iterations"]), []).append(s)
     dts = sorted({c[0] for c in cells})
     vis = sorted({c[1] for c in cells})
+    # Numbered along the dt axis, the reference first, so the key reads like the map.
+    ordered = sorted(settings, key=lambda s: (not s.reference, resolved[id(s)]["dt"],
+                                              resolved[id(s)]["velocity_iterations"], s.name))
+    number_of = {id(s): i + 1 for i, s in enumerate(ordered)}
     key_lines = []
-    number_of = {}
-    for index, s in enumerate(sorted(settings, key=lambda s: (not s.reference, s.name))):
-        number_of[id(s)] = index + 1
+    per_row, step = 3, 15
     for (dt, vi), members in sorted(cells.items()):
         members.sort(key=lambda s: number_of[id(s)])
-        per_row = 4
+        rows = math.ceil(len(members) / per_row)
+        reasons = set()
         for i, s in enumerate(members):
             col, row = i % per_row, i // per_row
-            width = min(len(members), per_row)
-            dx, dy = (col - (width - 1) / 2) * 16, -row * 16
+            width = min(len(members) - row * per_row, per_row)
+            dx, dy = (col - (width - 1) / 2) * step, -row * step
             transform = offset_copy(ax.transData, fig=fig, x=dx, y=dy, units="points")
             state, done, unstable, total = outcome(s)
             edge, face = STYLE[state]
-            label, marker = hold_marker(s.method, markers)
+            _, marker = hold_marker(s.method, markers)
             ax.plot(dt, vi, ls="none", marker=marker, ms=11, mec=edge, mfc=face, mew=1.6,
                     transform=transform, zorder=4)
             ax.annotate(str(number_of[id(s)]), (dt, vi), xytext=(dx, dy),
                         textcoords="offset points", ha="center", va="center", fontsize=6.5,
-                        color="white" if face not in ("white",) else edge, zorder=5,
-                        fontweight="bold")
-            if unstable:
-                reasons = sorted({first_words(r.reason) for r in unstable})
-                ax.annotate("; ".join(reasons), (dt, vi), xytext=(dx + 8, dy - 12 - 9 * row),
-                            textcoords="offset points", fontsize=7, color="tab:red", zorder=5)
+                        color="white" if face != "white" else edge, zorder=5, fontweight="bold")
+            reasons |= {first_words(r.reason) for r in unstable}
             counts = f"{len(done)}/{total} done"
             if unstable:
-                counts += f", {len(unstable)} unstable"
-            key_lines.append((number_of[id(s)], f"{s.name}: {counts}", edge))
+                counts += f", {len(unstable)} unstable: " + "; ".join(
+                    sorted({first_words(r.reason) for r in unstable}))
+            key_lines.append((number_of[id(s)], f"{s.name}: {counts}",
+                              "tab:red" if unstable else "0.1"))
+        if reasons:
+            # The reasons once per cell, under its markers.
+            ax.annotate("\n".join(sorted(reasons)), (dt, vi), xytext=(0, -(rows - 1) * step - 9),
+                        textcoords="offset points", ha="center", va="top", fontsize=6.5,
+                        color="tab:red", zorder=5)
     if dts:
         ax.set_xscale("log")
         ax.set_xlim(min(dts) / 1.8, max(dts) * 1.8)
@@ -1233,11 +1275,6 @@ def stability_figure(settings, outdir, written):
     ax.set_title("where the methods fail (each setting over all its runs, both regimes)",
                  fontsize=10)
     key_lines.sort()
-    for i, (n, t, colour) in enumerate(key_lines):
-        wrapped = wrap(t, 44).replace("\n", "\n    ")
-        ax_key.text(0.0, 1.0 - i * 0.034, f"{n:2d}  {wrapped}",
-                    transform=ax_key.transAxes, fontsize=7, va="top", family="monospace",
-                    color="tab:red" if colour == "tab:red" else "0.1")
     if not key_lines:
         ax_key.text(0.0, 1.0, "no settings", transform=ax_key.transAxes, fontsize=8, va="top")
     handles = [Line2D([], [], ls="none", marker=mk, ms=8, mec="0.2", mfc="0.7", label=lab)
@@ -1246,55 +1283,61 @@ def stability_figure(settings, outdir, written):
                 for lab, (e, f) in (("all done", STYLE["done"]), ("done so far", STYLE["partial"]),
                                     ("unstable", STYLE["unstable"]),
                                     ("not run yet", STYLE["pending"]))]
-    ax.legend(handles=handles, loc="upper right", fontsize=7.5, framealpha=0.9)
+    ax.legend(handles=handles, loc="lower right", fontsize=7.5, framealpha=0.9, ncol=2)
 
     # The explicit spring's limit.
-    springs = [s for s in settings
-               if normal(dict(JOB_DEFAULTS, **s.method)).get("intruder_hold") == "spring"]
-    ks = [normal(dict(JOB_DEFAULTS, **s.method))["radial_stiffness"] for s in springs]
-    for s, k in zip(springs, ks):
-        dt = normal(dict(JOB_DEFAULTS, **s.method))["dt"]
-        ratio = math.sqrt(k / INTRUDER_MASS) * dt
+    springs = [s for s in settings if resolved[id(s)].get("intruder_hold") == "spring"]
+    ks = [resolved[id(s)]["radial_stiffness"] for s in springs]
+    ratios = [math.sqrt(k / INTRUDER_MASS) * resolved[id(s)]["dt"] for s, k in zip(springs, ks)]
+    spring_labels = []
+    for s, k, ratio in zip(springs, ks, ratios):
         state, done, unstable, total = outcome(s)
         edge, face = STYLE[state]
         _, marker = hold_marker(s.method, markers)
         ax_k.plot(k, ratio, ls="none", marker=marker, ms=10, mec=edge, mfc=face, mew=1.6,
                   zorder=4)
-        # Labels of the stiffer half go to the left, so they stay inside the axes.
-        left = len(set(ks)) > 1 and k > math.sqrt(min(ks) * max(ks))
-        ax_k.annotate(f"{s.name}\n{len(done)}/{total} done, {len(unstable)} unstable",
-                      (k, ratio), xytext=(-8, 6) if left else (8, -6),
-                      textcoords="offset points", fontsize=7, color=edge,
-                      va="bottom" if left else "top", ha="right" if left else "left",
-                      multialignment="right" if left else "left")
+        counts = f"{len(done)}/{total} done" + (f", {len(unstable)} unstable" if unstable else "")
+        spring_labels.append((k, ratio, f"{number_of[id(s)]}: dt {resolved[id(s)]['dt']:g}, "
+                              f"k={short_number(k)}; {counts}", edge))
     ax_k.axhline(EXPLICIT_SPRING_LIMIT, color="tab:red", ls="--", lw=1.2)
-    guide_dts = sorted({normal(dict(JOB_DEFAULTS, **s.method))["dt"] for s in springs}) or [
-        JOB_DEFAULTS["dt"]]
+    guide_dts = sorted({resolved[id(s)]["dt"] for s in springs}) or [JOB_DEFAULTS["dt"]]
     lo, hi = (min(ks) / 10, max(ks) * 30) if ks else (1e6, 1e11)
     ax_k.set_xlim(lo, hi)
+    ax_k.set_xscale("log")
+    ax_k.set_yscale("log")
+    y_lo = min(ratios + [math.sqrt(lo / INTRUDER_MASS) * guide_dts[0]]) / 2
+    y_hi = max(ratios + [EXPLICIT_SPRING_LIMIT]) * 4
+    ax_k.set_ylim(min(y_lo, 0.5), y_hi)
     grid = np.geomspace(lo, hi, 50)
     for dt in guide_dts:
         ax_k.plot(grid, np.sqrt(grid / INTRUDER_MASS) * dt, color="0.6", lw=0.8, ls=":")
-        ax_k.annotate(f"dt {dt:g}", (grid[-8], math.sqrt(grid[-8] / INTRUDER_MASS) * dt),
-                      fontsize=7, color="0.4", rotation=0, xytext=(0, -10),
-                      textcoords="offset points")
-    ax_k.set_xscale("log")
-    ax_k.set_yscale("log")
-    ymin = min([math.sqrt(k / INTRUDER_MASS) * normal(dict(JOB_DEFAULTS, **s.method))["dt"]
-                for k, s in zip(ks, springs)] + [math.sqrt(lo / INTRUDER_MASS) * guide_dts[0]])
-    ax_k.set_ylim(min(ymin / 2, 0.5), max(EXPLICIT_SPRING_LIMIT * 6, 1))
-    ax_k.axhspan(EXPLICIT_SPRING_LIMIT, ax_k.get_ylim()[1], color="tab:red", alpha=0.07,
-                 lw=0)
+        # The line's name where it is at a quarter of the limit, inside the axes.
+        k_at = min(max(INTRUDER_MASS * (EXPLICIT_SPRING_LIMIT / 4 / dt) ** 2, lo * 1.5), hi / 3)
+        ax_k.annotate(f"dt {dt:g}", (k_at, math.sqrt(k_at / INTRUDER_MASS) * dt), fontsize=7,
+                      color="0.45", xytext=(4, -8), textcoords="offset points")
+    ax_k.axhspan(EXPLICIT_SPRING_LIMIT, y_hi, color="tab:red", alpha=0.07, lw=0)
     if not ks:
         ax_k.text(0.5, 0.5, "no spring-held settings", transform=ax_k.transAxes, ha="center",
                   color="0.4")
     ax_k.text(0.03, 0.97, r"explicit spring stable while $\sqrt{k/M}\,dt < 2$" + "\n"
-              + f"(M = {INTRUDER_MASS:g} m)", transform=ax_k.transAxes, fontsize=8, va="top")
+              + f"(M = {INTRUDER_MASS:g} m); dotted: one dt", transform=ax_k.transAxes,
+              fontsize=8, va="top")
     ax_k.set_xlabel(r"radial stiffness $k$ ($mg/d$)")
     ax_k.set_ylabel(r"$\sqrt{k/M}\,dt$")
     ax_k.grid(alpha=0.3, lw=0.5, which="both")
     ax_k.set_title("explicit radial spring against its limit", fontsize=10)
     fig.tight_layout()
+    fig.canvas.draw()
+    place_labels(fig, ax_k, spring_labels)
+    # The key, entry under entry, each as tall as it draws.
+    renderer = fig.canvas.get_renderer()
+    frame = ax_key.get_window_extent(renderer)
+    y, fontsize = 1.0, (6.8 if len(key_lines) <= 32 else 5.8)
+    for n, t, colour in key_lines:
+        entry = ax_key.text(0.0, y, f"{n:2d}  " + wrap(t, 62).replace("\n", "\n    "),
+                            transform=ax_key.transAxes, fontsize=fontsize, va="top",
+                            family="monospace", color=colour)
+        y -= entry.get_window_extent(renderer).height / frame.height + 0.006
     save(fig, outdir, "stability_map.png", written)
 
 
