@@ -51,6 +51,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.transforms import offset_copy  # noqa: E402
 import h5py  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # archive_common beside this file
+from archive_common import Pdf, number, pooled_pdf, save, text  # noqa: E402
 
 FORMAT_VERSION = 1
 INTRUDER_MASS = 380.0               # m, core/units.h
@@ -92,24 +94,6 @@ def note(message):
 
 
 # --- Small helpers -------------------------------------------------------------------------
-
-def text(value):
-    if isinstance(value, np.ndarray) and value.size == 1:
-        value = value.reshape(()).item()
-    if isinstance(value, (bytes, np.bytes_)):
-        return value.decode("utf-8", "replace").rstrip("\0")
-    return str(value)
-
-
-def number(attrs, name, default=math.nan):
-    if name not in attrs:
-        return default
-    try:
-        value = np.asarray(attrs[name]).reshape(-1)
-        return float(value[0]) if value.size else default
-    except (TypeError, ValueError):
-        return default
-
 
 def normal(value):
     """A JSON value with numbers made comparable (1 == 1.0, 1e7 == 10000000.0)."""
@@ -159,16 +143,6 @@ def fmt(x, digits=3):
 
 
 # --- Reading -------------------------------------------------------------------------------
-
-@dataclass
-class Pdf:
-    edges: np.ndarray
-    density: np.ndarray
-
-    @property
-    def centres(self):
-        return 0.5 * (self.edges[1:] + self.edges[:-1])
-
 
 @dataclass
 class Run:
@@ -523,20 +497,6 @@ def l1_distance(a, b):
     if a.edges.shape != b.edges.shape or not np.allclose(a.edges, b.edges):
         qb = np.interp(a.centres, b.centres, b.density, left=0, right=0)
     return float(np.sum(np.abs(a.density - qb) * np.diff(a.edges)))
-
-
-def pooled_pdf(pdfs):
-    pdfs = [p for p in pdfs if p is not None]
-    if not pdfs:
-        return None
-    first = pdfs[0]
-    stack = []
-    for pdf in pdfs:
-        if pdf.edges.shape == first.edges.shape and np.allclose(pdf.edges, first.edges):
-            stack.append(pdf.density)
-        else:
-            stack.append(np.interp(first.centres, pdf.centres, pdf.density, left=0, right=0))
-    return Pdf(first.edges, np.mean(stack, axis=0))
 
 
 @dataclass
@@ -967,17 +927,6 @@ def verdict_of(regimes, settings, reference):
 
 
 # --- Figures -------------------------------------------------------------------------------
-
-def save(fig, outdir, name, written):
-    path = os.path.join(outdir, name)
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    written.append(path)
-    try:
-        print(path, flush=True)
-    except BrokenPipeError:
-        sys.stdout = open(os.devnull, "w")
-
 
 def place_labels(fig, ax, items):
     """Annotates each (x, y, text, colour) at the first nearby spot that overlaps neither an
