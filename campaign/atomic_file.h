@@ -5,6 +5,7 @@
 
 namespace ss {
 
+bool FileExists(const std::string& path);
 std::string TemporaryPathFor(const std::string& path);
 // fsyncs `temporary`, renames it over `path`, and fsyncs the directory so the rename survives.
 void CommitFile(const std::string& temporary, const std::string& path);

@@ -1,7 +1,5 @@
 #include "campaign/checkpoint_file.h"
 
-#include <sys/stat.h>
-
 #include "campaign/atomic_file.h"
 #include "campaign/h5file.h"
 #include "campaign/job_json.h"
@@ -51,15 +49,13 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     file.Close();
   }
   // Keep the last good checkpoint until the new one is whole.
-  struct stat st;
-  if (::stat(path.c_str(), &st) == 0) std::rename(path.c_str(), (path + ".prev").c_str());
+  if (FileExists(path)) std::rename(path.c_str(), (path + ".prev").c_str());
   CommitFile(temporary, path);
 }
 
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem) {
   problem->clear();
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  if (!FileExists(path)) return std::nullopt;
   if (!h5::IsReadableHdf5(path)) {
     *problem = path + " is damaged or truncated";
     return std::nullopt;

@@ -3,12 +3,12 @@
 #include <mpi.h>
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <set>
 
 #include "campaign/analysis_json.h"
 #include "campaign/archive.h"
+#include "campaign/atomic_file.h"
 #include "campaign/campaign_lock.h"
 #include "campaign/commands.h"
 #include "campaign/progress_line.h"
@@ -21,8 +21,6 @@ namespace ss {
 namespace {
 
 using json = nlohmann::json;
-
-bool FileExists(const std::string& path) { return std::ifstream(path).good(); }
 
 bool IsCampaignArchive(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) return false;

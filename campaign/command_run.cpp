@@ -1,25 +1,16 @@
 // stickslip run JOB.json -o RUN.h5: one job, its analysis, one result file.
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
 
+#include "campaign/atomic_file.h"
 #include "campaign/commands.h"
 #include "campaign/job_json.h"
 #include "campaign/progress_line.h"
 #include "campaign/run_file.h"
 
 namespace ss {
-
-namespace {
-
-bool Exists(const std::string& path) {
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-}  // namespace
 
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite) {
   // Everything is checked before any work starts, and nothing is written on a bad job.
@@ -31,7 +22,7 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
     for (const auto& p : e.problems()) std::cerr << "  " << p << "\n";
     return 1;
   }
-  if (Exists(out_path) && !overwrite) {
+  if (FileExists(out_path) && !overwrite) {
     std::cerr << "stickslip run: " << out_path << " exists; pass --overwrite to replace it\n";
     return 1;
   }

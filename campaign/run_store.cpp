@@ -79,8 +79,7 @@ void RunStore::SetAside(const std::string& job_id) const {
   const std::string path = PathOf(job_id);
   for (int n = 1;; ++n) {
     const std::string aside = path + ".retried-" + std::to_string(n);
-    struct stat st;
-    if (::stat(aside.c_str(), &st) == 0) continue;
+    if (FileExists(aside)) continue;
     if (std::rename(path.c_str(), aside.c_str()) != 0)
       throw std::runtime_error("rename " + path + ": " + std::strerror(errno));
     return;
