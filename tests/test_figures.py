@@ -24,9 +24,11 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # script_checks beside this file
+from script_checks import Results, dataset, png_ok  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIGURES = os.path.join(ROOT, "analysis", "figures")
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 OMEGA = 0.00432                  # rad per sqrt(d/g)
 K = 3591.98                      # m g d / rad
@@ -96,12 +98,6 @@ def toy_analysis(t, theta_d, omega, force):
                                                 density=True)
     force_pdf, force_edges = np.histogram(f, bins=np.linspace(0, 400, 161), density=True)
     return attrs, sticks, (velocity_pdf, velocity_edges), (force_pdf, force_edges)
-
-
-def dataset(group, name, data, unit, dtype=None):
-    ds = group.create_dataset(name, data=np.asarray(data, dtype=dtype))
-    ds.attrs["unit"] = unit
-    return ds
 
 
 def job_id_of(job):
@@ -214,19 +210,6 @@ def make_partial(path):
 
 # --- Checks --------------------------------------------------------------------------------
 
-class Results:
-    def __init__(self):
-        self.passed, self.failed = 0, 0
-
-    def check(self, condition, what):
-        if condition:
-            self.passed += 1
-            print(f"  ok    {what}")
-        else:
-            self.failed += 1
-            print(f"  FAIL  {what}")
-
-
 def run_figures(archive, outdir, *extra, env=None):
     command = [FIGURES, archive, "-o", outdir, *extra]
     return subprocess.run(command, capture_output=True, text=True, timeout=600, env=env)
@@ -241,15 +224,6 @@ def path_with_bad_python(work):
         f.write("#!/bin/sh\necho 'ModuleNotFoundError: No module named h5py' >&2\nexit 1\n")
     os.chmod(fake, 0o755)
     return dict(os.environ, PATH=bin_dir + os.pathsep + os.environ.get("PATH", ""))
-
-
-def png_ok(path):
-    if not os.path.isfile(path) or os.path.getsize(path) < 1000:
-        return False
-    with open(path, "rb") as f:
-        head = f.read(24)
-    width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
-    return head[:8] == PNG_MAGIC and head[12:16] == b"IHDR" and width > 100 and height > 100
 
 
 def pngs(outdir):

@@ -27,9 +27,11 @@ import tempfile
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # script_checks beside this file
+from script_checks import Results, dataset, png_ok  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHART = os.path.join(ROOT, "analysis", "method_chart")
-PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 REVOLUTION = 2 * math.pi / 0.00432
 CELL = {"inner": {"count": 32, "radius": 4.0, "side": 0.682},
         "intruder_orbit_radius": 9.0,
@@ -105,11 +107,6 @@ def density(edges, centre, width):
     x = 0.5 * (edges[1:] + edges[:-1])
     p = np.exp(-0.5 * ((x - centre) / width) ** 2)
     return p / np.sum(p * np.diff(edges))
-
-
-def dataset(group, name, data, unit, dtype=None):
-    ds = group.create_dataset(name, data=np.asarray(data, dtype=dtype))
-    ds.attrs["unit"] = unit
 
 
 def write_run_file(folder, name, mu_d, seed, archive_runs=None):
@@ -207,28 +204,6 @@ def make_archive(path, jobs):
 
 
 # --- Checks --------------------------------------------------------------------------------
-
-class Results:
-    def __init__(self):
-        self.passed, self.failed = 0, 0
-
-    def check(self, condition, what):
-        if condition:
-            self.passed += 1
-            print(f"  ok    {what}")
-        else:
-            self.failed += 1
-            print(f"  FAIL  {what}")
-
-
-def png_ok(path):
-    if not os.path.isfile(path) or os.path.getsize(path) < 1000:
-        return False
-    with open(path, "rb") as f:
-        head = f.read(24)
-    width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
-    return head[:8] == PNG_MAGIC and head[12:16] == b"IHDR" and width > 100 and height > 100
-
 
 def run_chart(source, outdir):
     return subprocess.run([CHART, source, "-o", outdir], capture_output=True, text=True,
