@@ -50,6 +50,10 @@ bool RunLoop::finished() const {
 void RunLoop::Record() {
   const Sample sample = sim_.Measure();
   Append(out_.series, sample);
+  Check(sample);
+}
+
+void RunLoop::Check(const Sample& sample) {
   std::string why = CheckStability(sim_, sample);
   if (!why.empty()) {
     out_.status = RunStatus::kUnstable;
@@ -81,6 +85,7 @@ bool RunLoop::Advance(std::int64_t until_step, const RunHooks& hooks) {
   };
   const MethodDef& m = job_.method;
   const std::int64_t last = std::min(until_step, job_.steps);
+  const std::int64_t check_interval = CheckInterval(m);
   double next_report = elapsed() + 1.0;
   while (sim_.step() < last && out_.status == RunStatus::kDone) {
     sim_.Step();
@@ -90,6 +95,8 @@ bool RunLoop::Advance(std::int64_t until_step, const RunHooks& hooks) {
         hooks.progress({sim_.step(), job_.steps, elapsed()});
         next_report = elapsed() + 1.0;
       }
+    } else if (sim_.step() % check_interval == 0) {
+      Check(sim_.Measure());
     }
     if (m.snapshot_interval > 0 && sim_.step() % m.snapshot_interval == 0) Snapshot();
     if (m.save_interval > 0 && sim_.step() % m.save_interval == 0 && !finished()) {

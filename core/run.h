@@ -56,6 +56,7 @@ class RunLoop {
 
  private:
   void Record();
+  void Check(const Sample& sample);
   void Snapshot();
 
   JobDef job_;

@@ -1,9 +1,15 @@
 #include "core/stability_monitor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace ss {
+
+std::int64_t CheckInterval(const MethodDef& method) {
+  const auto by_time = static_cast<std::int64_t>(std::floor(kMaxTimeBetweenChecks / method.dt + 1e-9));
+  return std::clamp<std::int64_t>(by_time, 1, method.record_interval);
+}
 
 std::string CheckStability(const Simulation& sim, const Sample& sample) {
   const JobDef& job = sim.job();

@@ -8,6 +8,14 @@
 
 namespace ss {
 
+// The monitors run at every recorded sample and, between samples, at least this often: with a
+// large dt and the default record interval of 100 steps, a run would otherwise go unchecked for
+// up to 100 time units.
+constexpr double kMaxTimeBetweenChecks = 0.1;  // time units
+
+// Steps between two monitor checks: the record interval, or less when dt is large.
+std::int64_t CheckInterval(const MethodDef& method);
+
 // Empty when all is well, else the reason: NaN, a grain outside the channel, an overlap above
 // MonitorDef::max_overlap, or the intruder off its circle by more than max_radius_error.
 std::string CheckStability(const Simulation& sim, const Sample& sample);

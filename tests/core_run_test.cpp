@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/run.h"
+#include "core/stability_monitor.h"
 #include "test_scenes.h"
 
 namespace ss {
@@ -52,12 +53,28 @@ TEST(StabilityMonitor, RadialSpringPastItsLimitIsUnstable) {
 TEST(StabilityMonitor, TimeStepFarTooLargeIsUnstable) {
   // Hard contacts have no stiffness limit on dt, but at dt = 1 a step moves grains by more than
   // Box2D's position correction undoes: overlaps pass the monitor's 0.1 d within 1000 time units.
+  // The default record interval (100 steps, here 100 time units) must not hide it: the monitors
+  // also run between samples.
   JobDef job = test::SmallJob(0.75, 1, 1000);
   job.method.dt = 1.0;
-  job.method.record_interval = 1;
   const RunOutput out = RunJob(job);
   EXPECT_EQ(out.status, RunStatus::kUnstable);
   EXPECT_NE(out.reason.find("overlap"), std::string::npos) << out.reason;
+  EXPECT_NE(out.steps_done % job.method.record_interval, 0) << "caught only at a recorded sample";
+}
+
+TEST(StabilityMonitor, ChecksAtLeastEveryTenthOfATimeUnit) {
+  MethodDef m;  // dt 0.001, a sample every 100 steps = 0.1 time units
+  EXPECT_EQ(CheckInterval(m), 100);
+  m.record_interval = 40;
+  EXPECT_EQ(CheckInterval(m), 40);
+  m.record_interval = 100;
+  m.dt = 0.02;
+  EXPECT_EQ(CheckInterval(m), 5);
+  m.dt = 0.1;
+  EXPECT_EQ(CheckInterval(m), 1);
+  m.dt = 1.0;
+  EXPECT_EQ(CheckInterval(m), 1);
 }
 
 TEST(StabilityMonitor, OverlapAboveTheLimitIsUnstable) {
