@@ -1,5 +1,7 @@
 #include "campaign/job_json.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -90,7 +92,7 @@ const std::vector<std::string>& JobKeys() {
   static const std::vector<std::string> keys = {
       "phi", "mu_d_pb", "mu_s_pb", "seed", "steps", "revolutions", "dt", "velocity_iterations",
       "position_iterations", "restitution_threshold", "sleeping", "continuous", "intruder_hold",
-      "radial_stiffness", "record_interval", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
+      "radial_stiffness", "record_interval", "record_every", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
       "n_large", "n_small", "cell"};
   return keys;
 }
@@ -132,6 +134,15 @@ JobDef JobFromJson(const json& j) {
   }
   r.Number("radial_stiffness", m.radial_stiffness);
   r.Integer("record_interval", m.record_interval);
+  // record_every (time units) is the interval for comparing runs at different dt; it resolves to
+  // record_interval steps, like revolutions to steps, so the job's id holds only the steps.
+  const bool has_record_every = r.Find("record_every");
+  double record_every = 0.0;
+  r.Number("record_every", record_every);
+  if (has_record_every && r.Find("record_interval"))
+    problems.push_back("record_every/record_interval: give at most one sampling interval");
+  else if (has_record_every && !(record_every > 0.0 && record_every <= 1.0e6))
+    problems.push_back("record_every: must be > 0 and at most 1e6 time units");
   r.Integer("snapshot_interval", m.snapshot_interval);
   r.Integer("save_interval", m.save_interval);
   r.Number("max_overlap", job.monitor.max_overlap);
@@ -152,6 +163,8 @@ JobDef JobFromJson(const json& j) {
       c.Number("intruder_orbit_radius", job.cell.intruder_orbit_radius);
     }
   }
+  if (has_record_every && record_every > 0.0 && record_every <= 1.0e6 && m.dt > 0.0)
+    m.record_interval = static_cast<int>(std::clamp(std::llround(record_every / m.dt), 1LL, 1000000000LL));
   if (has_revolutions && revolutions > 0.0 && m.dt > 0.0) job.steps = StepsForRevolutions(revolutions, m.dt);
   if (has_steps == has_revolutions || (has_revolutions && !(revolutions > 0.0))) job.steps = 1;  // reported
   job = ResolveCounts(job);

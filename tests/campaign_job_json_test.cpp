@@ -9,17 +9,22 @@ using json = nlohmann::json;
 
 json ValidJob() { return {{"phi", 0.7724}, {"mu_d_pb", 0.36}, {"mu_s_pb", 1.0}, {"seed", 3}, {"steps", 1000}}; }
 
-// The problems reported for a job with one change, as text.
-std::string ProblemsWith(const std::string& key, const json& value) {
-  json j = ValidJob();
-  if (value.is_null()) j.erase(key);
-  else j[key] = value;
+// The problems reported for a job, as text.
+std::string ProblemsOf(const json& j) {
   try {
     JobFromJson(j);
   } catch (const JobError& e) {
     return e.what();
   }
   return "";
+}
+
+// The problems reported for a job with one change.
+std::string ProblemsWith(const std::string& key, const json& value) {
+  json j = ValidJob();
+  if (value.is_null()) j.erase(key);
+  else j[key] = value;
+  return ProblemsOf(j);
 }
 
 TEST(JobJson, DefaultsAreThePapers) {
@@ -41,7 +46,25 @@ TEST(JobJson, RevolutionsBecomeSteps) {
   EXPECT_EQ(JobFromJson(j).steps, 1454441);
 }
 
+TEST(JobJson, RecordEveryBecomesARecordIntervalInSteps) {
+  json j = ValidJob();
+  j["record_every"] = 0.1;
+  const JobDef job = JobFromJson(j);
+  EXPECT_EQ(job.method.record_interval, 100);
+  EXPECT_EQ(JobId(job), JobId(JobFromJson(ValidJob()))) << "the same sampling is the same job";
+  j["dt"] = 0.02;
+  EXPECT_EQ(JobFromJson(j).method.record_interval, 5);
+  j["dt"] = 0.5;  // a sample every step where dt is longer than the interval
+  EXPECT_EQ(JobFromJson(j).method.record_interval, 1);
+}
+
 TEST(JobJson, EveryBadFieldIsRejectedByName) {
+  EXPECT_NE(ProblemsWith("record_every", 0).find("record_every: must be > 0"), std::string::npos);
+  EXPECT_NE(ProblemsWith("record_every", "often").find("record_every: expected a number"), std::string::npos);
+  json both = ValidJob();
+  both["record_every"] = 0.1;
+  both["record_interval"] = 100;
+  EXPECT_NE(ProblemsOf(both).find("record_every/record_interval: give at most one"), std::string::npos);
   EXPECT_NE(ProblemsWith("bogus", 1).find("bogus: unknown key"), std::string::npos);
   EXPECT_NE(ProblemsWith("phi", "high").find("phi: expected a number"), std::string::npos);
   EXPECT_NE(ProblemsWith("phi", nullptr).find("phi: missing"), std::string::npos);
