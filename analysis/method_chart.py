@@ -368,6 +368,9 @@ def expand_sweep(sweep):
         for combo in itertools.product(*values):
             job = dict(defaults)
             job.update(zip(names, combo))
+            if "record_every" in job:  # as a job file resolves it (campaign/job_json.cpp)
+                dt = float(job.get("dt", JOB_DEFAULTS["dt"]))
+                job["record_interval"] = max(1, round(float(job.pop("record_every")) / dt))
             out.append((job, regime_key(job.get("mu_d_pb", 0.36)), n_seeds))
     return out
 
@@ -439,6 +442,13 @@ def pick_reference(settings):
     return candidates[0]
 
 
+def same_sampling(method, base):
+    """True when a run samples as often in time as the base, or every step where it cannot."""
+    want = base.get("record_interval", 100) * base.get("dt", 0.001)
+    dt = method.get("dt", 0.001)
+    return method.get("record_interval", 100) == max(1, round(want / dt))
+
+
 def name_settings(settings, reference):
     base = normal(dict(JOB_DEFAULTS, **(reference.method if reference else REFERENCE)))
     base_duration = duration_of(reference.method) if reference else math.nan
@@ -455,6 +465,8 @@ def name_settings(settings, reference):
         hold = m.get("intruder_hold")
         keys = order + sorted(k for k in m if k not in order and k not in RUN_LENGTH)
         for k in keys:
+            if k == "record_interval" and same_sampling(m, base):
+                continue
             if k not in m or m.get(k) == base.get(k):
                 if not (k == "radial_stiffness" and hold == "spring" and k in m
                         and base.get("intruder_hold") != "spring"):
@@ -508,6 +520,7 @@ class Floor:
     n: int = 0
     why: str = ""
     pooled: Pdf = None
+    by_seed: dict = field(default_factory=dict)   # seed -> the reference's value (scalars)
 
 
 def noise_floors(reference_runs):
@@ -522,8 +535,9 @@ def noise_floors(reference_runs):
                                  why=f"{values.size} finite reference value(s); 2 needed")
             continue
         spread = float(values.std(ddof=1))
+        by_seed = {r.seed: r.stats[name] for r in analysed if np.isfinite(r.stats.get(name, math.nan))}
         floors[name] = Floor(spread > 0, float(values.mean()), spread, int(values.size),
-                             "" if spread > 0 else "zero seed-to-seed spread")
+                             "" if spread > 0 else "zero seed-to-seed spread", by_seed=by_seed)
     for name in PDFS:
         pdfs = [r.pdfs[name] for r in analysed if name in r.pdfs]
         if len(pdfs) < 2:
@@ -544,6 +558,7 @@ class Row:
     planned: int
     cost: float = math.nan
     deviations: dict = field(default_factory=dict)   # statistic -> deviation (NaN: n/a)
+    errors: dict = field(default_factory=dict)       # statistic -> its standard error, paired by seed
     values: dict = field(default_factory=dict)       # statistic -> setting mean (PDF: L1)
     finite: dict = field(default_factory=dict)       # statistic -> finite values used
     accuracy: float = math.nan                       # largest usable deviation
@@ -641,6 +656,18 @@ def reason_summary(runs):
     return "; ".join(parts) or "no reason given"
 
 
+def paired_error(analysed, name, floor):
+    """The standard error of the deviation, in noise floors, from the per-seed differences to the
+    reference: a seed is a packing, and the same packing under two methods gives strongly
+    correlated statistics, so the differences vary far less than the seeds do. NaN below 2
+    shared seeds."""
+    differences = [r.stats[name] - floor.by_seed[r.seed] for r in analysed
+                   if r.seed in floor.by_seed and np.isfinite(r.stats.get(name, math.nan))]
+    if len(differences) < 2:
+        return math.nan
+    return float(np.std(differences, ddof=1) / math.sqrt(len(differences)) / floor.floor)
+
+
 def evaluate(setting, regime, floors):
     runs = setting.runs.get(regime, [])
     row = Row(setting, runs, setting.planned.get(regime, 0))
@@ -663,6 +690,7 @@ def evaluate(setting, regime, floors):
         f = floors.get(name) if floors else None
         if f is not None and f.usable and values.size:
             row.deviations[name] = abs(row.values[name] - f.mean) / f.floor
+            row.errors[name] = paired_error(analysed, name, f)
         else:
             row.deviations[name] = math.nan
     for name in PDFS:
@@ -759,6 +787,8 @@ def deviation_cell(row, name, regime):
         return "n/a (no sticks)" if name in ("creep_velocity", "waiting_time") else "n/a"
     d = row.deviations[name]
     cell = fmt_dev(d)
+    if np.isfinite(row.errors.get(name, math.nan)):
+        cell += f" ± {fmt_dev(row.errors[name])}"
     if name in SCALARS and row.finite[name] < len([r for r in row.done if r.stats]):
         cell += f" ({row.finite[name]})"
     return f"**{cell}**" if d > 1 else cell
@@ -776,11 +806,12 @@ def write_table(regimes, verdict, missing_lines, path):
         "(steps_done × dt)). Overlap: series/max_overlap, mean / largest (d); radius error: "
         "largest |intruder_radius − orbit radius| (d).",
         "",
-        "For scale: a setting drawn from the same distribution as the reference, with 3 seeds "
-        "each, has |Δ|/σ ≈ 0.82·|Z| per statistic — above 1 for about 22% of statistics — "
-        "so "
-        "with six statistics the max often passes 1 by chance; the 3-seed σ itself is uncertain "
-        "by about ±50%.",
+        "Every setting runs the reference's seeds, that is the same packings. A packing fixes "
+        "much of a short run (mean force and stuck fraction correlate 0.9–1.0 between methods "
+        "on the same seed), so a deviation is the mean of per-seed differences, and `± e` is "
+        "its standard error from their spread (std / √n, in noise floors): a deviation of 1.2 "
+        "± 0.1 is a real bias, one of 1.2 ± 0.6 may be chance. The noise floor itself, from n "
+        "reference seeds, is uncertain by about 1/√(2(n−1)) (±32% at 6 seeds).",
         ""]
     if missing_lines:
         lines += ["**Missing data:**", ""] + [f"- {m}" for m in missing_lines] + [""]
@@ -834,9 +865,8 @@ def write_table(regimes, verdict, missing_lines, path):
         starved = [row for row in regime.rows if row.few_samples]
         if starved:
             lines += ["", f"\\* Fewer than {FEW_SAMPLES} analysed samples per run (the series is "
-                      "recorded every record_interval steps, so a large dt records few samples): "
-                      "these statistics rest on few points, and the stability monitors, which "
-                      "run at recorded samples, checked these runs only that often: "
+                      "recorded every record_interval steps, so a large dt with a step-based "
+                      "interval records few samples): these statistics rest on few points: "
                       + ", ".join(f"{row.setting.name} ({row.samples:.0f})" for row in starved)
                       + "."]
         front = pareto(regime.rows)
@@ -1083,8 +1113,7 @@ def chart_figure(regimes, outdir, written):
         starved = sorted(r.setting.name for r in rows if r.few_samples)
         if starved:
             messages.append(f"* fewer than {FEW_SAMPLES} analysed samples per run (record_interval "
-                            f"steps at a large dt): statistics rest on few points, and the "
-                            f"stability monitors ran only that often: " + ", ".join(starved))
+                            f"steps at a large dt): statistics rest on few points: " + ", ".join(starved))
         ax.text(0.0, -0.13, "\n".join(wrap(m, 95) for m in messages), transform=ax.transAxes,
                 fontsize=7.5, color="0.3", va="top", ha="left")
     handles = [

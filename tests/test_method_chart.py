@@ -40,7 +40,8 @@ CELL = {"inner": {"count": 32, "radius": 4.0, "side": 0.682},
 SWEEP = {
     "name": "method_test",
     "defaults": {"phi": 0.7724, "mu_s_pb": 1.0, "revolutions": 0.2, "dt": 0.001,
-                 "velocity_iterations": 100, "position_iterations": 100, "cell": CELL},
+                 "velocity_iterations": 100, "position_iterations": 100, "cell": CELL,
+                 "record_every": 0.1},
     "seeds": 3,
     "grids": [
         {"mu_d_pb": [0.36, 0.05]},
@@ -61,7 +62,8 @@ SETTINGS = {
     "vi5": ({"velocity_iterations": 5}, 10.0, {0.36: 5.0, 0.05: 5.0}, "done"),
     "vi10 pi3": ({"velocity_iterations": 10, "position_iterations": 3}, 15.0,
                  {0.36: 0.1, 0.05: 3.0}, "done"),
-    "dt0.05 vi10 pi10": ({"velocity_iterations": 10, "position_iterations": 10, "dt": 0.05}, 1.0,
+    "dt0.05 vi10 pi10": ({"velocity_iterations": 10, "position_iterations": 10, "dt": 0.05,
+                          "record_interval": 2}, 1.0,
                          {}, "unstable"),
     "vi10 pi10 spring k=3e9": ({"velocity_iterations": 10, "position_iterations": 10,
                                 "intruder_hold": "spring", "radial_stiffness": 3e9}, 2.0, {},
@@ -130,7 +132,7 @@ def write_run_file(folder, name, mu_d, seed, archive_runs=None):
         velocity_iterations=job["velocity_iterations"],
         position_iterations=job["position_iterations"], restitution_threshold=0.0, sleeping=0,
         continuous=0, intruder_hold=job["intruder_hold"],
-        radial_stiffness=job["radial_stiffness"], record_interval=100,
+        radial_stiffness=job["radial_stiffness"], record_interval=job["record_interval"],
         snapshot_interval=0, status=status,
         reason=REASONS.get(name, ""),
         host="testhost", rank=1, start_time="2024-01-01T00:00:00Z",
@@ -292,6 +294,9 @@ def main():
                           f"full {regime}: vi5 deviation {dev} within 10% of 5")
             results.check(abs(value(biased.get("mean F", "")) - 5.0) <= 0.5,
                           f"full {regime}: vi5 mean-force deviation ≈ 5")
+            results.check(biased.get("mean F", "").endswith("± 0**"),
+                          f"full {regime}: the same bias on every seed has no paired error "
+                          f"({biased.get('mean F')})")
             unstable = rows.get("dt0.05 vi10 pi10", {})
             results.check("unstable" in unstable.get("status", "")
                           and unstable.get("max dev") == "unstable",
