@@ -359,10 +359,11 @@ class Setting:
 def expand_sweep(sweep):
     """[(method dict, regime, seeds)] for each combination of the sweep."""
     defaults = dict(sweep.get("defaults", {}))
-    seeds = sweep.get("seeds", 1)
-    n_seeds = seeds if isinstance(seeds, int) else len(seeds)
     out = []
     for grid in sweep.get("grids", []):
+        grid = dict(grid)
+        seeds = grid.pop("seeds", sweep.get("seeds", 1))  # a grid's own seeds, else the sweep's
+        n_seeds = seeds if isinstance(seeds, int) else len(seeds)
         names = sorted(grid)
         values = [grid[k] if isinstance(grid[k], list) else [grid[k]] for k in names]
         for combo in itertools.product(*values):

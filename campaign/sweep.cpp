@@ -72,14 +72,15 @@ void CheckDescription(const json& sweep, Problems& problems) {
     problems.push_back("description: expected a string, got " + Shown(*it));
 }
 
-std::vector<std::uint64_t> SeedsFromCount(const json& count, Problems& problems) {
+// `where` is "seeds" at the top level, "grids[i].seeds" for a grid's own.
+std::vector<std::uint64_t> SeedsFromCount(const json& count, const std::string& where, Problems& problems) {
   if (!IsNonNegativeInteger(count) || count.get<std::uint64_t>() == 0) {
-    problems.push_back("seeds: a count must be a positive integer, got " + Shown(count));
+    problems.push_back(where + ": a count must be a positive integer, got " + Shown(count));
     return {};
   }
   const std::uint64_t n = count.get<std::uint64_t>();
   if (n > kMaxJobs) {
-    problems.push_back("seeds: " + std::to_string(n) + " seeds, more than a sweep may hold (" +
+    problems.push_back(where + ": " + std::to_string(n) + " seeds, more than a sweep may hold (" +
                        std::to_string(kMaxJobs) + " jobs)");
     return {};
   }
@@ -88,15 +89,15 @@ std::vector<std::uint64_t> SeedsFromCount(const json& count, Problems& problems)
   return seeds;
 }
 
-std::vector<std::uint64_t> SeedsFromList(const json& list, Problems& problems) {
+std::vector<std::uint64_t> SeedsFromList(const json& list, const std::string& where_list, Problems& problems) {
   if (list.empty()) {
-    problems.push_back("seeds: empty list");
+    problems.push_back(where_list + ": empty list");
     return {};
   }
   std::vector<std::uint64_t> seeds;
   bool ok = true;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const std::string where = "seeds[" + std::to_string(i) + "]";
+    const std::string where = where_list + "[" + std::to_string(i) + "]";
     if (!IsNonNegativeInteger(list[i])) {
       problems.push_back(where + ": expected a non-negative integer, got " + Shown(list[i]));
       ok = false;
@@ -113,23 +114,27 @@ std::vector<std::uint64_t> SeedsFromList(const json& list, Problems& problems) {
 }
 
 // "seeds": N means seeds 1..N; a list gives the seeds themselves.
+std::vector<std::uint64_t> SeedsFrom(const json& value, const std::string& where, Problems& problems) {
+  if (value.is_number()) return SeedsFromCount(value, where, problems);
+  if (value.is_array()) return SeedsFromList(value, where, problems);
+  problems.push_back(where + ": expected a positive integer or a list of non-negative integers, got " +
+                     Shown(value));
+  return {};
+}
+
 std::vector<std::uint64_t> ReadSeeds(const json& sweep, Problems& problems) {
   auto it = sweep.find("seeds");
   if (it == sweep.end()) {
     problems.push_back("seeds: missing (a count N for seeds 1..N, or a list of seeds)");
     return {};
   }
-  if (it->is_number()) return SeedsFromCount(*it, problems);
-  if (it->is_array()) return SeedsFromList(*it, problems);
-  problems.push_back("seeds: expected a positive integer or a list of non-negative integers, got " +
-                     Shown(*it));
-  return {};
+  return SeedsFrom(*it, "seeds", problems);
 }
 
 // A key of `defaults` or of a grid must be a job key; seeds come only from "seeds".
 bool CheckJobKey(const std::string& where, const std::string& key, Problems& problems) {
   if (key == "seed") {
-    problems.push_back(where + ".seed: seeds are set by the top-level \"seeds\", not here");
+    problems.push_back(where + ".seed: seeds are set by \"seeds\" (the sweep's, or a grid's own), not here");
     return false;
   }
   if (!Contains(JobKeys(), key)) {
@@ -193,6 +198,7 @@ struct Axis {
 struct Grid {
   std::size_t index = 0;
   std::vector<Axis> axes;  // sorted by key, so the key order in the file does not matter
+  std::vector<std::uint64_t> seeds;  // the grid's own "seeds"; empty: the sweep's
 };
 
 std::string GridName(std::size_t index) { return "grids[" + std::to_string(index) + "]"; }
@@ -207,6 +213,11 @@ bool ReadGrid(const json& object, std::size_t index, Grid& grid, Problems& probl
   grid.index = index;
   bool ok = true;
   for (auto it = object.begin(); it != object.end(); ++it) {
+    if (it.key() == "seeds") {  // e.g. more seeds for the reference than for the rest
+      grid.seeds = SeedsFrom(*it, where + ".seeds", problems);
+      ok = ok && !grid.seeds.empty();
+      continue;
+    }
     if (!CheckJobKey(where, it.key(), problems)) {
       ok = false;
       continue;
@@ -327,8 +338,11 @@ class JobProblemLog {
 std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& grids,
                                const std::vector<std::uint64_t>& seeds, bool seeds_valid,
                                Problems& problems) {
+  const auto seeds_of = [&](const Grid& grid) -> const std::vector<std::uint64_t>& {
+    return grid.seeds.empty() ? seeds : grid.seeds;
+  };
   std::size_t total = 0;
-  for (const Grid& grid : grids) total = std::min(total + CombinationCount(grid) * seeds.size(), kMaxJobs + 1);
+  for (const Grid& grid : grids) total = std::min(total + CombinationCount(grid) * seeds_of(grid).size(), kMaxJobs + 1);
   if (total > kMaxJobs) {
     problems.push_back("grids: more than " + std::to_string(kMaxJobs) + " jobs");
     return {};
@@ -340,7 +354,7 @@ std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& gr
     for (std::size_t c = 0; c < CombinationCount(grid); ++c) {
       const json combination = Combination(grid, c);
       const std::string label = CombinationLabel(grid.index, combination);
-      for (const std::uint64_t seed : seeds) {
+      for (const std::uint64_t seed : seeds_of(grid)) {
         json object = defaults;
         object.update(combination);
         object["seed"] = seed;
@@ -356,7 +370,7 @@ std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& gr
                                    (it->second == label ? " (a value listed twice)" : ""));
       }
     }
-    log.AppendTo(problems, seeds.size(), seeds_valid);
+    log.AppendTo(problems, seeds_of(grid).size(), seeds_valid || !grid.seeds.empty());
   }
   return jobs;
 }

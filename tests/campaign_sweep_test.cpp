@@ -105,6 +105,18 @@ TEST(SweepExpansion, SeedsAsAListKeepTheirOrder) {
   EXPECT_EQ(def.jobs[2].seed, 3u);
 }
 
+TEST(SweepExpansion, AGridsOwnSeedsReplaceTheSweeps) {
+  json sweep = ValidSweep();  // seeds 1, 2
+  sweep["grids"] = json::parse(R"([{"phi": 0.7724, "seeds": 4}, {"phi": 0.7619}, {"phi": 0.7414, "seeds": [9]}])");
+  std::vector<std::uint64_t> seeds;
+  for (const JobDef& job : ParseSweep(sweep).jobs) seeds.push_back(job.seed);
+  EXPECT_EQ(seeds, (std::vector<std::uint64_t>{1, 2, 3, 4, 1, 2, 9}));
+  for (const json& bad : {json(0), json::array(), json("many"), json::parse("[1, 1]")}) {
+    sweep["grids"][0]["seeds"] = bad;
+    EXPECT_TRUE(Has(ProblemsOf(sweep), "grids[0].seeds")) << bad;
+  }
+}
+
 TEST(SweepExpansion, GridValuesOverrideDefaults) {
   json sweep = ValidSweep();
   sweep["defaults"]["velocity_iterations"] = 10;
@@ -225,7 +237,7 @@ TEST(SweepErrors, GridKeyThatIsNoJobKeyOrIsTheSeed) {
   sweep["grids"] = json::parse(R"([{"phi": 0.7724}, {"phii": [0.7724], "seed": [1, 2]}])");
   const std::string problems = ProblemsOf(sweep);
   EXPECT_TRUE(Has(problems, "grids[1].phii: not a job key"));
-  EXPECT_TRUE(Has(problems, "grids[1].seed: seeds are set by the top-level \"seeds\""));
+  EXPECT_TRUE(Has(problems, "grids[1].seed: seeds are set by \"seeds\""));
 }
 
 TEST(SweepErrors, DefaultsKeyThatIsNoJobKeyOrIsTheSeed) {
@@ -233,7 +245,7 @@ TEST(SweepErrors, DefaultsKeyThatIsNoJobKeyOrIsTheSeed) {
   sweep["defaults"]["seed"] = 4;
   sweep["defaults"]["mu_pb"] = 0.3;
   const std::string problems = ProblemsOf(sweep);
-  EXPECT_TRUE(Has(problems, "defaults.seed: seeds are set by the top-level"));
+  EXPECT_TRUE(Has(problems, "defaults.seed: seeds are set by \"seeds\""));
   EXPECT_TRUE(Has(problems, "defaults.mu_pb: not a job key"));
   EXPECT_EQ(CountOf(problems, "mu_pb"), 1u);  // not repeated by every job
   sweep["defaults"] = json::array();

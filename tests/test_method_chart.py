@@ -44,7 +44,7 @@ SWEEP = {
                  "record_every": 0.1},
     "seeds": 3,
     "grids": [
-        {"mu_d_pb": [0.36, 0.05]},
+        {"mu_d_pb": [0.36, 0.05], "seeds": [1, 2, 3]},
         {"mu_d_pb": [0.36, 0.05], "velocity_iterations": [5, 10]},
         {"mu_d_pb": [0.36, 0.05], "velocity_iterations": 10, "position_iterations": [3]},
         {"mu_d_pb": [0.36, 0.05], "velocity_iterations": 10, "position_iterations": 10,
