@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -428,11 +429,29 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
       {"phi_frictionless", 14 * 3}, {"phi_frictionless_reduced", 8},
       {"mu_d", 14 * 3},           {"mu_d_reduced", 8},
       {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
-      {"demo", 3 * 2}};
+      {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420}};
   for (const auto& [name, count] : jobs) {
     SCOPED_TRACE(name);
     const SweepDef def = ReadSweepFile(kSweepsDir + "/" + name + ".json");
     EXPECT_EQ(def.jobs.size(), count);
+  }
+}
+
+TEST(SweepFiles, MethodSweepsPinTheReferenceToThePapersMethod) {
+  // The chart measures against dt 0.001 and 100/100 iterations whatever the defaults are: both
+  // method sweeps must say so themselves, in both regimes, with 10 seeds each.
+  for (const char* name : {"method", "method_reduced"}) {
+    SCOPED_TRACE(name);
+    std::map<double, int> reference_runs;
+    for (const JobDef& job : ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json").jobs) {
+      const MethodDef& m = job.method;
+      if (m.dt == 0.001 && m.velocity_iterations == 100 && m.position_iterations == 100 &&
+          m.intruder_hold == IntruderHold::kJoint && !m.sleeping && m.restitution_threshold == 0.0)
+        ++reference_runs[job.mu_d_pb];
+      EXPECT_TRUE(std::abs(m.record_interval * m.dt - 0.1) < 1e-9 || (m.record_interval == 1 && m.dt >= 0.1))
+          << "every run samples every 0.1 time units, or every step at a larger dt: dt " << m.dt;
+    }
+    EXPECT_EQ(reference_runs, (std::map<double, int>{{0.05, 10}, {0.36, 10}}));
   }
 }
 
