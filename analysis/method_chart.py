@@ -22,9 +22,11 @@ Definitions (what the table and charts show):
   cost        mean over the setting's runs of wall_seconds / (steps_done * dt), in ms of one core
               per simulated time unit sqrt(d/g).
   deviation   of a statistic s in {mean_force, stuck_fraction, creep_velocity, waiting_time}
-              (the runs' analysis attrs): |mean over the setting's runs - mean over the reference's|
+              (the runs' analysis attrs): |mean over the seeds both ran of (setting - reference)|
               / noise floor, the noise floor being the seed-to-seed standard deviation (ddof 1) of
-              the reference's runs. Of a PDF (force, velocity): the L1 distance (sum |p - q| dx)
+              all the reference's runs; its error is the std of those differences / sqrt(n), in
+              noise floors. With fewer than 2 shared seeds: |mean of the setting's runs - mean
+              of the reference's| / noise floor, without an error. Of a PDF (force, velocity): the L1 distance (sum |p - q| dx)
               between the setting's seed-pooled PDF (the mean of its runs' densities) and the
               reference's, over the noise floor = the mean pairwise L1 distance between the
               reference's seeds. NaN values (no sticks) are left out; a statistic whose reference
@@ -657,16 +659,17 @@ def reason_summary(runs):
     return "; ".join(parts) or "no reason given"
 
 
-def paired_error(analysed, name, floor):
-    """The standard error of the deviation, in noise floors, from the per-seed differences to the
-    reference: a seed is a packing, and the same packing under two methods gives strongly
-    correlated statistics, so the differences vary far less than the seeds do. NaN below 2
-    shared seeds."""
+def paired_deviation(analysed, name, floor):
+    """(deviation, its standard error), in noise floors, from the differences to the reference
+    on the seeds both ran: a seed is a packing, and the same packing under two methods gives
+    strongly correlated statistics, so the differences vary far less than the seeds do.
+    (NaN, NaN) below 2 shared seeds."""
     differences = [r.stats[name] - floor.by_seed[r.seed] for r in analysed
                    if r.seed in floor.by_seed and np.isfinite(r.stats.get(name, math.nan))]
     if len(differences) < 2:
-        return math.nan
-    return float(np.std(differences, ddof=1) / math.sqrt(len(differences)) / floor.floor)
+        return math.nan, math.nan
+    return (abs(float(np.mean(differences))) / floor.floor,
+            float(np.std(differences, ddof=1) / math.sqrt(len(differences)) / floor.floor))
 
 
 def evaluate(setting, regime, floors):
@@ -690,8 +693,9 @@ def evaluate(setting, regime, floors):
         row.values[name] = float(values.mean()) if values.size else math.nan
         f = floors.get(name) if floors else None
         if f is not None and f.usable and values.size:
-            row.deviations[name] = abs(row.values[name] - f.mean) / f.floor
-            row.errors[name] = paired_error(analysed, name, f)
+            row.deviations[name], row.errors[name] = paired_deviation(analysed, name, f)
+            if not np.isfinite(row.deviations[name]):  # too few shared seeds: means of all runs
+                row.deviations[name] = abs(row.values[name] - f.mean) / f.floor
         else:
             row.deviations[name] = math.nan
     for name in PDFS:
@@ -798,8 +802,8 @@ def deviation_cell(row, name, regime):
 def write_table(regimes, verdict, missing_lines, path):
     lines = ["# Method campaign: accuracy against cost", ""]
     lines += [
-        "Deviations are |setting mean − reference mean| / noise floor (the reference's "
-        "seed-to-seed standard deviation); for the PDFs, the L1 distance between seed-pooled "
+        "Deviations are |mean per-seed difference to the reference| / noise floor (the "
+        "reference's seed-to-seed standard deviation); for the PDFs, the L1 distance between seed-pooled "
         "PDFs over the mean pairwise L1 distance between the reference's seeds. **Bold**: above "
         "1, outside the noise floor. `n/u`: the statistic has no usable noise floor in this "
         "regime; `n/a`: the setting has no finite value (no sticks); `(k)`: only k runs had a "
@@ -809,8 +813,8 @@ def write_table(regimes, verdict, missing_lines, path):
         "",
         "Every setting runs the reference's seeds, that is the same packings. A packing fixes "
         "much of a short run (mean force and stuck fraction correlate 0.9–1.0 between methods "
-        "on the same seed), so a deviation is the mean of per-seed differences, and `± e` is "
-        "its standard error from their spread (std / √n, in noise floors): a deviation of 1.2 "
+        "on the same seed), so a deviation is the mean of the per-seed differences on the seeds both ran, and `± e` "
+        "is its standard error from their spread (std / √n, in noise floors): a deviation of 1.2 "
         "± 0.1 is a real bias, one of 1.2 ± 0.6 may be chance. The noise floor itself, from n "
         "reference seeds, is uncertain by about 1/√(2(n−1)) (±32% at 6 seeds).",
         ""]
