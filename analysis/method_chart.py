@@ -69,7 +69,7 @@ RUN_LENGTH = ("steps", "revolutions")
 
 # The resolved defaults of a job file (README "A job file"), to expand a sweep into settings.
 JOB_DEFAULTS = {
-    "dt": 0.001, "velocity_iterations": 100, "position_iterations": 100,
+    "dt": 0.001, "velocity_iterations": 5, "position_iterations": 100,
     "restitution_threshold": 0.0, "sleeping": False, "continuous": False,
     "intruder_hold": "joint", "radial_stiffness": 1e7, "record_interval": 100,
     "snapshot_interval": 0, "max_overlap": 0.1, "max_radius_error": 0.05,

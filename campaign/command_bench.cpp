@@ -53,9 +53,9 @@ LoopTimes TimeLoops(JobDef job, long long steps, long long chunk) {
 
 // Cost against grain count (Table I's range) and velocity iterations, on the paper's cell.
 int ScalingTable(long long steps) {
-  std::printf("ms per step (%lld steps each, after packing), reference method but velocity iterations:\n", steps);
+  std::printf("ms per step (%lld steps each, after packing), default method but velocity iterations:\n", steps);
   std::printf("%7s %7s", "phi", "grains");
-  const int iterations[] = {10, 30, 100};
+  const int iterations[] = {5, 10, 30, 100};
   for (int vi : iterations) std::printf(" %9s", ("vi " + std::to_string(vi)).c_str());
   std::printf(" %9s\n", "contacts");
   for (double phi : {0.6480, 0.6998, 0.7414, 0.7724, 0.7824}) {
@@ -122,7 +122,7 @@ int SavePointCost(long long steps, long long chunk) {
 int BenchCommand(long long steps, long long chunk, bool scaling, bool save_points) {
   if (scaling) return ScalingTable(steps);
   if (save_points) return SavePointCost(steps, chunk);
-  JobDef job;  // the reference scene: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0, paper's method
+  JobDef job;  // the reference scene: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0
   std::printf("reference scene, phi %.4f, %lld steps per loop, alternating every %lld steps\n",
               job.phi, steps, chunk);
   std::printf("%10s %14s %14s %8s %9s\n", "vel. iter", "product ms/st", "bare ms/st", "ratio", "contacts");

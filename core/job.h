@@ -18,7 +18,9 @@ enum class IntruderHold {
 
 struct MethodDef {
   double dt = 0.001;                      // time units
-  int velocity_iterations = 100;          // the paper's "typically 100"
+  // 5, not the paper's "typically 100": the method campaign (README, "Speed against accuracy")
+  // found it within the noise floor of 100 in both regimes at a tenth of the cost.
+  int velocity_iterations = 5;
   int position_iterations = 100;          // stops early once overlaps are within 3 b2_linearSlop
   double restitution_threshold = 0.0;     // d per time unit; Box2D's default 1.0 would switch e off
   bool sleeping = false;                  // Box2D island sleeping

@@ -27,12 +27,13 @@ std::string ProblemsWith(const std::string& key, const json& value) {
   return ProblemsOf(j);
 }
 
-TEST(JobJson, DefaultsAreThePapers) {
+TEST(JobJson, DefaultsAreThePapersButFiveVelocityIterations) {
   const JobDef job = JobFromJson(ValidJob());
   EXPECT_EQ(job.counts.large, 292);
   EXPECT_EQ(job.counts.small, 805);
   EXPECT_EQ(job.method.dt, 0.001);
-  EXPECT_EQ(job.method.velocity_iterations, 100);
+  EXPECT_EQ(job.method.velocity_iterations, 5);  // the method campaign's choice
+  EXPECT_EQ(job.method.position_iterations, 100);
   EXPECT_EQ(job.method.record_interval, 100);
   EXPECT_EQ(job.method.intruder_hold, IntruderHold::kJoint);
 }
