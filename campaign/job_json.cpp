@@ -139,9 +139,10 @@ JobDef JobFromJson(const json& j) {
   const bool has_record_every = r.Find("record_every");
   double record_every = 0.0;
   r.Number("record_every", record_every);
+  const bool record_every_in_range = record_every > 0.0 && record_every <= 1.0e6;
   if (has_record_every && r.Find("record_interval"))
     problems.push_back("record_every/record_interval: give at most one sampling interval");
-  else if (has_record_every && !(record_every > 0.0 && record_every <= 1.0e6))
+  else if (has_record_every && !record_every_in_range)
     problems.push_back("record_every: must be > 0 and at most 1e6 time units");
   r.Integer("snapshot_interval", m.snapshot_interval);
   r.Integer("save_interval", m.save_interval);
@@ -163,7 +164,7 @@ JobDef JobFromJson(const json& j) {
       c.Number("intruder_orbit_radius", job.cell.intruder_orbit_radius);
     }
   }
-  if (has_record_every && record_every > 0.0 && record_every <= 1.0e6 && m.dt > 0.0)
+  if (has_record_every && record_every_in_range && m.dt > 0.0)
     m.record_interval = static_cast<int>(std::clamp(std::llround(record_every / m.dt), 1LL, 1000000000LL));
   if (has_revolutions && revolutions > 0.0 && m.dt > 0.0) job.steps = StepsForRevolutions(revolutions, m.dt);
   if (has_steps == has_revolutions || (has_revolutions && !(revolutions > 0.0))) job.steps = 1;  // reported
