@@ -1,11 +1,30 @@
-"""What the Python test scripts share: writing a dataset the archive's way, counting checks,
-and telling a real PNG from an empty or broken file."""
+"""What the Python test scripts share: their work folder, writing a dataset the archive's way,
+counting checks, and telling a real PNG from an empty or broken file."""
 
+import contextlib
 import os
+import shutil
+import sys
+import tempfile
 
 import numpy as np
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
+
+
+@contextlib.contextmanager
+def work_folder(prefix):
+    """The folder a script writes into: --keep DIR's, left in place, else a temporary one."""
+    if "--keep" in sys.argv:
+        keep = sys.argv[sys.argv.index("--keep") + 1]
+        os.makedirs(keep, exist_ok=True)
+        yield keep
+        return
+    work = tempfile.mkdtemp(prefix=prefix)
+    try:
+        yield work
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
 
 
 def dataset(group, name, data, unit, dtype=None):

@@ -16,16 +16,14 @@ import importlib.util
 import json
 import math
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 
 import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # script_checks beside this file
-from script_checks import Results, dataset, png_ok  # noqa: E402
+from script_checks import Results, work_folder, dataset, png_ok  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FIGURES = os.path.join(ROOT, "analysis", "figures")
@@ -260,13 +258,8 @@ def load_figures_module():
 
 
 def main():
-    keep = None
-    if "--keep" in sys.argv:
-        keep = sys.argv[sys.argv.index("--keep") + 1]
-        os.makedirs(keep, exist_ok=True)
-    work = keep or tempfile.mkdtemp(prefix="stickslip_figures_")
     results = Results()
-    try:
+    with work_folder("stickslip_figures_") as work:
         print("launcher")
         results.check(os.access(FIGURES, os.X_OK), "analysis/figures is executable")
         proc = subprocess.run([FIGURES, "--help"], capture_output=True, text=True, timeout=120)
@@ -367,9 +360,6 @@ def main():
         proc = run_figures(empty, os.path.join(work, "empty"))
         results.check(proc.returncode == 0 and "Traceback" not in proc.stderr,
                       "an archive with no runs: no crash")
-    finally:
-        if keep is None:
-            shutil.rmtree(work, ignore_errors=True)
     print(f"{results.passed} passed, {results.failed} failed")
     return 1 if results.failed else 0
 

@@ -22,13 +22,12 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 
 import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # script_checks beside this file
-from script_checks import Results, dataset, png_ok  # noqa: E402
+from script_checks import Results, work_folder, dataset, png_ok  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CHART = os.path.join(ROOT, "analysis", "method_chart")
@@ -263,13 +262,8 @@ def value(cell):
 
 
 def main():
-    keep = None
-    if "--keep" in sys.argv:
-        keep = sys.argv[sys.argv.index("--keep") + 1]
-        os.makedirs(keep, exist_ok=True)
-    work = keep or tempfile.mkdtemp(prefix="stickslip_method_chart_")
     results = Results()
-    try:
+    with work_folder("stickslip_method_chart_") as work:
         print("launcher")
         results.check(os.access(CHART, os.X_OK), "analysis/method_chart is executable")
         proc = subprocess.run([CHART, "--help"], capture_output=True, text=True, timeout=120)
@@ -399,9 +393,6 @@ def main():
         proc = run_chart(folder, out)
         check_outputs(results, "a broken run file in the folder", proc, out)
         results.check("cannot open" in proc.stderr, "a broken run file: skipped with a note")
-    finally:
-        if keep is None:
-            shutil.rmtree(work, ignore_errors=True)
     print(f"{results.passed} passed, {results.failed} failed")
     return 1 if results.failed else 0
 
