@@ -1,5 +1,7 @@
 #include "campaign/checkpoint_file.h"
 
+#include <stdexcept>
+
 #include "campaign/atomic_file.h"
 #include "campaign/h5file.h"
 #include "campaign/job_json.h"
@@ -9,7 +11,9 @@ namespace ss {
 
 namespace {
 
-constexpr int kCheckpointFormat = 1;
+// 2: warm-start impulses of contacts and joints (core/warm_start.h). A format-1 checkpoint is
+// refused as unknown, and its run starts over.
+constexpr int kCheckpointFormat = 2;
 
 // Bodies as an [n, 6] float table: x, y, angle, vx, vy, omega.
 std::vector<float> Flatten(const std::vector<BodyState>& bodies) {
@@ -28,6 +32,43 @@ std::vector<BodyState> Unflatten(const std::vector<float>& v) {
   return bodies;
 }
 
+// Contacts as an [n, 5] int64 table (fixture_a, fixture_b, points, id0, id1) and an [n, 4] float
+// table (normal0, tangent0, normal1, tangent1).
+void WriteContacts(h5::Group& root, const std::vector<ContactImpulse>& contacts) {
+  std::vector<std::int64_t> keys;
+  std::vector<float> impulses;
+  for (const ContactImpulse& c : contacts) {
+    keys.insert(keys.end(), {c.fixture_a, c.fixture_b, c.points, c.id[0], c.id[1]});
+    impulses.insert(impulses.end(), {c.normal[0], c.tangent[0], c.normal[1], c.tangent[1]});
+  }
+  root.WriteDataset("contact_keys", keys, "1", {contacts.size(), 5});
+  root.WriteDataset("contact_impulses", impulses, "m d/sqrt(d/g)", {contacts.size(), 4});
+}
+
+std::vector<ContactImpulse> ReadContacts(const h5::Group& root) {
+  const auto keys = root.ReadInt64s("contact_keys");
+  const auto impulses = root.ReadFloats("contact_impulses");
+  const std::size_t n = keys.size() / 5;
+  if (keys.size() != 5 * n || impulses.size() != 4 * n) throw std::runtime_error("contact tables of unequal length");
+  std::vector<ContactImpulse> contacts(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int64_t* k = &keys[5 * i];
+    const float* f = &impulses[4 * i];
+    if (k[2] < 0 || k[2] > 2) throw std::runtime_error("a contact with more than two points");
+    ContactImpulse& c = contacts[i];
+    c.fixture_a = static_cast<std::uint32_t>(k[0]);
+    c.fixture_b = static_cast<std::uint32_t>(k[1]);
+    c.points = static_cast<std::int32_t>(k[2]);
+    c.id[0] = static_cast<std::uint32_t>(k[3]);
+    c.id[1] = static_cast<std::uint32_t>(k[4]);
+    c.normal[0] = f[0];
+    c.tangent[0] = f[1];
+    c.normal[1] = f[2];
+    c.tangent[1] = f[3];
+  }
+  return contacts;
+}
+
 }  // namespace
 
 void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state) {
@@ -44,6 +85,8 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     root.WriteDataset("grains", Flatten(state.world.grains), "d, rad, d/sqrt(d/g), rad/sqrt(d/g)",
                       {state.world.grains.size(), 6});
     root.WriteDataset("grain_radius", state.world.grain_radius, "d");
+    WriteContacts(root, state.world.contacts);
+    root.WriteDataset("joint_impulses", state.world.joint_impulses, "m d/sqrt(d/g)");
     WriteSeriesGroup(root, state.series);
     WriteSnapshotsGroup(root, state.snapshots);
     file.Close();
@@ -78,10 +121,16 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
     const auto intruder = Unflatten(root.ReadFloats("intruder"));
     state.world.grains = Unflatten(root.ReadFloats("grains"));
     state.world.grain_radius = root.ReadDoubles("grain_radius");
+    state.world.contacts = ReadContacts(root);
+    state.world.joint_impulses = root.ReadFloats("joint_impulses");
     state.series = ReadSeriesGroup(root);
     state.snapshots = ReadSnapshotsGroup(root);
     const std::size_t n = static_cast<std::size_t>(job.counts.total());
+    // core/warm_start.h: 3 floats for the hold's joint, 4 per basal friction joint.
+    const std::size_t joint_floats = (job.method.intruder_hold == IntruderHold::kJoint ? 3 : 0) +
+                                     (job.method.basal_friction == BasalFrictionModel::kImplicit ? 4 * n : 0);
     if (intruder.size() != 1 || state.world.grains.size() != n || state.world.grain_radius.size() != n ||
+        state.world.joint_impulses.size() != joint_floats ||
         state.series.step.empty() || state.series.step.back() > state.world.step ||
         state.world.step <= 0 || state.world.step >= job.steps) {
       *problem = path + " is inconsistent with its job";

@@ -92,7 +92,7 @@ const std::vector<std::string>& JobKeys() {
   static const std::vector<std::string> keys = {
       "phi", "mu_d_pb", "mu_s_pb", "seed", "steps", "revolutions", "dt", "velocity_iterations",
       "position_iterations", "restitution_threshold", "sleeping", "continuous", "intruder_hold",
-      "radial_stiffness", "record_interval", "record_every", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
+      "radial_stiffness", "intruder_spin", "basal_friction", "record_interval", "record_every", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
       "n_large", "n_small", "cell"};
   return keys;
 }
@@ -133,6 +133,16 @@ JobDef JobFromJson(const json& j) {
     else r.Wrong("intruder_hold", "\"joint\" or \"spring\"");
   }
   r.Number("radial_stiffness", m.radial_stiffness);
+  if (const json* spin = r.Find("intruder_spin")) {
+    if (*spin == "fixed") m.intruder_spin = IntruderSpin::kFixed;
+    else if (*spin == "free") m.intruder_spin = IntruderSpin::kFree;
+    else r.Wrong("intruder_spin", "\"fixed\" or \"free\"");
+  }
+  if (const json* model = r.Find("basal_friction")) {
+    if (*model == "paper") m.basal_friction = BasalFrictionModel::kPaper;
+    else if (*model == "implicit") m.basal_friction = BasalFrictionModel::kImplicit;
+    else r.Wrong("basal_friction", "\"paper\" or \"implicit\"");
+  }
   r.Integer("record_interval", m.record_interval);
   // record_every (time units) is the interval for comparing runs at different dt; it resolves to
   // record_interval steps, like revolutions to steps, so the job's id holds only the steps.
@@ -200,7 +210,8 @@ json CanonicalJson(const JobDef& job) {
       {"steps", job.steps}, {"dt", m.dt}, {"velocity_iterations", m.velocity_iterations},
       {"position_iterations", m.position_iterations}, {"restitution_threshold", m.restitution_threshold},
       {"sleeping", m.sleeping}, {"continuous", m.continuous}, {"intruder_hold", ToString(m.intruder_hold)},
-      {"radial_stiffness", m.radial_stiffness}, {"record_interval", m.record_interval},
+      {"radial_stiffness", m.radial_stiffness}, {"intruder_spin", ToString(m.intruder_spin)},
+      {"basal_friction", ToString(m.basal_friction)}, {"record_interval", m.record_interval},
       {"snapshot_interval", m.snapshot_interval}, {"save_interval", m.save_interval},
       {"max_overlap", job.monitor.max_overlap},
       {"max_radius_error", job.monitor.max_radius_error}, {"n_large", job.counts.large},

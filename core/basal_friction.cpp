@@ -7,7 +7,7 @@
 namespace ss {
 
 BasalFriction MakeBasalFriction(double mu_d_pb, double mu_s_pb, double dt) {
-  return {mu_d_pb, mu_s_pb * kGravity * dt};
+  return {mu_d_pb, mu_s_pb, mu_s_pb * kGravity * dt};
 }
 
 void ApplyBasalFriction(const BasalFriction& friction, const std::vector<b2Body*>& grains,
@@ -23,6 +23,24 @@ void ApplyBasalFriction(const BasalFriction& friction, const std::vector<b2Body*
     } else if (speed2 > 0.0f) {
       grain->SetLinearVelocity(b2Vec2_zero);
     }
+  }
+}
+
+void SetBasalFrictionLimits(const BasalFriction& friction, const std::vector<b2FrictionJoint*>& joints,
+                            const std::vector<b2Body*>& grains, const std::vector<double>& mass, float inv_dt) {
+  // A saturated joint's impulse sits on its limit to float round-off; 1e-3 keeps that apart
+  // from a joint that held its grain.
+  constexpr float kHeldBelow = 1.0f - 1e-3f;
+  const float threshold2 = static_cast<float>(friction.v_threshold * friction.v_threshold);
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    b2FrictionJoint* joint = joints[i];
+    const float last_limit = joint->GetMaxForce();
+    // A zero limit (mu_d_pb 0, or a new joint) holds nothing, so there speed alone says "at rest".
+    const bool at_rest = last_limit > 0.0f
+                             ? joint->GetReactionForce(inv_dt).Length() < kHeldBelow * last_limit
+                             : grains[i]->GetLinearVelocity().LengthSquared() <= threshold2;
+    const double mu = at_rest ? friction.mu_s : friction.mu_d;
+    joint->SetMaxForce(static_cast<float>(mu * mass[i] * kGravity));
   }
 }
 

@@ -15,6 +15,12 @@ const char* ToString(IntruderHold hold) {
   return hold == IntruderHold::kJoint ? "joint" : "spring";
 }
 
+const char* ToString(IntruderSpin spin) { return spin == IntruderSpin::kFixed ? "fixed" : "free"; }
+
+const char* ToString(BasalFrictionModel model) {
+  return model == BasalFrictionModel::kPaper ? "paper" : "implicit";
+}
+
 namespace {
 
 bool Positive(double x) { return std::isfinite(x) && x > 0.0; }

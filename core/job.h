@@ -16,6 +16,18 @@ enum class IntruderHold {
   kSpring,  // explicit radial spring of stiffness MethodDef::radial_stiffness (the paper's wording)
 };
 
+// How the base's friction acts on the grains (core/basal_friction.h says what each does).
+enum class BasalFrictionModel {
+  kPaper,     // the paper's rule, applied before each step: mu_d force, or stop below v' = mu_s g dt
+  kImplicit,  // a b2FrictionJoint per grain, solved with the contacts: Coulomb stick and slip
+};
+
+// Whether the intruder may turn about its own centre as contacts rub it.
+enum class IntruderSpin {
+  kFixed,  // no spin: in the experiment the intruder is a rod fixed to the pusher arm (the default)
+  kFree,   // a free disk on its circle, as a Box2D body held at its centre would be
+};
+
 struct MethodDef {
   double dt = 0.001;                      // time units
   // 5, not the paper's "typically 100": the method campaign (README, "Speed against accuracy")
@@ -27,10 +39,13 @@ struct MethodDef {
   bool continuous = false;                // Box2D continuous collision against the walls
   IntruderHold intruder_hold = IntruderHold::kJoint;
   double radial_stiffness = 1.0e7;        // m g / d, for IntruderHold::kSpring
+  IntruderSpin intruder_spin = IntruderSpin::kFixed;
+  BasalFrictionModel basal_friction = BasalFrictionModel::kPaper;
   int record_interval = 100;              // steps between recorded samples
   int snapshot_interval = 0;              // steps between grain snapshots; 0 = none
-  // Steps between save points, where the world is rebuilt from its captured state and may be
-  // saved to disk (core/run_state.h says why); 0 = none. 100 time units at the default dt.
+  // Steps between save points, where the world is rebuilt from its captured state, warm-start
+  // impulses included, and may be saved to disk (core/run_state.h says why); 0 = none. 100 time
+  // units at the default dt.
   std::int64_t save_interval = 100000;
 };
 
@@ -59,5 +74,7 @@ std::int64_t StepsForRevolutions(double revolutions, double dt);
 std::vector<std::string> ValidateJob(const JobDef& job);
 
 const char* ToString(IntruderHold hold);
+const char* ToString(IntruderSpin spin);
+const char* ToString(BasalFrictionModel model);
 
 }  // namespace ss

@@ -1,12 +1,17 @@
 // Everything a run needs to go on bit for bit from a save point: the bodies' float state in
-// creation order, the step, the unwrapped intruder angle, and what was recorded so far.
+// creation order, the solver's warm-start impulses, the step, the unwrapped intruder angle, and
+// what was recorded so far.
 //
 // Save Point Notes
-// Box2D keeps warm-start impulses and contact caches that no public API can save. So at every
-// save point the run rebuilds its world from the captured state, whether or not it stops there:
-// a run resumed from a saved state and one that never stopped then take the same path, bit for
-// bit (same binary, same creation order). Save points shape the trajectory, which is why their
-// spacing, MethodDef::save_interval, is part of a job's identity.
+// Box2D's broad-phase tree, contact list order and contact caches cannot be restored through any
+// public API, so a world restored from a file would not continue like the one that saved it. So at
+// every save point the run rebuilds its world from the captured state, whether or not it stops
+// there: a run resumed from a saved state and one that never stopped then take the same path, bit
+// for bit (same binary, same creation order). The rebuild carries the warm-start impulses of every
+// contact and joint (core/warm_start.h), so the force network of a jammed pack goes on; what
+// changes is only the order in which the solver visits the contacts. Save points thus still shape
+// the trajectory slightly, which is why their spacing, MethodDef::save_interval, is part of a
+// job's identity.
 #pragma once
 
 #include <cstdint>
@@ -14,6 +19,7 @@
 
 #include "core/scene.h"
 #include "core/series.h"
+#include "core/warm_start.h"
 
 namespace ss {
 
@@ -23,6 +29,8 @@ struct WorldState {
   BodyState intruder;
   std::vector<BodyState> grains;
   std::vector<double> grain_radius;  // d
+  std::vector<ContactImpulse> contacts;  // touching contacts' warm-start impulses
+  std::vector<float> joint_impulses;     // CaptureJointImpulses, in the scene's joint order
 };
 
 struct RunState {

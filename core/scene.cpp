@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/units.h"
+#include "core/warm_start.h"
 
 namespace ss {
 
@@ -14,13 +15,14 @@ FixtureFriction FixtureFrictionForTableII() {
 
 namespace {
 
-void SetContactMaterial(b2FixtureDef& def, double friction, const MethodDef& method) {
+void SetContactMaterial(b2FixtureDef& def, double friction, const MethodDef& method, std::uint32_t index) {
+  def.userData.pointer = index;
   def.friction = static_cast<float>(friction);
   def.restitution = static_cast<float>(kRestitution);
   def.restitutionThreshold = static_cast<float>(method.restitution_threshold);
 }
 
-void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method) {
+void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method, std::uint32_t& next_index) {
   const double height = ring.side * std::sqrt(3.0) / 2.0;
   const double apex = ring.apex_outward ? ring.radius + height : ring.radius - height;
   for (int i = 0; i < ring.count; ++i) {
@@ -37,13 +39,13 @@ void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method) {
     triangle.Set(v, 3);
     b2FixtureDef def;
     def.shape = &triangle;
-    SetContactMaterial(def, FixtureFrictionForTableII().wall, method);
+    SetContactMaterial(def, FixtureFrictionForTableII().wall, method, next_index++);
     walls->CreateFixture(&def);
   }
 }
 
 b2Body* AddDisk(b2World& world, const BodyState& state, double radius, double mass, double friction,
-                const MethodDef& method, bool fixed_rotation) {
+                const MethodDef& method, bool fixed_rotation, std::uint32_t index) {
   b2BodyDef body_def;
   body_def.type = b2_dynamicBody;
   body_def.position.Set(state.x, state.y);
@@ -59,7 +61,7 @@ b2Body* AddDisk(b2World& world, const BodyState& state, double radius, double ma
   b2FixtureDef def;
   def.shape = &circle;
   def.density = static_cast<float>(mass / (kPi * radius * radius));
-  SetContactMaterial(def, friction, method);
+  SetContactMaterial(def, friction, method, index);
   body->CreateFixture(&def);
   return body;
 }
@@ -91,17 +93,19 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
   scene.world = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));  // g is normal to the plane
   scene.world->SetAllowSleeping(method.sleeping);
   scene.world->SetContinuousPhysics(method.continuous);
+  PrimeTimeStep(*scene.world, static_cast<float>(method.dt));  // warm_start.h says why
 
+  std::uint32_t fixture_index = 0;
   b2BodyDef static_def;
   scene.walls = scene.world->CreateBody(&static_def);
-  AddRing(scene.walls, job.cell.inner, method);
-  AddRing(scene.walls, job.cell.outer, method);
+  AddRing(scene.walls, job.cell.inner, method, fixture_index);
+  AddRing(scene.walls, job.cell.outer, method, fixture_index);
   scene.anchor = scene.world->CreateBody(&static_def);
 
   const FixtureFriction friction = FixtureFrictionForTableII();
-  // The intruder is fixed to the pusher arm in the experiment, so it does not spin as a free disk.
-  scene.intruder = AddDisk(*scene.world, intruder, 0.5 * kIntruderDiameter, kIntruderMass,
-                           friction.intruder, method, true);
+  // By default the intruder does not spin: in the experiment it is a rod fixed to the pusher arm.
+  scene.intruder = AddDisk(*scene.world, intruder, 0.5 * kIntruderDiameter, kIntruderMass, friction.intruder,
+                           method, method.intruder_spin == IntruderSpin::kFixed, fixture_index++);
   if (method.intruder_hold == IntruderHold::kJoint) {
     b2DistanceJointDef joint;
     joint.bodyA = scene.anchor;
@@ -111,15 +115,28 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
     joint.length = joint.minLength = joint.maxLength =
         static_cast<float>(job.cell.intruder_orbit_radius);
     joint.stiffness = 0.0f;  // rigid
-    scene.world->CreateJoint(&joint);
+    scene.hold_joint = static_cast<b2DistanceJoint*>(scene.world->CreateJoint(&joint));
   }
 
   scene.grains.reserve(grains.size());
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const double r = grain_radius[i];
     scene.grains.push_back(AddDisk(*scene.world, grains[i], r, kGrainDensity * kPi * r * r,
-                                   friction.grain, method, false));
+                                   friction.grain, method, false, fixture_index++));
     scene.grain_mass.push_back(scene.grains.back()->GetMass());
+  }
+  if (method.basal_friction == BasalFrictionModel::kImplicit) {
+    // The limit is set before every step (core/basal_friction.h); none about the grain's spin.
+    for (b2Body* grain : scene.grains) {
+      b2FrictionJointDef def;
+      def.bodyA = scene.anchor;
+      def.bodyB = grain;
+      def.localAnchorA.SetZero();  // A is static: its anchor enters neither mass nor velocity
+      def.localAnchorB.SetZero();  // at the grain's centre, so friction exerts no torque
+      def.maxForce = 0.0f;
+      def.maxTorque = 0.0f;
+      scene.basal_joints.push_back(static_cast<b2FrictionJoint*>(scene.world->CreateJoint(&def)));
+    }
   }
   return scene;
 }

@@ -24,7 +24,13 @@ Simulation::Simulation(const JobDef& job, const WorldState& state)
       scene_(BuildScene(job, state.intruder, state.grains, state.grain_radius)),
       basal_(MakeBasalFriction(job.mu_d_pb, job.mu_s_pb, job.method.dt)),
       step_(state.step),
-      theta_intruder_(state.theta_intruder) {}
+      theta_intruder_(state.theta_intruder) {
+  RestoreJointImpulses(scene_, state.joint_impulses);
+  if (!state.contacts.empty()) {
+    restorer_ = std::make_unique<ContactImpulseRestorer>(state.contacts);
+    scene_.world->SetContactListener(restorer_.get());
+  }
+}
 
 WorldState Simulation::Capture() const {
   WorldState state;
@@ -36,6 +42,9 @@ WorldState Simulation::Capture() const {
     state.grains.push_back(CaptureBody(g));
     state.grain_radius.push_back(g->GetFixtureList()->GetShape()->m_radius);
   }
+  // Before its first step a rebuilt world holds no contacts yet: it is still the saved state.
+  state.contacts = restorer_ ? restorer_->contacts() : CaptureContactImpulses(*scene_.world);
+  state.joint_impulses = CaptureJointImpulses(scene_);
   return state;
 }
 
@@ -69,10 +78,19 @@ void Simulation::UpdateIntruderAngle() {
 }
 
 void Simulation::Step() {
-  ApplyBasalFriction(basal_, scene_.grains, scene_.grain_mass);
-  ApplyDrive();
   const MethodDef& m = job_.method;
-  scene_.world->Step(static_cast<float>(m.dt), m.velocity_iterations, m.position_iterations);
+  const float dt = static_cast<float>(m.dt);
+  if (m.basal_friction == BasalFrictionModel::kPaper) {
+    ApplyBasalFriction(basal_, scene_.grains, scene_.grain_mass);
+  } else {
+    SetBasalFrictionLimits(basal_, scene_.basal_joints, scene_.grains, scene_.grain_mass, 1.0f / dt);
+  }
+  ApplyDrive();
+  scene_.world->Step(dt, m.velocity_iterations, m.position_iterations);
+  if (restorer_) {  // the rebuilt world's contacts now hold the saved impulses
+    scene_.world->SetContactListener(nullptr);
+    restorer_.reset();
+  }
   ++step_;
   UpdateIntruderAngle();
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include "core/basal_friction.h"
 #include "core/job.h"
@@ -49,6 +50,8 @@ class Simulation {
   JobDef job_;
   Scene scene_;
   BasalFriction basal_;
+  // Set only until the first step of a world rebuilt from a save point.
+  std::unique_ptr<ContactImpulseRestorer> restorer_;
   std::int64_t step_ = 0;
   double theta_intruder_ = 0.0;  // unwrapped
 };

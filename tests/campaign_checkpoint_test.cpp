@@ -65,6 +65,20 @@ TEST_F(CheckpointTest, RoundTripIsExact) {
   }
   EXPECT_EQ(read->series.kinetic_energy, saved.series.kinetic_energy);
   EXPECT_EQ(read->series.contacts, saved.series.contacts);
+  // The solver's warm start goes through the file too (core/warm_start.h).
+  ASSERT_FALSE(saved.world.contacts.empty());
+  ASSERT_EQ(read->world.contacts.size(), saved.world.contacts.size());
+  for (std::size_t i = 0; i < saved.world.contacts.size(); ++i) {
+    const ContactImpulse &r = read->world.contacts[i], &s = saved.world.contacts[i];
+    EXPECT_EQ(r.fixture_a, s.fixture_a);
+    EXPECT_EQ(r.fixture_b, s.fixture_b);
+    EXPECT_EQ(r.points, s.points);
+    EXPECT_EQ(r.id[0], s.id[0]);
+    EXPECT_EQ(r.normal[0], s.normal[0]);
+    EXPECT_EQ(r.tangent[0], s.tangent[0]);
+  }
+  ASSERT_EQ(saved.world.joint_impulses.size(), 3u);  // the intruder's hold
+  EXPECT_EQ(read->world.joint_impulses, saved.world.joint_impulses);
 }
 
 TEST_F(CheckpointTest, ResumedFromFileAtEverySavePointIsBitIdentical) {

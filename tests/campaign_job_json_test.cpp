@@ -36,6 +36,19 @@ TEST(JobJson, DefaultsAreThePapersButFiveVelocityIterations) {
   EXPECT_EQ(job.method.position_iterations, 100);
   EXPECT_EQ(job.method.record_interval, 100);
   EXPECT_EQ(job.method.intruder_hold, IntruderHold::kJoint);
+  EXPECT_EQ(job.method.intruder_spin, IntruderSpin::kFixed);
+  EXPECT_EQ(job.method.basal_friction, BasalFrictionModel::kPaper);
+}
+
+TEST(JobJson, ModelOptionsAreReadByName) {
+  json j = ValidJob();
+  j["intruder_spin"] = "free";
+  j["basal_friction"] = "implicit";
+  const JobDef job = JobFromJson(j);
+  EXPECT_EQ(job.method.intruder_spin, IntruderSpin::kFree);
+  EXPECT_EQ(job.method.basal_friction, BasalFrictionModel::kImplicit);
+  EXPECT_EQ(CanonicalJson(job)["intruder_spin"], "free");
+  EXPECT_EQ(CanonicalJson(job)["basal_friction"], "implicit");
 }
 
 TEST(JobJson, RevolutionsBecomeSteps) {
@@ -85,6 +98,8 @@ TEST(JobJson, EveryBadFieldIsRejectedByName) {
   EXPECT_NE(ProblemsWith("restitution_threshold", -1).find("restitution_threshold:"), std::string::npos);
   EXPECT_NE(ProblemsWith("sleeping", 1).find("sleeping: expected true or false"), std::string::npos);
   EXPECT_NE(ProblemsWith("intruder_hold", "arm").find("intruder_hold: expected \"joint\" or \"spring\""), std::string::npos);
+  EXPECT_NE(ProblemsWith("intruder_spin", true).find("intruder_spin: expected \"fixed\" or \"free\""), std::string::npos);
+  EXPECT_NE(ProblemsWith("basal_friction", "explicit").find("basal_friction: expected \"paper\" or \"implicit\""), std::string::npos);
   EXPECT_NE(ProblemsWith("radial_stiffness", -3).find("radial_stiffness:"), std::string::npos);
   EXPECT_NE(ProblemsWith("max_overlap", 0).find("max_overlap:"), std::string::npos);
   EXPECT_NE(ProblemsWith("cell", json{{"inner", {{"radius", -1}}}}).find("cell.inner"), std::string::npos);
@@ -117,7 +132,8 @@ TEST(JobJson, IdIsStableAndCoversWhatChangesTheResult) {
   EXPECT_EQ(JobId(JobFromJson(by_revolutions)), JobId(JobFromJson(by_steps)));
   for (const auto& [key, value] : std::vector<std::pair<std::string, json>>{
            {"seed", 4}, {"phi", 0.7619}, {"mu_d_pb", 0.1}, {"dt", 0.002}, {"velocity_iterations", 10},
-           {"sleeping", true}, {"restitution_threshold", 1.0}, {"record_interval", 50}}) {
+           {"sleeping", true}, {"restitution_threshold", 1.0}, {"record_interval", 50},
+           {"intruder_spin", "free"}, {"basal_friction", "implicit"}}) {
     json j = ValidJob();
     j[key] = value;
     EXPECT_NE(JobId(JobFromJson(j)), JobId(a)) << key;

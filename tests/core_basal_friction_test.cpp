@@ -81,3 +81,85 @@ TEST(BasalFriction, FrictionlessBaseLetsTheDiskSlideForever) {
 
 }  // namespace
 }  // namespace ss
+
+namespace ss {
+namespace {
+
+// The implicit model (a friction joint per grain, core/basal_friction.h) against Coulomb's law.
+JobDef ImplicitLoneDiskJob(double mu_d, double mu_s, double dt) {
+  JobDef job = LoneDiskJob(mu_d, mu_s);
+  job.method.basal_friction = BasalFrictionModel::kImplicit;
+  job.method.dt = dt;
+  return job;
+}
+
+TEST(ImplicitBasalFriction, SlidingDiskStopsAfterVSquaredOverTwoMuG) {
+  for (double dt : {0.001, 0.01}) {
+    for (double mu_d : {0.36, 0.05}) {
+      Simulation sim(ImplicitLoneDiskJob(mu_d, 1.0, dt), kLoneDisk);
+      b2Body* disk = sim.scene().grains[0];
+      const double v0 = 0.5;
+      disk->SetLinearVelocity(b2Vec2(static_cast<float>(v0), 0.0f));
+      const b2Vec2 start = disk->GetPosition();
+      for (int i = 0; i < 100000 && disk->GetLinearVelocity().LengthSquared() > 0.0f; ++i) sim.Step();
+      EXPECT_EQ(disk->GetLinearVelocity().LengthSquared(), 0.0f) << "still sliding";
+      const double expected = v0 * v0 / (2.0 * mu_d * kGravity);
+      EXPECT_NEAR((disk->GetPosition() - start).Length() / expected, 1.0, 0.01) << "dt " << dt << " mu_d " << mu_d;
+    }
+  }
+}
+
+// Pushes the disk with a constant force for `time`; the displacement and the largest speed.
+double ImplicitPushedDisplacement(double force, double mu_d, double mu_s, double dt, double time, float* max_speed) {
+  Simulation sim(ImplicitLoneDiskJob(mu_d, mu_s, dt), kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  const b2Vec2 start = disk->GetPosition();
+  *max_speed = 0.0f;
+  for (int i = 0; i < static_cast<int>(std::lround(time / dt)); ++i) {
+    disk->ApplyForceToCenter(b2Vec2(static_cast<float>(force), 0.0f), true);
+    sim.Step();
+    *max_speed = std::max(*max_speed, disk->GetLinearVelocity().Length());
+  }
+  return (disk->GetPosition() - start).Length();
+}
+
+TEST(ImplicitBasalFriction, DiskPushedBelowStaticThresholdHoldsWithoutCreep) {
+  for (double dt : {0.001, 0.01}) {
+    float max_speed;
+    // Above mu_d m g, so a model without static friction would slide; below mu_s m g, so it holds.
+    const double moved = ImplicitPushedDisplacement(0.9, 0.36, 1.0, dt, 5.0, &max_speed);
+    EXPECT_EQ(max_speed, 0.0f) << "dt " << dt;
+    EXPECT_EQ(moved, 0.0) << "dt " << dt;
+  }
+}
+
+TEST(ImplicitBasalFriction, DiskPushedAboveStaticThresholdAcceleratesAgainstDynamicFriction) {
+  for (double dt : {0.001, 0.01}) {
+    const double mu_s = 1.0, mu_d = 0.36, time = 5.0, force = 1.1;
+    float max_speed;
+    const double moved = ImplicitPushedDisplacement(force, mu_d, mu_s, dt, time, &max_speed);
+    const double expected = 0.5 * (force - mu_d * kGravity) * time * time;  // m = 1
+    EXPECT_NEAR(moved / expected, 1.0, 0.01) << "dt " << dt;
+  }
+}
+
+TEST(ImplicitBasalFriction, FrictionlessBaseLetsTheDiskSlideForever) {
+  Simulation sim(ImplicitLoneDiskJob(0.0, 0.0, 0.001), kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  disk->SetLinearVelocity(b2Vec2(0.1f, 0.0f));
+  for (int i = 0; i < 1000; ++i) sim.Step();
+  EXPECT_FLOAT_EQ(disk->GetLinearVelocity().x, 0.1f);
+}
+
+TEST(ImplicitBasalFriction, ExertsNoTorque) {
+  Simulation sim(ImplicitLoneDiskJob(0.36, 1.0, 0.001), kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  disk->SetLinearVelocity(b2Vec2(0.3f, 0.0f));
+  disk->SetAngularVelocity(2.0f);
+  for (int i = 0; i < 500; ++i) sim.Step();
+  EXPECT_FLOAT_EQ(disk->GetAngularVelocity(), 2.0f) << "the paper has no rotational friction with the base";
+  EXPECT_LT(disk->GetLinearVelocity().x, 0.3f);
+}
+
+}  // namespace
+}  // namespace ss

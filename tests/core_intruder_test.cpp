@@ -7,6 +7,7 @@
 #include "core/simulation.h"
 #include "core/torsion_spring.h"
 #include "core/units.h"
+#include "test_scenes.h"
 
 namespace ss {
 namespace {
@@ -56,6 +57,31 @@ TEST(Intruder, RigidJointKeepsItOnItsCircleAndItFollowsTheDrive) {
 
 TEST(Intruder, StiffRadialSpringKeepsItNearItsCircle) {
   ExpectFollowsDriveOnCircle(IntruderHold::kSpring, 1e-3);
+}
+
+}  // namespace
+}  // namespace ss
+
+namespace ss {
+namespace {
+
+// intruder_spin: by default the intruder keeps its orientation; a free one is turned by the
+// grains rubbing past it.
+double LargestIntruderSpin(IntruderSpin spin) {
+  JobDef job = test::SmallJob(0.75, 1, 3000);
+  job.method.intruder_spin = spin;
+  Simulation sim(job);
+  double largest = 0.0;
+  while (sim.step() < job.steps) {
+    sim.Step();
+    largest = std::max(largest, std::abs(double(sim.scene().intruder->GetAngularVelocity())));
+  }
+  return largest;
+}
+
+TEST(Intruder, SpinsOnlyWhenFree) {
+  EXPECT_EQ(LargestIntruderSpin(IntruderSpin::kFixed), 0.0);
+  EXPECT_GT(LargestIntruderSpin(IntruderSpin::kFree), 1e-4);
 }
 
 }  // namespace

@@ -139,13 +139,21 @@ TEST(SavePoint, ResumedRunIsBitIdenticalToTheUninterruptedOne) {
   }
 }
 
-TEST(SavePoint, RebuildingChangesTheTrajectorySoTheSpacingIsPartOfTheJob) {
+// Found when save points dropped the warm-start impulses: a run with save points every 700 steps
+// drifted from the one without. Now only the solver's contact order may change at a rebuild, so
+// the two stay together (on this run, bit for bit); the spacing stays in the job's id because
+// in general they may not.
+TEST(SavePoint, KeepsTheRunOnItsPath) {
   JobDef job = test::SmallJob(0.75, 21, 3000);
   job.method.save_interval = 0;
   JobDef with_saves = job;
   with_saves.method.save_interval = 700;
-  EXPECT_NE(RunJob(job).series.kinetic_energy, RunJob(with_saves).series.kinetic_energy);
+  const Series a = RunJob(job).series, b = RunJob(with_saves).series;
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(a.spring_force[i], b.spring_force[i], 1e-6 * (1.0 + a.spring_force[i])) << "sample " << i;
+    EXPECT_NEAR(a.kinetic_energy[i], b.kinetic_energy[i], 1e-6 * (1e-6 + a.kinetic_energy[i])) << "sample " << i;
+  }
 }
-
 }  // namespace
 }  // namespace ss
