@@ -426,7 +426,7 @@ TEST(SweepFiles, EveryShippedFileParses) {
 TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
   const std::map<std::string, std::size_t> jobs = {
       {"phi_frictional", 14 * 3}, {"phi_frictional_reduced", 8},
-      {"phi_frictionless", 14 * 3}, {"phi_frictionless_reduced", 8},
+      {"phi_frictionless", 14 * 3}, {"phi_frictionless_reduced", 8}, {"phi_frictionless_mu_s0", 3},
       {"mu_d", 14 * 3},           {"mu_d_reduced", 8},
       {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
       {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420}};
@@ -469,12 +469,35 @@ TEST(SweepFiles, DemoTakesAFewMinutesOnTwoCores) {
   EXPECT_LT(demo.analysis.skip_revolutions, 0.1);  // the demo is far shorter than a revolution
 }
 
-TEST(SweepFiles, FrictionlessBaseHasNoStaticFrictionEither) {
+// The paper's frictionless base is mu_d_pb 0 with mu_s_pb 1.0 (Table II, Sec. IV), not a base
+// that does nothing: found when the frictionless sweeps ran mu_s_pb 0. That reading stays as a
+// named variant.
+TEST(SweepFiles, FrictionlessBaseIsThePapers) {
   for (const char* name : {"phi_frictionless", "phi_frictionless_reduced"})
     for (const JobDef& job : ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json").jobs) {
       EXPECT_EQ(job.mu_d_pb, 0.0);
-      EXPECT_EQ(job.mu_s_pb, 0.0);
+      EXPECT_EQ(job.mu_s_pb, 1.0);
     }
+  for (const JobDef& job : ReadSweepFile(kSweepsDir + "/phi_frictionless_mu_s0.json").jobs) {
+    EXPECT_EQ(job.mu_d_pb, 0.0);
+    EXPECT_EQ(job.mu_s_pb, 0.0);
+  }
+}
+
+// A sweep behind a published result states its method itself, so a later change of the
+// defaults cannot change its jobs (found when the default went from 100 to 5 velocity
+// iterations and the paper's sweeps followed it silently).
+TEST(SweepFiles, ThePapersSweepsPinEveryMethodSetting) {
+  const std::vector<std::string> method_keys = {
+      "dt", "velocity_iterations", "position_iterations", "basal_friction", "intruder_spin", "intruder_hold",
+      "restitution_threshold", "sleeping", "continuous", "record_interval", "save_interval"};
+  for (const char* name : {"phi_frictional", "phi_frictional_reduced", "phi_frictionless", "phi_frictionless_reduced",
+                           "phi_frictionless_mu_s0", "mu_d", "mu_d_reduced", "mu_s", "mu_s_reduced"}) {
+    SCOPED_TRACE(name);
+    std::ifstream in(kSweepsDir + "/" + name + ".json");
+    const nlohmann::json sweep = nlohmann::json::parse(in);
+    for (const std::string& key : method_keys) EXPECT_TRUE(sweep["defaults"].contains(key)) << key;
+  }
 }
 
 }  // namespace
