@@ -96,6 +96,12 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
   CommitFile(temporary, path);
 }
 
+JobDef ReadCheckpointJob(const std::string& path) {
+  if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is not a readable checkpoint");
+  h5::File file = h5::File::OpenReadOnly(path);
+  return JobFromJson(nlohmann::json::parse(file.Root().GetAttrString("job_json")));
+}
+
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem) {
   problem->clear();
   if (!FileExists(path)) return std::nullopt;

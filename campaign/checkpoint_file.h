@@ -14,6 +14,9 @@ namespace ss {
 
 void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state);
 
+// The job a checkpoint belongs to (its stored canonical JSON); throws if unreadable.
+JobDef ReadCheckpointJob(const std::string& path);
+
 // The state in `path` if it is whole and belongs to `job`; otherwise nothing, and `problem`
 // says why (empty when the file is simply absent).
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem);

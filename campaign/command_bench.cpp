@@ -5,11 +5,15 @@
 // b2World::Step); the product's loop adds recording, monitors and the progress hook. They run
 // alternately in chunks so that machine noise falls on both alike. --scaling and --save-points
 // print the cost table against grain count and the cost of save points with checkpoints.
+// --state starts every method from a saved state instead of a fresh packing: a fresh packing is
+// loose (about 500 contacts), a pack that has been driven for a revolution is jammed and has
+// several times as many, and costs accordingly.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <stdexcept>
 
 #include "campaign/commands.h"
 #include "campaign/checkpoint_file.h"
@@ -119,9 +123,105 @@ int SavePointCost(long long steps, long long chunk) {
   return 0;
 }
 
-int BenchCommand(long long steps, long long chunk, bool scaling, bool save_points) {
-  if (scaling) return ScalingTable(steps);
-  if (save_points) return SavePointCost(steps, chunk);
+// The reference job driven for `time` time units, its state written as a checkpoint.
+int MakeBenchState(const std::string& path, double time) {
+  JobDef job = ResolveCounts(JobDef{});
+  const auto steps = static_cast<long long>(std::llround(time / job.method.dt));
+  job.steps = steps + 1;  // a checkpoint lies before its job's end
+  job.method.save_interval = 0;
+  RunLoop loop(job);
+  RunHooks hooks;
+  hooks.progress = [](const RunProgress& p) {
+    std::fprintf(stderr, "\rmaking the state: %lld of %lld steps", static_cast<long long>(p.step),
+                 static_cast<long long>(p.total_steps));
+  };
+  loop.Advance(steps, hooks);
+  std::fprintf(stderr, "\n");
+  if (loop.output().status != RunStatus::kDone) throw std::runtime_error("the reference run went unstable: " + loop.output().reason);
+  WriteCheckpoint(path, job, loop.State());
+  std::printf("%s: the reference scene after %.1f time units, %d touching contacts, spring force %.2f m g\n",
+              path.c_str(), time, loop.simulation().Measure().contacts, loop.simulation().Measure().spring_force);
+  return 0;
+}
+
+// The methods a state is timed with: the paper's, today's default, and the candidates.
+struct BenchMethod {
+  const char* name;
+  MethodDef method;
+};
+
+std::vector<BenchMethod> BenchMethods() {
+  std::vector<BenchMethod> methods;
+  const auto add = [&](const char* name, double dt, int vi, BasalFrictionModel basal) {
+    MethodDef m;
+    m.dt = dt;
+    m.velocity_iterations = vi;
+    m.basal_friction = basal;
+    methods.push_back({name, m});
+  };
+  add("paper vi 100 (reference)", 0.001, 100, BasalFrictionModel::kPaper);
+  add("paper vi 5 (default)", 0.001, 5, BasalFrictionModel::kPaper);
+  add("paper vi 10", 0.001, 10, BasalFrictionModel::kPaper);
+  add("implicit dt 0.001 vi 5", 0.001, 5, BasalFrictionModel::kImplicit);
+  add("implicit dt 0.005 vi 5", 0.005, 5, BasalFrictionModel::kImplicit);
+  add("implicit dt 0.01 vi 5", 0.01, 5, BasalFrictionModel::kImplicit);
+  add("implicit dt 0.01 vi 10", 0.01, 10, BasalFrictionModel::kImplicit);
+  return methods;
+}
+
+// Every method from the same saved state, for the same simulated time: ms per step and per time
+// unit, product against bare loop.
+int BenchFromState(const std::string& path, long long steps_at_reference_dt, long long chunk) {
+  const JobDef saved_job = ReadCheckpointJob(path);
+  std::string problem;
+  const auto saved = ReadCheckpoint(path, saved_job, &problem);
+  if (!saved) throw std::runtime_error(problem);
+  const double time = steps_at_reference_dt * 0.001;
+  std::printf("from %s: phi %.4f, t = %.1f, %zu touching contacts; %.1f time units per method\n", path.c_str(),
+              saved_job.phi, saved->world.step * saved_job.method.dt, saved->world.contacts.size(), time);
+  std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio", "contacts");
+  for (const BenchMethod& bm : BenchMethods()) {
+    JobDef job = saved_job;
+    job.method = bm.method;
+    job.method.save_interval = 0;
+    job.method.record_interval = std::max(1, static_cast<int>(std::lround(0.1 / bm.method.dt)));
+    RunState state = *saved;
+    // The same moment at this method's dt, so the drive angle goes on; the solver's memory is
+    // kept where the joints are the same ones, the rest starts from zero.
+    state.world.step = std::llround(saved->world.step * saved_job.method.dt / job.method.dt);
+    if (job.method.basal_friction != saved_job.method.basal_friction) state.world.joint_impulses.clear();
+    state.series = Series{};
+    const long long steps = std::max(1LL, std::llround(time / job.method.dt));
+    job.steps = state.world.step + steps;
+    RunLoop product(job, state);
+    Simulation bare(job, state.world);
+    RunHooks hooks;
+    hooks.progress = [](const RunProgress&) {};
+    double t_product = 0.0, t_bare = 0.0;
+    const long long method_chunk = std::max(1LL, chunk * steps / std::max(1LL, steps_at_reference_dt));
+    for (long long done = 0; done < steps; done += method_chunk) {
+      const long long until = state.world.step + std::min(steps, done + method_chunk);
+      auto start = std::chrono::steady_clock::now();
+      product.Advance(until, hooks);
+      t_product += Seconds(start);
+      start = std::chrono::steady_clock::now();
+      while (bare.step() < until) bare.Step();
+      t_bare += Seconds(start);
+    }
+    const char* unstable = product.output().status == RunStatus::kDone ? "" : "  (went unstable)";
+    std::printf("%-26s %12.3f %12.1f %12.3f %8.4f %9d%s\n", bm.name, 1e3 * t_product / steps, 1e3 * t_product / time,
+                1e3 * t_bare / steps, t_product / t_bare, bare.Measure().contacts, unstable);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+int BenchCommand(const BenchOptions& o) {
+  if (!o.make_state_path.empty()) return MakeBenchState(o.make_state_path, o.make_state_time);
+  if (!o.state_path.empty()) return BenchFromState(o.state_path, o.steps, o.chunk);
+  if (o.scaling) return ScalingTable(o.steps);
+  if (o.save_points) return SavePointCost(o.steps, o.chunk);
+  const long long steps = o.steps, chunk = o.chunk;
   JobDef job;  // the reference scene: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0
   std::printf("reference scene, phi %.4f, %lld steps per loop, alternating every %lld steps\n",
               job.phi, steps, chunk);

@@ -9,7 +9,14 @@ namespace ss {
 
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
 int AnalyzeCommand(const std::string& path, const AnalysisDef& def);
-int BenchCommand(long long steps, long long chunk, bool scaling, bool save_points);
+struct BenchOptions {
+  long long steps = 3000, chunk = 250;
+  bool scaling = false, save_points = false;
+  std::string state_path;        // start from this checkpoint's state (a loaded, jammed pack)
+  std::string make_state_path;   // instead: run the reference job and save its state here
+  double make_state_time = 1454.4;  // time units before the state is saved: one revolution
+};
+int BenchCommand(const BenchOptions& options);
 struct CampaignOptions {
   std::string sweep_path, archive_path;
   bool retry_failed = false, dry_run = false;

@@ -31,13 +31,15 @@ int main(int argc, char** argv) {
   analyze->add_option("--force-max", def.force_max)->capture_default_str();
   analyze->add_option("--min-sticks", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
 
-  long long bench_steps = 3000, bench_chunk = 250;
-  bool bench_scaling = false, bench_save_points = false;
+  ss::BenchOptions b;
   CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
-  bench->add_option("--steps", bench_steps, "steps per loop and setting")->capture_default_str()->check(CLI::PositiveNumber);
-  bench->add_option("--chunk", bench_chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
-  bench->add_flag("--scaling", bench_scaling, "ms per step against grain count and iterations instead");
-  bench->add_flag("--save-points", bench_save_points, "the cost of save points and checkpoints (one per chunk) instead");
+  bench->add_option("--steps", b.steps, "steps per loop and setting (at dt 0.001; the same time at other dt)")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_option("--chunk", b.chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_flag("--scaling", b.scaling, "ms per step against grain count and iterations instead");
+  bench->add_flag("--save-points", b.save_points, "the cost of save points and checkpoints (one per chunk) instead");
+  bench->add_option("--state", b.state_path, "start every method from this checkpoint (see --make-state)")->check(CLI::ExistingFile);
+  bench->add_option("--make-state", b.make_state_path, "run the reference job, save its state to this file, and stop");
+  bench->add_option("--make-state-time", b.make_state_time, "time units before --make-state saves")->capture_default_str()->check(CLI::PositiveNumber);
 
   ss::CampaignOptions c;
   CLI::App* campaign = app.add_subcommand("campaign", "Run a sweep, alone or under mpirun; resumes where it stopped");
@@ -57,7 +59,7 @@ int main(int argc, char** argv) {
   try {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite);
     if (*analyze) return ss::AnalyzeCommand(analyze_path, def);
-    if (*bench) return ss::BenchCommand(bench_steps, bench_chunk, bench_scaling, bench_save_points);
+    if (*bench) return ss::BenchCommand(b);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
   } catch (const std::exception& e) {
