@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "campaign/checkpoint_file.h"
-#include "campaign/resumable_run.h"
-#include "campaign/stop_request.h"
+#include "campaign/store/checkpoint_file.h"
+#include "campaign/exec/resumable_run.h"
+#include "campaign/exec/stop_request.h"
 #include "test_scenes.h"
 
 namespace ss {

@@ -1,6 +1,6 @@
 // Tests for the HDF5 wrapper (campaign/h5file.h): round trips, errors, damaged files, and that
 // the files are what h5py and h5dump expect.
-#include "campaign/h5file.h"
+#include "campaign/store/h5file.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "campaign/job_json.h"
+#include "campaign/spec/job_json.h"
 
 namespace ss {
 namespace {

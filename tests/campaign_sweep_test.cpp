@@ -6,8 +6,8 @@
 #include <fstream>
 #include <map>
 
-#include "campaign/job_json.h"
-#include "campaign/sweep.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/spec/sweep.h"
 
 namespace ss {
 namespace {

@@ -1,4 +1,4 @@
-#include "campaign/stop_request.h"
+#include "campaign/exec/stop_request.h"
 
 #include <unistd.h>
 

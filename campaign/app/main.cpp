@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "campaign/commands.h"
+#include "campaign/app/commands.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/analysis_settings.h"
-#include "campaign/run_store.h"
+#include "campaign/store/run_store.h"
 #include "core/job.h"
 
 namespace ss {

@@ -7,7 +7,7 @@
 
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
-#include "campaign/h5file.h"
+#include "campaign/store/h5file.h"
 #include "core/job.h"
 #include "core/run.h"
 

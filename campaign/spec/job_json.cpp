@@ -1,4 +1,4 @@
-#include "campaign/job_json.h"
+#include "campaign/spec/job_json.h"
 
 #include <algorithm>
 #include <cmath>

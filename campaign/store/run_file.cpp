@@ -1,13 +1,13 @@
-#include "campaign/run_file.h"
+#include "campaign/store/run_file.h"
 
 #include <unistd.h>
 
 #include <cmath>
 #include <ctime>
 
-#include "campaign/atomic_file.h"
+#include "campaign/store/atomic_file.h"
 #include "git_commit.h"
-#include "campaign/job_json.h"
+#include "campaign/spec/job_json.h"
 
 namespace ss {
 

@@ -1,4 +1,4 @@
-#include "campaign/progress_line.h"
+#include "campaign/app/progress_line.h"
 
 #include <cmath>
 #include <cstdio>

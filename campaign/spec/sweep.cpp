@@ -1,12 +1,12 @@
-#include "campaign/sweep.h"
+#include "campaign/spec/sweep.h"
 
 #include <algorithm>
 #include <fstream>
 #include <map>
 
 #include "analysis/run_statistics.h"
-#include "campaign/analysis_json.h"
-#include "campaign/job_json.h"
+#include "campaign/spec/analysis_json.h"
+#include "campaign/spec/job_json.h"
 
 namespace ss {
 

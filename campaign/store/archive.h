@@ -7,8 +7,8 @@
 #include <string>
 
 #include "analysis/run_statistics.h"
-#include "campaign/run_store.h"
-#include "campaign/sweep.h"
+#include "campaign/store/run_store.h"
+#include "campaign/spec/sweep.h"
 
 namespace ss {
 

@@ -1,4 +1,4 @@
-#include "campaign/run_store.h"
+#include "campaign/store/run_store.h"
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "campaign/atomic_file.h"
+#include "campaign/store/atomic_file.h"
 
 namespace ss {
 

@@ -1,4 +1,4 @@
-#include "campaign/atomic_file.h"
+#include "campaign/store/atomic_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,5 +1,5 @@
 // The only file that includes hdf5.h. See h5file.h for the contract.
-#include "campaign/h5file.h"
+#include "campaign/store/h5file.h"
 
 #include <hdf5.h>
 

@@ -1,4 +1,4 @@
-#include "campaign/scheduler.h"
+#include "campaign/exec/scheduler.h"
 
 #include <mpi.h>
 
@@ -12,12 +12,12 @@
 #include <optional>
 #include <thread>
 
-#include "campaign/analysis_json.h"
-#include "campaign/job_json.h"
-#include "campaign/progress_line.h"
-#include "campaign/resumable_run.h"
-#include "campaign/stop_request.h"
-#include "campaign/sweep.h"
+#include "campaign/spec/analysis_json.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/app/progress_line.h"
+#include "campaign/exec/resumable_run.h"
+#include "campaign/exec/stop_request.h"
+#include "campaign/spec/sweep.h"
 
 namespace ss {
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "analysis/analysis_settings.h"
-#include "campaign/job_json.h"
-#include "campaign/run_file.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/store/run_file.h"
 
 namespace ss {
 

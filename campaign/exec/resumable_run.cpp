@@ -1,11 +1,11 @@
-#include "campaign/resumable_run.h"
+#include "campaign/exec/resumable_run.h"
 
 #include <chrono>
 #include <cstdio>
 #include <memory>
 
-#include "campaign/checkpoint_file.h"
-#include "campaign/stop_request.h"
+#include "campaign/store/checkpoint_file.h"
+#include "campaign/exec/stop_request.h"
 
 namespace ss {
 

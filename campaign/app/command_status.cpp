@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <map>
 
-#include "campaign/commands.h"
-#include "campaign/h5file.h"
+#include "campaign/app/commands.h"
+#include "campaign/store/h5file.h"
 
 namespace ss {
 

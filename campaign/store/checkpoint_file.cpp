@@ -1,9 +1,9 @@
-#include "campaign/checkpoint_file.h"
+#include "campaign/store/checkpoint_file.h"
 
-#include "campaign/atomic_file.h"
-#include "campaign/h5file.h"
-#include "campaign/job_json.h"
-#include "campaign/run_file.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/h5file.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/store/run_file.h"
 
 namespace ss {
 

@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <iostream>
 
-#include "campaign/atomic_file.h"
-#include "campaign/commands.h"
-#include "campaign/job_json.h"
-#include "campaign/progress_line.h"
-#include "campaign/run_file.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/app/commands.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/app/progress_line.h"
+#include "campaign/store/run_file.h"
 
 namespace ss {
 

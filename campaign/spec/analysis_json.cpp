@@ -1,4 +1,4 @@
-#include "campaign/analysis_json.h"
+#include "campaign/spec/analysis_json.h"
 
 #include <type_traits>
 

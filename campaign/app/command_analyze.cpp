@@ -2,8 +2,8 @@
 #include <cstdio>
 #include <iostream>
 
-#include "campaign/commands.h"
-#include "campaign/run_file.h"
+#include "campaign/app/commands.h"
+#include "campaign/store/run_file.h"
 
 namespace ss {
 

@@ -1,9 +1,9 @@
-#include "campaign/archive.h"
+#include "campaign/store/archive.h"
 
 #include <set>
 
 #include "analysis/seed_aggregate.h"
-#include "campaign/atomic_file.h"
+#include "campaign/store/atomic_file.h"
 
 namespace ss {
 

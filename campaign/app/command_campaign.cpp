@@ -6,15 +6,15 @@
 #include <iostream>
 #include <set>
 
-#include "campaign/analysis_json.h"
-#include "campaign/archive.h"
-#include "campaign/atomic_file.h"
-#include "campaign/campaign_lock.h"
-#include "campaign/commands.h"
-#include "campaign/progress_line.h"
-#include "campaign/scheduler.h"
-#include "campaign/stop_request.h"
-#include "campaign/sweep.h"
+#include "campaign/spec/analysis_json.h"
+#include "campaign/store/archive.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/campaign_lock.h"
+#include "campaign/app/commands.h"
+#include "campaign/app/progress_line.h"
+#include "campaign/exec/scheduler.h"
+#include "campaign/exec/stop_request.h"
+#include "campaign/spec/sweep.h"
 
 namespace ss {
 

@@ -11,9 +11,9 @@
 #include <chrono>
 #include <cstdio>
 
-#include "campaign/commands.h"
-#include "campaign/checkpoint_file.h"
-#include "campaign/resumable_run.h"
+#include "campaign/app/commands.h"
+#include "campaign/store/checkpoint_file.h"
+#include "campaign/exec/resumable_run.h"
 #include "core/run.h"
 
 namespace ss {
