@@ -10,7 +10,7 @@ add_dependencies(stickslip_campaign stickslip_git_commit)
 target_include_directories(stickslip_campaign PUBLIC ${CMAKE_SOURCE_DIR} ${HDF5_INCLUDE_DIRS}
   PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(stickslip_campaign PUBLIC stickslip_core stickslip_analysis
-  MPI::MPI_CXX ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11)
+  MPI::MPI_CXX ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(stickslip_campaign PRIVATE
   STICKSLIP_VERSION="${PROJECT_VERSION}"
   STICKSLIP_BOX2D_VERSION="${box2d_VERSION}")

@@ -1,8 +1,8 @@
 // stickslip analyze FILE.h5: recompute every stored run's analysis, without rerunning anything.
 #include <cstdio>
-#include <iostream>
 
 #include "campaign/app/commands.h"
+#include "campaign/app/log.h"
 #include "campaign/store/run_file.h"
 
 namespace ss {
@@ -12,7 +12,7 @@ int AnalyzeCommand(const std::string& path, const AnalysisDef& def) {
   h5::File file = h5::File::OpenReadWrite(path);
   h5::Group root = file.Root();
   if (!root.Has("runs")) {
-    std::cerr << "stickslip analyze: " << path << " holds no runs\n";
+    Log("stickslip analyze: " + path + " holds no runs");
     return 1;
   }
   h5::Group runs = root.OpenGroup("runs");

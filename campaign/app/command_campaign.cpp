@@ -1,20 +1,20 @@
 // stickslip campaign SWEEP.json -o ARCHIVE.h5: the product's main job. Every rank runs this;
 // rank 0 checks everything before any work, then masters, the others work.
-#include <mpi.h>
-
 #include <cstdio>
-#include <iostream>
 #include <set>
 
+#include "campaign/app/commands.h"
+#include "campaign/app/log.h"
+#include "campaign/app/progress_line.h"
+#include "campaign/exec/execute_job.h"
+#include "campaign/exec/mpi_transport.h"
+#include "campaign/exec/scheduler.h"
+#include "campaign/exec/stop_request.h"
 #include "campaign/spec/analysis_json.h"
+#include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/campaign_lock.h"
-#include "campaign/app/commands.h"
-#include "campaign/app/progress_line.h"
-#include "campaign/exec/scheduler.h"
-#include "campaign/exec/stop_request.h"
-#include "campaign/spec/sweep.h"
 
 namespace ss {
 
@@ -82,15 +82,24 @@ void PrintDryRun(const SweepDef& sweep, const std::vector<std::pair<std::string,
               FormatDuration(total).c_str());
 }
 
-int Master(const CampaignOptions& o, bool& scheduled) {
+// The campaign's JobRunner: the real run, its file stored, its lines in this rank's log.
+JobRunner StoringRunner(const RunStore& store) {
+  return [&store](const JobDef& job, const ScheduleDef& def, int rank, const std::function<void(double)>& progress) {
+    const std::string id = JobId(job);
+    return ExecuteJob(job, def, store, rank, progress, [&](const std::string& line) { Log("job " + id + ": " + line); });
+  };
+}
+
+int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   const std::string& sweep_path = o.sweep_path;
   const std::string& archive_path = o.archive_path;
   SweepDef sweep;
   try {
     sweep = ReadSweepFile(sweep_path);
   } catch (const SweepError& e) {
-    std::cerr << "stickslip campaign: invalid sweep " << sweep_path << ":\n";
-    for (const auto& p : e.problems()) std::cerr << "  " << p << "\n";
+    std::string text = "stickslip campaign: invalid sweep " + sweep_path + ":";
+    for (const auto& p : e.problems()) text += "\n  " + p;
+    Log(text);
     return 1;
   }
   RunStore store(archive_path + ".runs");
@@ -103,22 +112,21 @@ int Master(const CampaignOptions& o, bool& scheduled) {
   if (!store.ReadSweepText() && store.StoredRuns().empty() && FileExists(archive_path)) {
     // An archive without its run folder: recover the folder from it rather than replace it.
     if (!IsCampaignArchive(archive_path)) {
-      std::cerr << "stickslip campaign: " << archive_path
-                << " exists and is not a stickslip campaign archive; refusing to replace it\n";
+      Log("stickslip campaign: " + archive_path + " exists and is not a stickslip campaign archive; refusing to replace it");
       return 1;
     }
-    std::cerr << "recovered " << ImportArchive(archive_path, store) << " runs from " << archive_path
-              << " into " << store.directory() << "\n";
+    Log("recovered " + std::to_string(ImportArchive(archive_path, store)) + " runs from " + archive_path + " into " +
+        store.directory());
   }
   const auto runs = store.StoredRuns();
   if (const auto stored_text = store.ReadSweepText()) {
     const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);
     if (!why.empty()) {
-      std::cerr << "stickslip campaign: " << why << "\n";
+      Log("stickslip campaign: " + why);
       return 1;
     }
   } else if (!runs.empty()) {
-    std::cerr << "stickslip campaign: " << store.directory() << " holds runs but no sweep.json; refusing to guess\n";
+    Log("stickslip campaign: " + store.directory() + " holds runs but no sweep.json; refusing to guess");
     return 1;
   }
 
@@ -129,35 +137,36 @@ int Master(const CampaignOptions& o, bool& scheduled) {
       if (status != "done") store.SetAside(id);
   }
   Archive archive(archive_path, store, sweep);
-  std::cerr << archive.Synchronize() << "\n";
+  Log(archive.Synchronize());
 
   std::set<std::string> stored;
   for (const auto& [id, status] : store.StoredRuns()) stored.insert(id);
   std::vector<JobDef> pending;
   for (const JobDef& job : sweep.jobs)
     if (!stored.count(JobId(job))) pending.push_back(job);
-  int ranks = 1;
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  std::cerr << "campaign " << sweep.name << ": " << sweep.jobs.size() << " jobs, " << stored.size()
-            << " stored, " << pending.size() << " to run on " << ranks << " rank(s)\n";
+  Log("campaign " + sweep.name + ": " + std::to_string(sweep.jobs.size()) + " jobs, " +
+      std::to_string(stored.size()) + " stored, " + std::to_string(pending.size()) + " to run on " +
+      std::to_string(transport.size()) + " rank(s)");
 
   std::size_t failed = 0;
   SchedulerEvents events;
-  events.stored = [&](const std::string& id, const std::string& status) {
+  events.stored = [&](const std::string& id, RunStatus status) {
     archive.Add(id);
-    if (status != "done") ++failed;
-    if (status != "done") std::cerr << "job " << id << " " << status << " (see status)\n";
+    if (status == RunStatus::kDone) return;
+    ++failed;
+    Log("job " + id + " " + ToString(status) + " (see status)");
   };
+  events.progress = [](const CampaignProgress& p) { Log(CampaignProgressLine(p)); };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
-  const std::size_t unfinished = RunMaster(pending, store, {sweep.analysis, o.checkpoint_seconds}, events);
+  const std::size_t unfinished =
+      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
   if (unfinished > 0) {
-    std::cerr << "campaign " << sweep.name << " stopped on request: " << unfinished
-              << " job(s) unfinished, running ones saved at checkpoints; run the same command to resume\n";
+    Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +
+        " job(s) unfinished, running ones saved at checkpoints; run the same command to resume");
     return kInterruptedExitCode;
   }
-  std::cerr << "campaign " << sweep.name << " complete: " << sweep.jobs.size() << " jobs in " << archive_path
-            << (failed ? ", " + std::to_string(failed) + " of this session's runs failed or unstable" : "")
-            << "\n";
+  Log("campaign " + sweep.name + " complete: " + std::to_string(sweep.jobs.size()) + " jobs in " + archive_path +
+      (failed ? ", " + std::to_string(failed) + " of this session's runs failed or unstable" : ""));
   return 0;
 }
 
@@ -165,25 +174,23 @@ int Master(const CampaignOptions& o, bool& scheduled) {
 
 int CampaignCommand(const CampaignOptions& options) {
   InstallStopHandlers();
-  int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  int rc = 0;
-  if (rank == 0) {
-    bool scheduled = false;
-    try {
-      rc = Master(options, scheduled);
-    } catch (const std::exception& e) {
-      std::cerr << "stickslip campaign: " << e.what() << "\n";
-      rc = 1;
-    }
-    if (!scheduled) StopWorkers();  // after a refusal, the workers' only word
-    else if (rc != 0 && rc != kInterruptedExitCode) MPI_Abort(MPI_COMM_WORLD, rc);
-  } else {
-    RunWorker(RunStore(options.archive_path + ".runs"));
+  MpiTransport transport;
+  SetLogRank(transport.rank());
+  const RunStore store(options.archive_path + ".runs");
+  if (transport.rank() != 0) {
+    RunWorker(transport, StoringRunner(store));
+    return 0;
   }
-  MPI_Finalize();
+  int rc = 0;
+  bool scheduled = false;
+  try {
+    rc = Master(options, transport, scheduled);
+  } catch (const std::exception& e) {
+    Log(std::string("stickslip campaign: ") + e.what());
+    rc = 1;
+  }
+  if (!scheduled) StopWorkers(transport);  // after a refusal, the workers' only word
+  else if (rc != 0 && rc != kInterruptedExitCode) transport.Abort(rc);
   return rc;
 }
 

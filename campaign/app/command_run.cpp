@@ -3,9 +3,11 @@
 
 #include <cstdio>
 #include <iostream>
+#include <sstream>
 
 #include "campaign/store/atomic_file.h"
 #include "campaign/app/commands.h"
+#include "campaign/app/log.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/app/progress_line.h"
 #include "campaign/store/run_file.h"
@@ -18,18 +20,21 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   try {
     job = ReadJobFile(job_path);
   } catch (const JobError& e) {
-    std::cerr << "stickslip run: invalid job " << job_path << ":\n";
-    for (const auto& p : e.problems()) std::cerr << "  " << p << "\n";
+    std::string text = "stickslip run: invalid job " + job_path + ":";
+    for (const auto& p : e.problems()) text += "\n  " + p;
+    Log(text);
     return 1;
   }
   if (FileExists(out_path) && !overwrite) {
-    std::cerr << "stickslip run: " << out_path << " exists; pass --overwrite to replace it\n";
+    Log("stickslip run: " + out_path + " exists; pass --overwrite to replace it");
     return 1;
   }
   const std::string id = JobId(job);
-  std::cerr << "job " << id << ": phi " << job.phi << " (" << job.counts.large << " large + "
-            << job.counts.small << " small), mu_d_pb " << job.mu_d_pb << ", mu_s_pb " << job.mu_s_pb
-            << ", seed " << job.seed << ", " << job.steps << " steps\n";
+  std::ostringstream about;
+  about << "job " << id << ": phi " << job.phi << " (" << job.counts.large << " large + " << job.counts.small
+        << " small), mu_d_pb " << job.mu_d_pb << ", mu_s_pb " << job.mu_s_pb << ", seed " << job.seed << ", "
+        << job.steps << " steps";
+  Log(about.str());
 
   RunHooks hooks;
   const bool terminal = ::isatty(STDERR_FILENO);
@@ -41,10 +46,10 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   if (terminal) std::cerr << "\n";
 
   const RunStatistics stats = WriteRunFile(out_path, job, out, meta, AnalysisDef{});
-  std::cerr << "status " << ToString(out.status) << (out.reason.empty() ? "" : ": " + out.reason)
-            << "; " << out.steps_done << " steps in " << FormatDuration(out.wall_seconds) << " ("
-            << static_cast<long>(out.steps_done / std::max(out.wall_seconds, 1e-9)) << " steps/s); "
-            << stats.n_sticks << " sticks\n";
+  Log("job " + id + ": status " + ToString(out.status) + (out.reason.empty() ? "" : ": " + out.reason) + "; " +
+      std::to_string(out.steps_done) + " steps in " + FormatDuration(out.wall_seconds) + " (" +
+      std::to_string(static_cast<long>(out.steps_done / std::max(out.wall_seconds, 1e-9))) + " steps/s); " +
+      std::to_string(stats.n_sticks) + " sticks");
   std::cout << out_path << "\n";
   return out.status == RunStatus::kDone ? 0 : 2;
 }

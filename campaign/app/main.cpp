@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "campaign/app/commands.h"
+#include "campaign/app/log.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
@@ -61,7 +62,7 @@ int main(int argc, char** argv) {
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
   } catch (const std::exception& e) {
-    std::cerr << "stickslip: " << e.what() << "\n";
+    ss::Log(std::string("stickslip: ") + e.what());
     return 1;
   }
   return 1;

@@ -25,4 +25,17 @@ std::string ProgressLine(const RunProgress& p, double dt) {
   return text;
 }
 
+std::string CampaignProgressLine(const CampaignProgress& p) {
+  char text[160];
+  std::snprintf(text, sizeof text, "progress [%s] done %zu  failed %zu  running %zu  pending %zu",
+                FormatDuration(p.elapsed_seconds).c_str(), p.done, p.failed, p.running.size(), p.pending);
+  std::string line = text;
+  for (const auto& [id, f] : p.running) {
+    std::snprintf(text, sizeof text, "  %.6s %3.0f%%", id.c_str(), 100.0 * f);
+    line += text;
+  }
+  const double f = p.fraction_done;
+  return line + "  | left " + (f > 0 ? FormatDuration(p.elapsed_seconds * (1.0 - f) / f) : "?");
+}
+
 }  // namespace ss

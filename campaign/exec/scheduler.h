@@ -1,41 +1,57 @@
-// The MPI master and its workers. Rank 0 hands out jobs, longest first, and alone writes the
-// archive; it also runs jobs itself on a second thread, because a master that only waited would
-// leave one of N cores idle. Waiting is MPI_Iprobe and a short sleep, never a busy MPI_Recv.
+// The master and its workers. Rank 0 hands out jobs, longest first; it also runs jobs itself on
+// a second thread (LocalWorker), because a master that only waited would leave one of N cores
+// idle. Waiting is a poll and a short sleep, never a blocking receive. The ranks talk through a
+// Transport (MPI in a campaign, in-process mailboxes in tests), and a JobRunner runs each job
+// (ExecuteJob in a campaign, a stand-in in tests), so this file is the scheduling logic alone.
 #pragma once
 
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/analysis_settings.h"
-#include "campaign/store/run_store.h"
+#include "campaign/exec/transport.h"
 #include "core/job.h"
+#include "core/series.h"
 
 namespace ss {
 
-struct SchedulerEvents {
-  // A job's run file is stored (status "done", "failed" or "unstable").
-  std::function<void(const std::string& job_id, const std::string& status)> stored;
-};
-
+// The settings every job of a campaign runs with; the master sends them with each job.
 struct ScheduleDef {
   AnalysisDef analysis;
   double checkpoint_seconds = 600;  // wall time between a running job's checkpoints
 };
 
+// Runs one job on `rank` and stores its result; returns its status, or nothing when it stopped
+// at a save point on request. `progress` takes the fraction done.
+using JobRunner = std::function<std::optional<RunStatus>(
+    const JobDef& job, const ScheduleDef& def, int rank, const std::function<void(double)>& progress)>;
+
+// What the master knows of the campaign, for its progress line.
+struct CampaignProgress {
+  std::size_t done = 0, failed = 0, pending = 0;  // failed counts failed and unstable runs
+  std::map<std::string, double> running;          // job id -> fraction done
+  double elapsed_seconds = 0.0;
+  double fraction_done = 0.0;  // by estimated cost (EstimatedCost), running jobs' part included
+};
+
+struct SchedulerEvents {
+  // A job's run file is stored.
+  std::function<void(const std::string& job_id, RunStatus status)> stored;
+  // Every 10 s, after a job is stored and when a stop request arrives.
+  std::function<void(const CampaignProgress&)> progress;
+};
+
 // Rank 0: runs `pending` over every rank (itself included) and returns when all are stored, or,
 // after a stop request, once every running job has saved its checkpoint. Returns the number of
 // jobs left unfinished.
-std::size_t RunMaster(const std::vector<JobDef>& pending, const RunStore& store, const ScheduleDef& def,
-                      const SchedulerEvents& events);
+std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending, const ScheduleDef& def,
+                      const JobRunner& run, const SchedulerEvents& events);
 // Ranks > 0: run what the master sends until it says stop.
-void RunWorker(const RunStore& store);
+void RunWorker(Transport& transport, const JobRunner& run);
 // Rank 0 on a refusal before any work: tells every worker to exit.
-void StopWorkers();
-
-// Runs one job (from its checkpoint if it has one) and stores its file; an exception becomes a
-// stored run with status "failed". Returns the status, or "interrupted" after a stop request.
-std::string ExecuteJob(const JobDef& job, const ScheduleDef& def, const RunStore& store, int rank,
-                       const std::function<void(double fraction)>& progress);
+void StopWorkers(Transport& transport);
 
 }  // namespace ss
