@@ -14,7 +14,7 @@ endfunction()
 
 stickslip_test_module(core stickslip_core)
 stickslip_test_module(analysis stickslip_analysis)
-stickslip_test_module(campaign stickslip_campaign)
+stickslip_test_module(campaign stickslip_app)
 
 # End-to-end tests of the command line and the figures, as a user runs them.
 add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:stickslip>)
@@ -29,3 +29,24 @@ add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_F
 set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "integration;mpi")
 add_test(NAME method_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
 set_tests_properties(method_chart PROPERTIES TIMEOUT 600)
+
+# Fences: a file of a part that includes a dependency the part does not own fails to build.
+# Each probe is compiled as a file of that part would be (the part's own include directories,
+# transitive ones included) by building it from ctest; the test passes only when the compiler
+# says it cannot find the header. The one part that owns the dependency builds the same probe.
+function(stickslip_fence part header)
+  set(target fence_${part}_includes_${header})
+  add_library(${target} OBJECT EXCLUDE_FROM_ALL fence/includes_${header}.cpp)
+  target_include_directories(${target} PRIVATE $<TARGET_PROPERTY:stickslip_${part},INCLUDE_DIRECTORIES>)
+  if(part STREQUAL "store" AND header STREQUAL "hdf5" OR part STREQUAL "exec" AND header STREQUAL "mpi")
+    set(expect PASS_REGULAR_EXPRESSION "Built target ${target}")
+  else()
+    set(expect PASS_REGULAR_EXPRESSION "${header}\\.h: No such file or directory")
+  endif()
+  add_test(NAME ${target} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})
+  set_tests_properties(${target} PROPERTIES ${expect} LABELS unit RESOURCE_LOCK build_tree)
+endfunction()
+foreach(part core analysis spec store exec app)
+  stickslip_fence(${part} hdf5)
+  stickslip_fence(${part} mpi)
+endforeach()
