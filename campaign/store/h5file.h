@@ -1,5 +1,5 @@
-// A small RAII wrapper over the HDF5 C API: files, groups, scalar attributes and numeric datasets.
-// h5file.cpp is the only file in the project that includes hdf5.h; everything else sees this header.
+// A small RAII wrapper over the HDF5 C API: files, groups, scalar attributes and datasets.
+// Only store/ includes hdf5.h (h5file.cpp, h5_readable.cpp); everything else sees this header.
 //
 // Errors: every failing HDF5 call throws std::runtime_error naming the object and HDF5's own
 // innermost reason; HDF5's automatic printing of its error stack is switched off.
@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,10 @@ std::string LibraryVersion();
 // False for a missing, empty, truncated or garbage file. Never throws and never prints.
 // It reads every byte of every dataset, so it costs about one full read of the file.
 // Call it on a file this process does not hold open: HDF5 would answer from its own cache.
-bool IsReadableHdf5(const std::string& path) noexcept;
+// With `then`, it also calls then(root) while the file is still open, so that a caller reads
+// what it needs (a run file's status) in the same open; if then throws, the answer is false.
+class Group;
+bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then = {}) noexcept;
 
 // A group in an open file. Names may be paths relative to this group ("runs/abc").
 class Group
@@ -92,6 +96,7 @@ public:
 
 private:
 	friend class File;
+	friend bool IsReadableHdf5(const std::string&, const std::function<void(const Group&)>&) noexcept;
 	explicit Group(Id id);
 
 	Id m_id = -1;
