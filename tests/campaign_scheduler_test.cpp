@@ -1,0 +1,176 @@
+// The master loop's logic, without mpirun: ranks are threads talking through InProcessNetwork,
+// and the jobs are stand-ins that return a status at once (or when the test says so).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "campaign/exec/in_process_transport.h"
+#include "campaign/exec/scheduler.h"
+#include "campaign/exec/stop_request.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/spec/sweep.h"
+#include "test_scenes.h"
+
+namespace ss {
+namespace {
+
+// Jobs of different lengths, so that "longest first" has an order to follow.
+std::vector<JobDef> Jobs(int n) {
+  std::vector<JobDef> jobs;
+  for (int i = 0; i < n; ++i) jobs.push_back(test::SmallJob(0.75, 1 + i, 1000 + 500 * ((i * 3) % n)));
+  return jobs;
+}
+
+// What the stand-in runner saw, from every rank's thread.
+struct Record {
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::vector<std::pair<std::string, int>> started;  // job id, rank, in start order
+  std::vector<ScheduleDef> defs;
+
+  void Start(const JobDef& job, const ScheduleDef& def, int rank) {
+    std::lock_guard<std::mutex> lock(mutex);
+    started.emplace_back(JobId(job), rank);
+    defs.push_back(def);
+    changed.notify_all();
+  }
+  // Waits (at most 30 s) until some job has started on `rank`.
+  bool WaitForRank(int rank) {
+    std::unique_lock<std::mutex> lock(mutex);
+    return changed.wait_for(lock, std::chrono::seconds(30), [&] {
+      return std::any_of(started.begin(), started.end(), [&](const auto& s) { return s.second == rank; });
+    });
+  }
+};
+
+// Runs RunMaster on rank 0 and RunWorker on the others until the master returns.
+struct Campaign {
+  explicit Campaign(int ranks) : network(ranks) {}
+
+  std::size_t Run(const std::vector<JobDef>& jobs, const ScheduleDef& def, const JobRunner& run) {
+    std::vector<std::thread> workers;
+    for (int r = 1; r < network.rank(0).size(); ++r)
+      workers.emplace_back([&, r] { RunWorker(network.rank(r), run); });
+    SchedulerEvents events;
+    events.stored = [&](const std::string& id, RunStatus status) { stored.emplace_back(id, status); };
+    events.progress = [&](const CampaignProgress& p) { last_progress = p; };
+    const std::size_t unfinished = RunMaster(network.rank(0), jobs, def, run, events);
+    for (std::thread& t : workers) t.join();
+    return unfinished;
+  }
+
+  InProcessNetwork network;
+  std::vector<std::pair<std::string, RunStatus>> stored;
+  CampaignProgress last_progress;
+};
+
+TEST(SchedulerTest, OneRankRunsEveryJobOnceLongestFirst) {
+  const std::vector<JobDef> jobs = Jobs(6);
+  Record record;
+  Campaign campaign(1);
+  const auto unfinished = campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef& def, int rank, auto&) {
+    record.Start(job, def, rank);
+    return std::optional<RunStatus>(RunStatus::kDone);
+  });
+  EXPECT_EQ(unfinished, 0u);
+  ASSERT_EQ(record.started.size(), jobs.size());
+  for (std::size_t i = 1; i < record.started.size(); ++i) {
+    auto cost = [&](const std::string& id) {
+      for (const JobDef& j : jobs)
+        if (JobId(j) == id) return EstimatedCost(j);
+      return -1.0;
+    };
+    EXPECT_GE(cost(record.started[i - 1].first), cost(record.started[i].first)) << "job " << i;
+  }
+  std::map<std::string, int> times;
+  for (const auto& [id, status] : campaign.stored) ++times[id];
+  for (const JobDef& job : jobs) EXPECT_EQ(times[JobId(job)], 1) << JobId(job);
+  EXPECT_EQ(campaign.last_progress.done, jobs.size());
+  EXPECT_EQ(campaign.last_progress.pending, 0u);
+}
+
+TEST(SchedulerTest, WorkersRunJobsWithTheMastersSettings) {
+  const std::vector<JobDef> jobs = Jobs(8);
+  ScheduleDef def;
+  def.analysis.force_bins = 17;
+  def.analysis.skip_revolutions = 0.25;
+  def.checkpoint_seconds = 42;
+  Record record;
+  Campaign campaign(3);
+  const auto unfinished = campaign.Run(jobs, def, [&](const JobDef& job, const ScheduleDef& d, int rank, auto&) {
+    record.Start(job, d, rank);
+    // Rank 0 holds its first job until the workers have one each: every rank works.
+    if (rank == 0) {
+      EXPECT_TRUE(record.WaitForRank(1) && record.WaitForRank(2));
+    }
+    return std::optional<RunStatus>(RunStatus::kDone);
+  });
+  EXPECT_EQ(unfinished, 0u);
+  EXPECT_EQ(campaign.stored.size(), jobs.size());
+  std::map<std::string, int> rank_of;
+  for (const auto& [id, rank] : record.started) EXPECT_TRUE(rank_of.emplace(id, rank).second) << id << " ran twice";
+  EXPECT_EQ(rank_of.size(), jobs.size());
+  for (const ScheduleDef& d : record.defs) {
+    EXPECT_EQ(d.analysis.force_bins, 17);
+    EXPECT_EQ(d.analysis.skip_revolutions, 0.25);
+    EXPECT_EQ(d.checkpoint_seconds, 42);
+  }
+}
+
+TEST(SchedulerTest, FailedAndUnstableRunsAreReportedWithTheirStatus) {
+  const std::vector<JobDef> jobs = Jobs(6);
+  std::map<std::string, RunStatus> planned;
+  for (std::size_t i = 0; i < jobs.size(); ++i)
+    planned[JobId(jobs[i])] = i % 3 == 0 ? RunStatus::kDone : i % 3 == 1 ? RunStatus::kFailed : RunStatus::kUnstable;
+  Campaign campaign(2);
+  campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef&, int, auto&) {
+    return std::optional<RunStatus>(planned.at(JobId(job)));
+  });
+  ASSERT_EQ(campaign.stored.size(), jobs.size());
+  for (const auto& [id, status] : campaign.stored) EXPECT_EQ(status, planned.at(id)) << id;
+  EXPECT_EQ(campaign.last_progress.done, 2u);
+  EXPECT_EQ(campaign.last_progress.failed, 4u);
+}
+
+TEST(SchedulerTest, AfterAStopRequestNothingMoreIsHandedOut) {
+  const std::vector<JobDef> jobs = Jobs(5);
+  Record record;
+  Campaign campaign(2);
+  const auto unfinished = campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef& d, int rank, auto&) {
+    record.Start(job, d, rank);
+    RequestStop();  // as a signal would; the job saves its state and reports "interrupted"
+    return std::optional<RunStatus>();
+  });
+  ClearStopRequests();
+  // At most the two jobs running when the stop came (one per rank) were started at all.
+  EXPECT_LE(record.started.size(), 2u);
+  EXPECT_TRUE(campaign.stored.empty());
+  EXPECT_EQ(unfinished, jobs.size());
+}
+
+TEST(SchedulerTest, MoreRanksThanJobsAndStopWorkersLetEveryWorkerExit) {
+  Record record;
+  auto run = [&](const JobDef& job, const ScheduleDef& d, int rank, auto&) {
+    record.Start(job, d, rank);
+    return std::optional<RunStatus>(RunStatus::kDone);
+  };
+  Campaign campaign(4);
+  EXPECT_EQ(campaign.Run(Jobs(1), {}, run), 0u);  // Run joins every worker's thread
+  EXPECT_EQ(record.started.size(), 1u);
+
+  // A refusal before any work: the workers ask for a job and are told to stop.
+  InProcessNetwork network(3);
+  std::vector<std::thread> workers;
+  for (int r = 1; r < 3; ++r) workers.emplace_back([&, r] { RunWorker(network.rank(r), run); });
+  StopWorkers(network.rank(0));
+  for (std::thread& t : workers) t.join();
+  EXPECT_EQ(record.started.size(), 1u);
+}
+
+}  // namespace
+}  // namespace ss
