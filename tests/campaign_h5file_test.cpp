@@ -209,6 +209,48 @@ TEST_F(H5FileTest, DatasetsRoundTripEveryTypeShapeAndUnit)
 	EXPECT_EQ(run.DatasetUnit("none"), "d");
 }
 
+TEST_F(H5FileTest, StringScalarAndCompressedDatasetsRoundTrip)
+{
+	const std::string path = PathFor("more.h5");
+	std::vector<double> series(100000);
+	for (std::size_t i = 0; i < series.size(); ++i)
+	{
+		series[i] = 0.001 * double(i); // regular, like time and theta_drive: deflates well
+	}
+	const std::vector<std::string> texts = {"0c6f8d04ec5aaa12", "{\"phi\":0.7}", "", "\u00b5 and more"};
+	{
+		File file = File::Create(path);
+		Group root = file.Root();
+		root.WriteDataset("plain", series, "sqrt(d/g)");
+		root.WriteDataset("packed", series, "sqrt(d/g)", {}, ss::h5::Storage::kCompressed);
+		root.WriteDataset("packed_2d", std::vector<float>(6, 1.5f), "d", {3, 2}, ss::h5::Storage::kCompressed);
+		root.WriteDataset("empty", std::vector<double>{}, "1", {}, ss::h5::Storage::kCompressed);
+		root.WriteDataset("texts", texts, "1");
+		root.WriteScalar("omega", 0.00432, "rad/sqrt(d/g)");
+		EXPECT_THROW(root.WriteDataset("nul", std::vector<std::string>{std::string("a\0b", 3)}, "1"),
+			std::invalid_argument);
+		file.Close();
+	}
+	File file = File::OpenReadOnly(path);
+	Group root = file.Root();
+	EXPECT_EQ(root.ReadDoubles("packed"), series);
+	EXPECT_EQ(root.ReadFloats("packed_2d"), std::vector<float>(6, 1.5f));
+	EXPECT_EQ(root.DatasetDims("packed_2d"), (std::vector<std::uint64_t>{3, 2}));
+	EXPECT_TRUE(root.ReadDoubles("empty").empty());
+	EXPECT_EQ(root.ReadStrings("texts"), texts);
+	EXPECT_EQ(root.DatasetUnit("texts"), "1");
+	EXPECT_EQ(root.ReadDoubles("omega"), std::vector<double>{0.00432});
+	EXPECT_EQ(root.DatasetUnit("omega"), "rad/sqrt(d/g)");
+	EXPECT_THROW(root.ReadStrings("plain"), std::runtime_error);
+	file.Close();
+	EXPECT_TRUE(IsReadableHdf5(path));
+	// The compressed copy really is compressed: h5dump names the filters, and the file holds
+	// far less than two plain copies.
+	EXPECT_EQ(RunShell("h5dump -p -H -d /packed " + path + " | grep -q SHUFFLE"), 0);
+	EXPECT_EQ(RunShell("h5dump -p -H -d /packed " + path + " | grep -q DEFLATE"), 0);
+	EXPECT_LT(fs::file_size(path), 1.5 * sizeof(double) * series.size());
+}
+
 TEST_F(H5FileTest, ReadingConvertsTypesButNeverClampsOrTruncates)
 {
 	File file = File::Create(PathFor("convert.h5"));

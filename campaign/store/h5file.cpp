@@ -281,8 +281,43 @@ std::string ReadStringAttr(hid_t obj, const std::string& name)
 
 // ---- datasets
 
+// Chunks of whole rows of about this size: big enough for deflate to work well, small enough
+// that reading a few samples does not inflate the whole dataset.
+const std::size_t kChunkBytes = std::size_t(256) << 10;
+// zlib's level: 4 compresses the series within a few percent of 9 at a fraction of the time.
+const unsigned kDeflateLevel = 4;
+
+// Shuffle + deflate in chunks of whole rows; nothing for an empty dataset, which cannot be chunked.
+hid_t CreateDatasetList(const std::vector<hsize_t>& shape, hid_t fileType, Storage storage)
+{
+	hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+	if (dcpl < 0)
+	{
+		Fail("cannot create a dataset creation list");
+	}
+	hsize_t rowBytes = H5Tget_size(fileType);
+	for (std::size_t i = 1; i < shape.size(); ++i)
+	{
+		rowBytes *= shape[i];
+	}
+	if (storage == Storage::kContiguous || shape.empty() || rowBytes == 0 || shape[0] == 0)
+	{
+		return dcpl;
+	}
+	std::vector<hsize_t> chunk = shape;
+	chunk[0] = std::clamp<hsize_t>(kChunkBytes / rowBytes, 1, shape[0]);
+	if (H5Pset_chunk(dcpl, int(chunk.size()), chunk.data()) < 0 || H5Pset_shuffle(dcpl) < 0 ||
+		H5Pset_deflate(dcpl, kDeflateLevel) < 0)
+	{
+		H5Pclose(dcpl);
+		Fail("cannot set up compression");
+	}
+	return dcpl;
+}
+
 void WriteArray(hid_t loc, const std::string& name, const void* data, std::size_t size,
-	hid_t memType, hid_t fileType, const std::string& unit, const std::vector<std::uint64_t>& dims)
+	hid_t memType, hid_t fileType, const std::string& unit, const std::vector<std::uint64_t>& dims,
+	Storage storage = Storage::kContiguous)
 {
 	std::vector<hsize_t> shape(dims.begin(), dims.end());
 	if (shape.empty())
@@ -305,7 +340,8 @@ void WriteArray(hid_t loc, const std::string& name, const void* data, std::size_
 	{
 		Fail("cannot describe dataset", loc, name);
 	}
-	Owned dataset(H5Dcreate2(loc, name.c_str(), fileType, space.Get(), H5P_DEFAULT, H5P_DEFAULT,
+	Owned dcpl(CreateDatasetList(shape, fileType, storage), H5Pclose);
+	Owned dataset(H5Dcreate2(loc, name.c_str(), fileType, space.Get(), H5P_DEFAULT, dcpl.Get(),
 		H5P_DEFAULT), H5Dclose);
 	if (!dataset.Valid())
 	{
@@ -584,27 +620,81 @@ std::vector<std::string> Group::AttrNames() const
 }
 
 void Group::WriteDataset(const std::string& name, const std::vector<double>& data,
-	const std::string& unit, const std::vector<std::uint64_t>& dims)
+	const std::string& unit, const std::vector<std::uint64_t>& dims, Storage storage)
 {
-	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, unit, dims);
+	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, unit, dims, storage);
 }
 
 void Group::WriteDataset(const std::string& name, const std::vector<float>& data,
-	const std::string& unit, const std::vector<std::uint64_t>& dims)
+	const std::string& unit, const std::vector<std::uint64_t>& dims, Storage storage)
 {
-	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, unit, dims);
+	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, unit, dims, storage);
 }
 
 void Group::WriteDataset(const std::string& name, const std::vector<std::int64_t>& data,
-	const std::string& unit, const std::vector<std::uint64_t>& dims)
+	const std::string& unit, const std::vector<std::uint64_t>& dims, Storage storage)
 {
-	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_INT64, H5T_STD_I64LE, unit, dims);
+	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_INT64, H5T_STD_I64LE, unit, dims, storage);
 }
 
 void Group::WriteDataset(const std::string& name, const std::vector<std::int32_t>& data,
-	const std::string& unit, const std::vector<std::uint64_t>& dims)
+	const std::string& unit, const std::vector<std::uint64_t>& dims, Storage storage)
 {
-	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_INT32, H5T_STD_I32LE, unit, dims);
+	WriteArray(m_id, name, data.data(), data.size(), H5T_NATIVE_INT32, H5T_STD_I32LE, unit, dims, storage);
+}
+
+void Group::WriteDataset(const std::string& name, const std::vector<std::string>& data,
+	const std::string& unit)
+{
+	std::vector<const char*> texts;
+	for (const std::string& text : data)
+	{
+		if (text.find('\0') != std::string::npos)
+		{
+			throw std::invalid_argument("h5: a string of dataset '" + name + "' contains a NUL byte");
+		}
+		texts.push_back(text.c_str());
+	}
+	Owned type(CreateStringType(), H5Tclose);
+	WriteArray(m_id, name, texts.data(), texts.size(), type.Get(), type.Get(), unit, {});
+}
+
+void Group::WriteScalar(const std::string& name, double value, const std::string& unit)
+{
+	Owned space(H5Screate(H5S_SCALAR), H5Sclose);
+	Owned dataset(H5Dcreate2(m_id, name.c_str(), H5T_IEEE_F64LE, space.Get(), H5P_DEFAULT,
+		H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+	if (!space.Valid() || !dataset.Valid() ||
+		H5Dwrite(dataset.Get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
+	{
+		Fail("cannot write dataset", m_id, name);
+	}
+	WriteStringAttr(dataset.Get(), kUnitAttr, unit);
+}
+
+std::vector<std::string> Group::ReadStrings(const std::string& name) const
+{
+	Owned dataset(OpenDataset(m_id, name), H5Dclose);
+	Owned space(H5Dget_space(dataset.Get()), H5Sclose);
+	Owned fileType(H5Dget_type(dataset.Get()), H5Tclose);
+	if (!space.Valid() || !fileType.Valid() || H5Tis_variable_str(fileType.Get()) <= 0)
+	{
+		throw std::runtime_error("h5: dataset " + Where(m_id, name) +
+			" does not hold variable-length strings");
+	}
+	std::vector<char*> texts(std::size_t(std::max<hssize_t>(0, H5Sget_simple_extent_npoints(space.Get()))));
+	Owned memType(CreateStringType(), H5Tclose);
+	if (!texts.empty() && H5Dread(dataset.Get(), memType.Get(), H5S_ALL, H5S_ALL, H5P_DEFAULT,
+		texts.data()) < 0)
+	{
+		Fail("cannot read dataset", m_id, name);
+	}
+	std::vector<std::string> values(texts.begin(), texts.end());
+	if (!texts.empty())
+	{
+		H5Dvlen_reclaim(memType.Get(), space.Get(), H5P_DEFAULT, texts.data());
+	}
+	return values;
 }
 
 std::vector<double> Group::ReadDoubles(const std::string& name) const

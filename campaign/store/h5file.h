@@ -28,6 +28,10 @@ std::string LibraryVersion();
 class Group;
 bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then = {}) noexcept;
 
+// How a dataset is laid out in the file. Compressed: chunks of whole rows (first dimension) of
+// about 256 KiB, shuffled and deflated; a reader sees the same values either way.
+enum class Storage { kContiguous, kCompressed };
+
 // A group in an open file. Names may be paths relative to this group ("runs/abc").
 class Group
 {
@@ -73,13 +77,24 @@ public:
 	// data.size() (row-major) or std::invalid_argument is thrown. Zero-length data is fine.
 	// Every dataset gets a string attribute "unit". Writing over an existing name throws.
 	void WriteDataset(const std::string& name, const std::vector<double>& data,
-		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {},
+		Storage storage = Storage::kContiguous);
 	void WriteDataset(const std::string& name, const std::vector<float>& data,
-		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {},
+		Storage storage = Storage::kContiguous);
 	void WriteDataset(const std::string& name, const std::vector<std::int64_t>& data,
-		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {},
+		Storage storage = Storage::kContiguous);
 	void WriteDataset(const std::string& name, const std::vector<std::int32_t>& data,
-		const std::string& unit, const std::vector<std::uint64_t>& dims = {});
+		const std::string& unit, const std::vector<std::uint64_t>& dims = {},
+		Storage storage = Storage::kContiguous);
+
+	// 1-D variable-length UTF-8 strings (h5py reads them as str, or bytes before .asstr()).
+	void WriteDataset(const std::string& name, const std::vector<std::string>& data,
+		const std::string& unit);
+	// A scalar float64 dataset (h5py: f[name][()]).
+	void WriteScalar(const std::string& name, double value, const std::string& unit);
+	std::vector<std::string> ReadStrings(const std::string& name) const;
 
 	// Readers return all values flattened row-major and convert through HDF5 (an int32 dataset
 	// reads as int64 or double). A value that does not fit the requested type throws instead of
