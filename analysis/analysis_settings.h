@@ -12,8 +12,8 @@ struct AnalysisDef {
   double omega_threshold = 0.001444;         // rad per time unit
 
   // Shortest stick, as time[last] - time[first] of a run of stuck samples. The paper's 0.4 s
-  // converts to 11.074; DESIGN.md rounds to 11.08. At the default 0.1 sampling interval every
-  // value in (11.0, 11.1] selects the same sticks (a run of 112 samples or more).
+  // converts to 0.4 / 0.036122 = 11.074, rounded to 11.08. At the default 0.1 sampling interval
+  // every value in (11.0, 11.1] selects the same sticks (a run of 112 samples or more).
   double min_stick_duration = 11.08;         // time units
 
   // The first revolutions are transient (the paper drops one): samples with

@@ -32,8 +32,9 @@ double ApexRadius(const TriangleRing& ring) {
 }
 
 // The free area of the channel: the annulus between the circles through the triangle apexes, so
-// the triangles and the gaps between them are excluded. Table I's phi values are reproduced
-// within 0.7% by this formula (tests/core_cell_test.cpp).
+// the triangles and the gaps between them are excluded. Table I's counts give phi 0.83-0.90%
+// above the paper's values by this formula, the same offset for every row
+// (tests/core_cell_test.cpp).
 double ChannelArea(const CellDef& cell) {
   const double r_in = ApexRadius(cell.inner);
   const double r_out = ApexRadius(cell.outer);
@@ -62,12 +63,14 @@ GrainCounts CountsForPhi(const CellDef& cell, double phi) {
     }
   }
   // Otherwise: the total N whose 1:2.75 split fills phi of the channel most closely.
-  const double mean_area = (DiskArea(kLargeDiameter) + 2.75 * DiskArea(kSmallDiameter)) / 3.75;
+  const double small_per_large = 1.0 / kLargeToSmallNumberRatio;  // 2.75, exactly in double
+  const double mean_area =
+      (DiskArea(kLargeDiameter) + small_per_large * DiskArea(kSmallDiameter)) / (1.0 + small_per_large);
   const int n_guess = static_cast<int>(std::lround(phi * ChannelArea(cell) / mean_area));
   GrainCounts best;
   double best_error = std::numeric_limits<double>::infinity();
   for (int n = std::max(1, n_guess - 3); n <= n_guess + 3; ++n) {
-    const int large = static_cast<int>(std::lround(n / 3.75));
+    const int large = static_cast<int>(std::lround(n / (1.0 + small_per_large)));
     const GrainCounts counts{large, n - large};
     const double error = std::abs(PackingFraction(cell, counts) - phi);
     if (error < best_error) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Resume without loss (DESIGN.md): an mpirun campaign SIGKILLed again and again at random
-# moments, then run to completion, gives the same archive as a campaign never interrupted.
+# Resume without loss (README, "Campaigns": nothing lost, nothing twice): an mpirun campaign
+# SIGKILLed again and again at random moments, then run to completion, gives the same archive as
+# a campaign never interrupted.
 #
 #   tests/campaign_kill_resume_test.sh BUILD/stickslip
 #

@@ -1,5 +1,5 @@
 // A run's saved state on disk, beside its future run file: <id>.checkpoint.h5, the one before
-// kept as <id>.checkpoint.prev.h5. Each is written under a temporary name, fsynced and renamed,
+// kept as <id>.checkpoint.h5.prev. Each is written under a temporary name, fsynced and renamed,
 // so a checkpoint is whole or absent; a damaged one is reported and the older one (or the start)
 // is used instead — never a crash, never wrong data.
 #pragma once
