@@ -1,5 +1,6 @@
 // stickslip campaign SWEEP.json -o ARCHIVE.h5: the product's main job. Every rank runs this;
 // rank 0 checks everything before any work, then masters, the others work.
+#include <algorithm>
 #include <cstdio>
 #include <set>
 
@@ -34,15 +35,14 @@ bool IsCampaignArchive(const std::string& path) {
 }
 
 // Why a sweep may not continue the stored campaign, or empty when it may: it may only add jobs.
-std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep,
-                            const std::vector<std::pair<std::string, std::string>>& runs) {
+std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep, const std::vector<StoredRun>& runs) {
   std::set<std::string> ids;
   for (const JobDef& job : sweep.jobs) ids.insert(JobId(job));
   std::set<std::string> lost;
   for (const JobDef& job : stored.jobs)
     if (!ids.count(JobId(job))) lost.insert(JobId(job));
-  for (const auto& [id, status] : runs)
-    if (!ids.count(id)) lost.insert(id);
+  for (const StoredRun& run : runs)
+    if (!ids.count(run.job_id)) lost.insert(run.job_id);
   const bool analysis_changed = AnalysisToJson(stored.analysis) != AnalysisToJson(sweep.analysis);
   if (lost.empty() && !analysis_changed) return {};
 
@@ -63,9 +63,9 @@ std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep,
   return why;
 }
 
-void PrintDryRun(const SweepDef& sweep, const std::vector<std::pair<std::string, std::string>>& stored) {
+void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored) {
   std::set<std::string> done;
-  for (const auto& [id, status] : stored) done.insert(id);
+  for (const StoredRun& run : stored) done.insert(run.job_id);
   std::printf("%-16s %7s %7s %7s %6s %11s %6s %11s  %s\n", "job_id", "phi", "mu_d_pb", "mu_s_pb", "seed",
               "steps", "grains", "est. time", "state");
   double total = 0.0;
@@ -109,7 +109,8 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   }
   CampaignLock lock(archive_path + ".lock");
   store.RemoveLeftovers();
-  if (!store.ReadSweepText() && store.StoredRuns().empty() && FileExists(archive_path)) {
+  std::vector<StoredRun> runs = store.StoredRuns();  // the one scan of the run files
+  if (!store.ReadSweepText() && runs.empty() && FileExists(archive_path)) {
     // An archive without its run folder: recover the folder from it rather than replace it.
     if (!IsCampaignArchive(archive_path)) {
       Log("stickslip campaign: " + archive_path + " exists and is not a stickslip campaign archive; refusing to replace it");
@@ -117,8 +118,8 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
     }
     Log("recovered " + std::to_string(ImportArchive(archive_path, store)) + " runs from " + archive_path + " into " +
         store.directory());
+    runs = store.StoredRuns();
   }
-  const auto runs = store.StoredRuns();
   if (const auto stored_text = store.ReadSweepText()) {
     const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);
     if (!why.empty()) {
@@ -133,14 +134,16 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   store.CreateDirectory();
   store.WriteSweepText(sweep.canonical_text);
   if (o.retry_failed) {
-    for (const auto& [id, status] : runs)
-      if (status != "done") store.SetAside(id);
+    for (const StoredRun& run : runs)
+      if (run.status != RunStatus::kDone) store.SetAside(run.job_id);
+    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const StoredRun& r) { return r.status != RunStatus::kDone; }),
+               runs.end());
   }
   Archive archive(archive_path, store, sweep);
-  Log(archive.Synchronize());
+  Log(archive.Synchronize(runs));
 
   std::set<std::string> stored;
-  for (const auto& [id, status] : store.StoredRuns()) stored.insert(id);
+  for (const StoredRun& run : runs) stored.insert(run.job_id);
   std::vector<JobDef> pending;
   for (const JobDef& job : sweep.jobs)
     if (!stored.count(JobId(job))) pending.push_back(job);
@@ -160,6 +163,7 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
       RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
+  archive.WriteTable();
   if (unfinished > 0) {
     Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +
         " job(s) unfinished, running ones saved at checkpoints; run the same command to resume");

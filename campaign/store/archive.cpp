@@ -1,31 +1,38 @@
 #include "campaign/store/archive.h"
 
+#include <limits>
 #include <set>
+#include <stdexcept>
 
+#include "analysis/histogram.h"
 #include "analysis/seed_aggregate.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/spec/parameter_point.h"
+#include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/run_file.h"
 
 namespace ss {
 
 Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep)
     : path_(std::move(path)), store_(store), sweep_(sweep) {}
 
-bool Archive::MatchesStore() const {
+bool Archive::Matches(const std::vector<StoredRun>& stored) const {
   if (!h5::IsReadableHdf5(path_)) return false;
   try {
     h5::File file = h5::File::OpenReadOnly(path_);
     h5::Group root = file.Root();
-    if (!root.Has("campaign") || !root.Has("runs")) return false;
+    if (!root.Has("campaign/jobs") || !root.Has("runs")) return false;  // no jobs: an older layout
     if (root.OpenGroup("campaign").GetAttrString("sweep_hash") != sweep_.hash) return false;
     h5::Group runs = root.OpenGroup("runs");
     std::set<std::string> in_archive;
     for (const std::string& id : runs.Children()) in_archive.insert(id);
     std::set<std::string> in_store;
-    for (const auto& [id, status] : store_.StoredRuns()) {
-      in_store.insert(id);
-      if (!in_archive.count(id)) return false;
-      h5::Group run = runs.OpenGroup(id);
-      if (!run.HasAttr("status") || run.GetAttrString("status") != status || !run.Has("analysis"))
+    for (const StoredRun& s : stored) {
+      in_store.insert(s.job_id);
+      if (!in_archive.count(s.job_id)) return false;
+      h5::Group run = runs.OpenGroup(s.job_id);
+      if (!run.HasAttr("status") || run.GetAttrString("status") != ToString(s.status) || !run.Has("analysis"))
         return false;
     }
     return in_archive == in_store;
@@ -35,38 +42,52 @@ bool Archive::MatchesStore() const {
 }
 
 void Archive::RememberStatistics(const std::string& job_id, const h5::Group& run) {
-  status_[job_id] = run.GetAttrString("status");
+  status_[job_id] = ParseRunStatus(run.GetAttrString("status")).value_or(RunStatus::kFailed);
   stats_[job_id] = AnalyzeSeries(run, sweep_.analysis);
 }
 
-std::string Archive::Synchronize() {
-  if (!MatchesStore()) {
-    Rebuild();
+std::string Archive::RunsHash() const {
+  std::string text;
+  for (const auto& [id, status] : status_) text += id + " " + ToString(status) + "\n";
+  return Fnv1a64Hex(text);
+}
+
+std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
+  if (!Matches(runs)) {
+    Rebuild(runs);
     return "archive missing or out of step with the run files: rebuilt from " +
            std::to_string(stats_.size()) + " stored runs";
   }
   stats_.clear();
   status_.clear();
-  h5::File file = h5::File::OpenReadOnly(path_);
-  const h5::Group runs = file.Root().OpenGroup("runs");
-  for (const std::string& id : runs.Children()) RememberStatistics(id, runs.OpenGroup(id));
-  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)";
+  {
+    h5::File file = h5::File::OpenReadOnly(path_);
+    const h5::Group root = file.Root();
+    const h5::Group runs_group = root.OpenGroup("runs");
+    for (const std::string& id : runs_group.Children()) RememberStatistics(id, runs_group.OpenGroup(id));
+    table_hash_.clear();
+    if (root.Has("campaign/table") && root.OpenGroup("campaign/table").HasAttr("runs_hash"))
+      table_hash_ = root.OpenGroup("campaign/table").GetAttrString("runs_hash");
+  }
+  const bool stale = table_hash_ != RunsHash();
+  WriteTable();
+  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)" + (stale ? ", table rewritten" : "");
 }
 
-void Archive::Rebuild() {
+void Archive::Rebuild(const std::vector<StoredRun>& stored) {
   const std::string temporary = TemporaryPathFor(path_);
   {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
-    WriteRootAttributes(root);
+    WriteFileHeader(root);
     h5::Group runs = root.CreateGroup("runs");
     stats_.clear();
     status_.clear();
-    for (const auto& [id, status] : store_.StoredRuns()) {
-      h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(id));
+    for (const StoredRun& s : stored) {
+      h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(s.job_id));
       h5::Group source = run_file.Root().OpenGroup("runs");
-      runs.CopyFrom(source, id);
-      RememberStatistics(id, runs.OpenGroup(id));
+      runs.CopyFrom(source, s.job_id);
+      RememberStatistics(s.job_id, runs.OpenGroup(s.job_id));
     }
     WriteCampaignGroup(root);
     file.Close();
@@ -77,6 +98,12 @@ void Archive::Rebuild() {
 void Archive::Add(const std::string& job_id) {
   h5::File file = h5::File::OpenReadWrite(path_);
   h5::Group root = file.Root();
+  // HDF5 keeps variable-length strings in global heap collections of 4 KiB or more, and starts
+  // a new one in every session that writes a string unless one with room is already loaded.
+  // Reading the string written last loads the newest collection, so this run's strings fill it:
+  // without this, every stored run grew the archive by about 4 KB beyond its own size.
+  if (!last_added_.empty() && root.Has("runs/" + last_added_)) root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
+  else if (root.Has("campaign/table")) root.OpenGroup("campaign/table").GetAttrString("runs_hash");
   h5::Group runs = root.OpenGroup("runs");
   if (runs.Has(job_id)) runs.Remove(job_id);
   {
@@ -84,8 +111,16 @@ void Archive::Add(const std::string& job_id) {
     runs.CopyFrom(run_file.Root().OpenGroup("runs"), job_id);
   }
   RememberStatistics(job_id, runs.OpenGroup(job_id));
-  root.Remove("campaign");
-  WriteCampaignGroup(root);
+  file.Close();
+  last_added_ = job_id;
+}
+
+void Archive::WriteTable() {
+  if (table_hash_ == RunsHash()) return;
+  h5::File file = h5::File::OpenReadWrite(path_);
+  h5::Group campaign = file.Root().OpenGroup("campaign");
+  if (campaign.Has("table")) campaign.Remove("table");
+  WriteTableGroup(campaign);
   file.Close();
 }
 
@@ -101,7 +136,7 @@ std::size_t ImportArchive(const std::string& archive_path, const RunStore& store
     {
       h5::File run_file = h5::File::Create(temporary);
       h5::Group run_root = run_file.Root();
-      WriteRootAttributes(run_root);
+      WriteFileHeader(run_root);
       run_root.CreateGroup("runs").CopyFrom(runs, id);
       run_file.Close();
     }
@@ -112,36 +147,59 @@ std::size_t ImportArchive(const std::string& archive_path, const RunStore& store
   return imported;
 }
 
-namespace {
-
-// A parameter point is everything about a job but its seed.
-std::string PointKey(const JobDef& job) {
-  nlohmann::json j = CanonicalJson(job);
-  j.erase("seed");
-  return j.dump();
+void Archive::WriteCampaignGroup(h5::Group& root) {
+  h5::Group campaign = root.CreateGroup("campaign");
+  campaign.SetAttr("name", sweep_.name);
+  campaign.SetAttr("sweep_json", sweep_.canonical_text);
+  campaign.SetAttr("sweep_hash", sweep_.hash);
+  campaign.SetAttr("n_jobs", static_cast<std::int64_t>(sweep_.jobs.size()));
+  // The planned jobs, fully resolved, in sweep order: readers take settings from here instead
+  // of expanding the sweep again.
+  std::vector<std::string> ids, texts, points;
+  for (const JobDef& job : sweep_.jobs) {
+    ids.push_back(JobId(job));
+    texts.push_back(CanonicalJson(job).dump());
+    points.push_back(PointId(job));
+  }
+  h5::Group jobs = campaign.CreateGroup("jobs");
+  jobs.WriteDataset("job_id", ids, "1");
+  jobs.WriteDataset("job_json", texts, "1");
+  jobs.WriteDataset("point_id", points, "1");
+  WriteTableGroup(campaign);
 }
+
+namespace {
 
 struct Column {
   std::string name, unit;
   std::vector<double> values;
 };
 
+// A pooled PDF's rows, [points, bins]: NaN for a point without a done run.
+struct PdfColumn {
+  std::vector<double> edges, rows;
+  void Add(const Pdf& pooled) {
+    const std::size_t bins = edges.size() - 1;
+    if (pooled.density.empty()) {
+      rows.insert(rows.end(), bins, std::numeric_limits<double>::quiet_NaN());
+    } else if (pooled.density.size() == bins && pooled.edges == edges) {
+      rows.insert(rows.end(), pooled.density.begin(), pooled.density.end());
+    } else {
+      throw std::runtime_error("archive table: a run's PDF bins differ from the campaign's analysis settings");
+    }
+  }
+};
+
 }  // namespace
 
-void Archive::WriteCampaignGroup(h5::Group& root) const {
-  h5::Group campaign = root.CreateGroup("campaign");
-  campaign.SetAttr("name", sweep_.name);
-  campaign.SetAttr("sweep_json", sweep_.canonical_text);
-  campaign.SetAttr("sweep_hash", sweep_.hash);
-  campaign.SetAttr("n_jobs", static_cast<std::int64_t>(sweep_.jobs.size()));
-
+void Archive::WriteTableGroup(h5::Group& campaign) {
   // One row per parameter point with at least one finished run, in sweep order.
   std::vector<std::string> order;
   std::map<std::string, std::vector<const JobDef*>> jobs_of;
   for (const JobDef& job : sweep_.jobs) {
-    const std::string key = PointKey(job);
-    if (!jobs_of.count(key)) order.push_back(key);
-    jobs_of[key].push_back(&job);
+    const std::string point = PointId(job);
+    if (!jobs_of.count(point)) order.push_back(point);
+    jobs_of[point].push_back(&job);
   }
   std::vector<Column> cols = {
       {"phi", "1", {}}, {"mu_d_pb", "1", {}}, {"mu_s_pb", "1", {}}, {"dt", "sqrt(d/g)", {}},
@@ -152,31 +210,48 @@ void Archive::WriteCampaignGroup(h5::Group& root) const {
       {"creep_velocity_se", "rad/sqrt(d/g)", {}}, {"waiting_time", "sqrt(d/g)", {}},
       {"waiting_time_se", "sqrt(d/g)", {}}, {"stuck_fraction", "1", {}}, {"stuck_fraction_se", "1", {}},
       {"total_sticks", "1", {}}, {"few_stick_runs", "1", {}}};
-  for (const std::string& key : order) {
+  const AnalysisDef& def = sweep_.analysis;
+  PdfColumn velocity{NormalizedHistogram({}, def.velocity_bins, def.velocity_min, def.velocity_max).edges, {}};
+  PdfColumn force{NormalizedHistogram({}, def.force_bins, def.force_min, def.force_max).edges, {}};
+  std::vector<std::string> point_ids, point_texts;
+  for (const std::string& point : order) {
     std::vector<RunStatistics> done;
     int unstable = 0, failed = 0;
-    for (const JobDef* job : jobs_of[key]) {
+    for (const JobDef* job : jobs_of[point]) {
       const std::string id = JobId(*job);
       auto status = status_.find(id);
       if (status == status_.end()) continue;
-      if (status->second == "done") done.push_back(stats_.at(id));
-      else if (status->second == "unstable") ++unstable;
+      if (status->second == RunStatus::kDone) done.push_back(stats_.at(id));
+      else if (status->second == RunStatus::kUnstable) ++unstable;
       else ++failed;
     }
     if (done.empty() && unstable + failed == 0) continue;
-    const JobDef& job = *jobs_of[key].front();
+    const JobDef& job = *jobs_of[point].front();
     const PointAggregate a = AggregateSeeds(done);
     const double row[] = {job.phi, job.mu_d_pb, job.mu_s_pb, job.method.dt,
                           double(job.method.velocity_iterations), double(job.method.position_iterations),
-                          double(job.steps), double(jobs_of[key].size()), double(done.size()),
+                          double(job.steps), double(jobs_of[point].size()), double(done.size()),
                           double(unstable), double(failed), a.mean_force.mean, a.mean_force.se,
                           a.force_p10.mean, a.force_p90.mean, a.creep_velocity.mean, a.creep_velocity.se,
                           a.waiting_time.mean, a.waiting_time.se, a.stuck_fraction.mean,
                           a.stuck_fraction.se, double(a.total_sticks), double(a.few_stick_runs)};
     for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
+    point_ids.push_back(point);
+    point_texts.push_back(PointJson(job).dump());
+    velocity.Add(a.velocity_pdf);
+    force.Add(a.force_pdf);
   }
   h5::Group table = campaign.CreateGroup("table");
   for (const Column& c : cols) table.WriteDataset(c.name, c.values, c.unit);
+  table.WriteDataset("point_id", point_ids, "1");
+  table.WriteDataset("point_json", point_texts, "1");
+  const std::uint64_t rows = point_ids.size();
+  table.WriteDataset("velocity_pdf", velocity.rows, "sqrt(d/g)/rad", {rows, velocity.edges.size() - 1});
+  table.WriteDataset("velocity_pdf_edges", velocity.edges, "rad/sqrt(d/g)");
+  table.WriteDataset("force_pdf", force.rows, "1/(m g)", {rows, force.edges.size() - 1});
+  table.WriteDataset("force_pdf_edges", force.edges, "m g");
+  table_hash_ = RunsHash();
+  table.SetAttr("runs_hash", table_hash_);
 }
 
 }  // namespace ss

@@ -286,8 +286,11 @@ std::string ReadStringAttr(hid_t obj, const std::string& name)
 const std::size_t kChunkBytes = std::size_t(256) << 10;
 // zlib's level: 4 compresses the series within a few percent of 9 at a fraction of the time.
 const unsigned kDeflateLevel = 4;
+// Below this a chunk index (a B-tree node of a few KiB in the oldest format) costs more than
+// compression saves: a short run's series stay contiguous.
+const std::size_t kMinCompressedBytes = std::size_t(16) << 10;
 
-// Shuffle + deflate in chunks of whole rows; nothing for an empty dataset, which cannot be chunked.
+// Shuffle + deflate in chunks of whole rows, for a dataset of at least kMinCompressedBytes.
 hid_t CreateDatasetList(const std::vector<hsize_t>& shape, hid_t fileType, Storage storage)
 {
 	hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
@@ -300,7 +303,8 @@ hid_t CreateDatasetList(const std::vector<hsize_t>& shape, hid_t fileType, Stora
 	{
 		rowBytes *= shape[i];
 	}
-	if (storage == Storage::kContiguous || shape.empty() || rowBytes == 0 || shape[0] == 0)
+	if (storage == Storage::kContiguous || shape.empty() || rowBytes == 0 ||
+		rowBytes * shape[0] < kMinCompressedBytes)
 	{
 		return dcpl;
 	}

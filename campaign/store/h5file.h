@@ -29,7 +29,8 @@ class Group;
 bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then = {}) noexcept;
 
 // How a dataset is laid out in the file. Compressed: chunks of whole rows (first dimension) of
-// about 256 KiB, shuffled and deflated; a reader sees the same values either way.
+// about 256 KiB, shuffled and deflated, for datasets of 16 KiB or more (below that the chunk
+// index costs more than compression saves); a reader sees the same values either way.
 enum class Storage { kContiguous, kCompressed };
 
 // A group in an open file. Names may be paths relative to this group ("runs/abc").

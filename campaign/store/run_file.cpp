@@ -5,9 +5,12 @@
 #include <cmath>
 #include <ctime>
 
-#include "campaign/store/atomic_file.h"
-#include "git_commit.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/parameter_point.h"
+#include "campaign/spec/run_outcome.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/build_info.h"
+#include "core/units.h"
 
 namespace ss {
 
@@ -26,14 +29,28 @@ std::string HostName() {
   return name;
 }
 
-void WriteRootAttributes(h5::Group& root) {
+void WriteFileHeader(h5::Group& root) {
   root.SetAttr("software", "stickslip");
-  root.SetAttr("version", STICKSLIP_VERSION);
-  root.SetAttr("git_commit", STICKSLIP_GIT_COMMIT);
-  // The installed package's version: Box2D 2.4.1's own b2_version still says 2.4.0.
-  root.SetAttr("box2d_version", STICKSLIP_BOX2D_VERSION);
+  root.SetAttr("version", SoftwareVersion());
+  root.SetAttr("git_commit", GitCommit());
+  root.SetAttr("box2d_version", Box2dVersion());
   root.SetAttr("hdf5_version", h5::LibraryVersion());
   root.SetAttr("format_version", kArchiveFormatVersion);
+  // What readers would otherwise copy from core/units.h (and then from each other).
+  h5::Group c = root.CreateGroup("constants");
+  c.WriteScalar("drive_omega", kDriveOmega, "rad/sqrt(d/g)");
+  c.WriteScalar("revolution_time", kRevolutionTime, "sqrt(d/g)");
+  c.WriteScalar("spring_constant", kSpringConstant, "m g d/rad");
+  c.WriteScalar("intruder_mass", kIntruderMass, "m");
+  c.WriteScalar("intruder_diameter", kIntruderDiameter, "d");
+  c.WriteScalar("small_diameter", kSmallDiameter, "d");
+  c.WriteScalar("large_diameter", kLargeDiameter, "d");
+  c.WriteScalar("lab_small_diameter", kLabSmallDiameter, "m");
+  c.WriteScalar("lab_gravity", kLabGravity, "m/s^2");
+  c.WriteScalar("lab_torsion_constant", kLabTorsionConstant, "N m/rad");
+  c.WriteScalar("lab_time_unit", kLabTimeUnit, "s");
+  c.WriteScalar("lab_force_unit", kLabForceUnit, "N");
+  c.WriteScalar("lab_drive_omega", kLabDriveOmega, "rad/s");
 }
 
 namespace {
@@ -55,16 +72,17 @@ void WriteJobAttributes(h5::Group& run, const JobDef& job) {
 
 void WriteSeriesGroup(h5::Group& parent, const Series& s) {
   h5::Group g = parent.CreateGroup("series");
-  g.WriteDataset("step", s.step, "step");
-  g.WriteDataset("time", s.time, "sqrt(d/g)");
-  g.WriteDataset("theta_drive", s.theta_drive, "rad");
-  g.WriteDataset("theta_intruder", s.theta_intruder, "rad");
-  g.WriteDataset("omega_intruder", s.omega_intruder, "rad/sqrt(d/g)");
-  g.WriteDataset("spring_force", s.spring_force, "m g");
-  g.WriteDataset("max_overlap", s.max_overlap, "d");
-  g.WriteDataset("contacts", s.contacts, "1");
-  g.WriteDataset("kinetic_energy", s.kinetic_energy, "m g d");
-  g.WriteDataset("intruder_radius", s.intruder_radius, "d");
+  constexpr auto packed = h5::Storage::kCompressed;
+  g.WriteDataset("step", s.step, "step", {}, packed);
+  g.WriteDataset("time", s.time, "sqrt(d/g)", {}, packed);
+  g.WriteDataset("theta_drive", s.theta_drive, "rad", {}, packed);
+  g.WriteDataset("theta_intruder", s.theta_intruder, "rad", {}, packed);
+  g.WriteDataset("omega_intruder", s.omega_intruder, "rad/sqrt(d/g)", {}, packed);
+  g.WriteDataset("spring_force", s.spring_force, "m g", {}, packed);
+  g.WriteDataset("max_overlap", s.max_overlap, "d", {}, packed);
+  g.WriteDataset("contacts", s.contacts, "1", {}, packed);
+  g.WriteDataset("kinetic_energy", s.kinetic_energy, "m g d", {}, packed);
+  g.WriteDataset("intruder_radius", s.intruder_radius, "d", {}, packed);
 }
 
 Series ReadSeriesGroup(const h5::Group& parent) {
@@ -89,7 +107,7 @@ void WriteSnapshotsGroup(h5::Group& parent, const Snapshots& s) {
   g.WriteDataset("radius", s.radius, "d");
   std::vector<float> xy;
   for (const auto& frame : s.xy) xy.insert(xy.end(), frame.begin(), frame.end());
-  g.WriteDataset("xy", xy, "d", {s.xy.size(), s.radius.size(), 2});
+  g.WriteDataset("xy", xy, "d", {s.xy.size(), s.radius.size(), 2}, h5::Storage::kCompressed);
 }
 
 Snapshots ReadSnapshotsGroup(const h5::Group& parent) {
@@ -108,9 +126,11 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, con
   h5::Group runs = root.Has("runs") ? root.OpenGroup("runs") : root.CreateGroup("runs");
   h5::Group run = runs.CreateGroup(JobId(job));
   run.SetAttr("job_id", JobId(job));
+  run.SetAttr("point_id", PointId(job));
   WriteJobAttributes(run, job);
   run.SetAttr("status", ToString(out.status));
   run.SetAttr("reason", out.reason);
+  run.SetAttr("reason_code", ReasonCode(out.status, out.reason));
   run.SetAttr("host", meta.host);
   run.SetAttr("rank", meta.rank);
   run.SetAttr("start_time", meta.start_time);
@@ -170,7 +190,7 @@ RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const Run
   {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
-    WriteRootAttributes(root);
+    WriteFileHeader(root);
     h5::Group run = WriteRun(root, job, output, meta);
     stats = AnalyzeStoredRun(run, def);
     file.Close();

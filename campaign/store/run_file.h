@@ -21,10 +21,13 @@ struct RunMeta {
   std::string start_time, end_time;  // ISO 8601, UTC
 };
 
-// Root attributes naming the software, its version and commit, Box2D and the format.
-void WriteRootAttributes(h5::Group& root);
+// What every run file and archive begins with: root attributes naming the software, its
+// version and commit, Box2D, HDF5 and the format; and /constants, the physical constants of the
+// model and of the lab units (core/units.h), one scalar dataset each with its unit.
+void WriteFileHeader(h5::Group& root);
 
 // Writes /runs/<job_id> (creating /runs if needed). The group must not exist yet.
+// Series and snapshots are compressed (shuffle + deflate).
 h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& output, const RunMeta& meta);
 
 // The series/ and snapshots/ groups, shared by run files and checkpoints.

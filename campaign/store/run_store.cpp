@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
 
 namespace ss {
@@ -28,33 +29,30 @@ void RunStore::CreateDirectory() const {
     throw std::runtime_error(directory_ + ": " + std::strerror(errno));
 }
 
-std::optional<std::string> StoredRunStatus(const std::string& path, const std::string& job_id) {
-  if (!h5::IsReadableHdf5(path)) return std::nullopt;
-  try {
-    h5::File file = h5::File::OpenReadOnly(path);
-    h5::Group root = file.Root();
+std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::string& job_id) {
+  std::optional<RunStatus> status;
+  const bool readable = h5::IsReadableHdf5(path, [&](const h5::Group& root) {
     const std::string run_path = "runs/" + job_id;
-    if (!root.Has(run_path)) return std::nullopt;
-    h5::Group run = root.OpenGroup(run_path);
-    if (!run.HasAttr("status") || !run.Has("series") || !run.Has("analysis")) return std::nullopt;
-    return run.GetAttrString("status");
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+    if (!root.Has(run_path)) return;
+    const h5::Group run = root.OpenGroup(run_path);
+    if (run.HasAttr("status") && run.Has("series") && run.Has("analysis"))
+      status = ParseRunStatus(run.GetAttrString("status"));
+  });
+  return readable ? status : std::nullopt;
 }
 
-std::vector<std::pair<std::string, std::string>> RunStore::StoredRuns() const {
-  std::vector<std::pair<std::string, std::string>> runs;
+std::vector<StoredRun> RunStore::StoredRuns() const {
+  std::vector<StoredRun> runs;
   DIR* dir = ::opendir(directory_.c_str());
   if (!dir) return runs;
   while (const dirent* entry = ::readdir(dir)) {
     const std::string name = entry->d_name;
     if (name.size() != 19 || name.compare(16, 3, ".h5") != 0) continue;  // <16 hex>.h5 only
     const std::string id = name.substr(0, 16);
-    if (auto status = StoredRunStatus(PathOf(id), id)) runs.emplace_back(id, *status);
+    if (auto status = StoredRunStatus(PathOf(id), id)) runs.push_back({id, *status});
   }
   ::closedir(dir);
-  std::sort(runs.begin(), runs.end());
+  std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
   return runs;
 }
 

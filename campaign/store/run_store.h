@@ -13,6 +13,11 @@
 
 namespace ss {
 
+struct StoredRun {
+  std::string job_id;
+  RunStatus status;
+};
+
 class RunStore {
  public:
   explicit RunStore(std::string directory);
@@ -22,8 +27,9 @@ class RunStore {
   std::string CheckpointPathOf(const std::string& job_id) const;
 
   void CreateDirectory() const;
-  // Job ids with a valid run file, and the status stored in each.
-  std::vector<std::pair<std::string, std::string>> StoredRuns() const;
+  // The runs with a valid run file, sorted by job id. Opens each file once: the whole-file check
+  // reads the status in the same open. A campaign scans once at start-up and keeps the list.
+  std::vector<StoredRun> StoredRuns() const;
   // Runs the job's analysis and writes its file atomically. Never leaves a partial file.
   void Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
              const AnalysisDef& analysis) const;
@@ -41,6 +47,6 @@ class RunStore {
 };
 
 // Status of a valid run file, or nothing when the file is missing, damaged or incomplete.
-std::optional<std::string> StoredRunStatus(const std::string& path, const std::string& job_id);
+std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::string& job_id);
 
 }  // namespace ss

@@ -1,0 +1,14 @@
+// What built this binary, as the archive's root attributes and `stickslip --version` name it.
+#pragma once
+
+#include <string>
+
+namespace ss {
+
+std::string SoftwareVersion();  // the project's version, CMakeLists.txt
+std::string GitCommit();        // stamped at build time; "-modified" for uncommitted changes
+// The installed Box2D package's version, from CMake's find_package: Box2D 2.4.1's own
+// b2_version still says 2.4.0.
+std::string Box2dVersion();
+
+}  // namespace ss

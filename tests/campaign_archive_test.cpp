@@ -1,0 +1,154 @@
+// The campaign archive as readers see it (README, "Archive layout"): the planned jobs, the
+// constants, each run's point id, and the seed-aggregated table with its pooled PDFs, built from
+// a run store of real (short) runs. And that storing runs does not rewrite the table.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "analysis/seed_aggregate.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/spec/parameter_point.h"
+#include "campaign/spec/sweep.h"
+#include "campaign/store/archive.h"
+#include "core/units.h"
+
+namespace ss {
+namespace {
+
+namespace fs = std::filesystem;
+
+// 2 points x 2 seeds on the small cell, 400 steps each.
+SweepDef TinySweep() {
+  return ParseSweep(nlohmann::json::parse(R"({
+    "name": "archive_test", "seeds": 2,
+    "defaults": {"phi": 0.75, "mu_s_pb": 0.8, "steps": 400, "velocity_iterations": 10, "position_iterations": 5,
+      "record_interval": 10,
+      "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
+               "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
+    "grids": [{"mu_d_pb": [0.2, 0.3]}],
+    "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5, "velocity_bins": 12, "force_bins": 9}})"));
+}
+
+fs::path TestFolder() {
+  return fs::temp_directory_path() / ("stickslip_archive_" + std::to_string(::getpid()) + "_" +
+                                      ::testing::UnitTest::GetInstance()->current_test_info()->name());
+}
+
+class ArchiveTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    store_.CreateDirectory();
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  // Runs a job and stores its file, as a worker does.
+  RunStatistics Store(const JobDef& job) {
+    const RunOutput out = RunJob(job);
+    store_.Write(job, out, {"host", 0, "t0", "t1"}, sweep_.analysis);
+    h5::File file = h5::File::OpenReadOnly(store_.PathOf(JobId(job)));
+    return AnalyzeSeries(file.Root().OpenGroup("runs/" + JobId(job)), sweep_.analysis);
+  }
+  std::string ArchivePath() const { return (dir_ / "a.h5").string(); }
+
+  fs::path dir_ = TestFolder();
+  RunStore store_{(dir_ / "a.h5.runs").string()};
+  SweepDef sweep_ = TinySweep();
+};
+
+TEST_F(ArchiveTest, HoldsThePlannedJobsTheConstantsAndPooledPdfs) {
+  ASSERT_EQ(sweep_.jobs.size(), 4u);
+  std::vector<RunStatistics> first_point;
+  for (int i : {0, 1, 2}) {  // both seeds of the first point, one of the second
+    const RunStatistics stats = Store(sweep_.jobs[i]);
+    if (i < 2) first_point.push_back(stats);
+  }
+  Archive archive(ArchivePath(), store_, sweep_);
+  archive.Synchronize(store_.StoredRuns());
+
+  h5::File file = h5::File::OpenReadOnly(ArchivePath());
+  const h5::Group root = file.Root();
+  const h5::Group jobs = root.OpenGroup("campaign/jobs");
+  const auto ids = jobs.ReadStrings("job_id"), texts = jobs.ReadStrings("job_json"), points = jobs.ReadStrings("point_id");
+  ASSERT_EQ(ids.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    EXPECT_EQ(ids[i], JobId(sweep_.jobs[i]));
+    EXPECT_EQ(texts[i], CanonicalJson(sweep_.jobs[i]).dump());
+    EXPECT_EQ(points[i], PointId(sweep_.jobs[i]));
+  }
+  EXPECT_EQ(points[0], points[1]) << "two seeds, one point";
+  EXPECT_NE(points[1], points[2]);
+  EXPECT_EQ(jobs.DatasetUnit("job_json"), "1");
+  const h5::Group run = root.OpenGroup("runs/" + ids[0]);
+  EXPECT_EQ(run.GetAttrString("job_json"), texts[0]);
+  EXPECT_EQ(run.GetAttrString("point_id"), points[0]);
+  EXPECT_EQ(run.GetAttrString("reason_code"), "none");
+
+  const h5::Group constants = root.OpenGroup("constants");
+  EXPECT_EQ(constants.ReadDoubles("drive_omega"), std::vector<double>{kDriveOmega});
+  EXPECT_EQ(constants.DatasetUnit("spring_constant"), "m g d/rad");
+  EXPECT_NEAR(constants.ReadDoubles("lab_force_unit")[0], 9.374e-3, 1e-6);  // N, m g = kappa / (K d)
+  EXPECT_NEAR(constants.ReadDoubles("lab_drive_omega")[0], 0.1196, 1e-4);   // rad/s, the experiment's 0.119
+
+  // Two rows (each point has a stored run); the first pools both seeds the way AggregateSeeds does.
+  const h5::Group table = root.OpenGroup("campaign/table");
+  EXPECT_EQ(table.ReadStrings("point_id"), (std::vector<std::string>{points[0], points[2]}));
+  EXPECT_EQ(table.ReadStrings("point_json")[0], PointJson(sweep_.jobs[0]).dump());
+  EXPECT_EQ(table.DatasetDims("velocity_pdf"), (std::vector<std::uint64_t>{2, 12}));
+  EXPECT_EQ(table.DatasetDims("force_pdf"), (std::vector<std::uint64_t>{2, 9}));
+  const PointAggregate pooled = AggregateSeeds(first_point);
+  const std::vector<double> velocity = table.ReadDoubles("velocity_pdf");
+  EXPECT_EQ(std::vector<double>(velocity.begin(), velocity.begin() + 12), pooled.velocity_pdf.density);
+  EXPECT_EQ(table.ReadDoubles("velocity_pdf_edges"), pooled.velocity_pdf.edges);
+  EXPECT_EQ(table.ReadDoubles("force_pdf_edges"), pooled.force_pdf.edges);
+  EXPECT_EQ(table.DatasetUnit("force_pdf"), "1/(m g)");
+  EXPECT_EQ(table.ReadDoubles("n_done"), (std::vector<double>{2, 1}));
+}
+
+TEST_F(ArchiveTest, StoringRunsLeavesTheTableUntilWriteTable) {
+  Store(sweep_.jobs[0]);
+  Archive archive(ArchivePath(), store_, sweep_);
+  EXPECT_NE(archive.Synchronize(store_.StoredRuns()).find("rebuilt"), std::string::npos);
+  const auto n_done = [&] {
+    h5::File file = h5::File::OpenReadOnly(ArchivePath());
+    return file.Root().OpenGroup("campaign/table").ReadDoubles("n_done");
+  };
+  EXPECT_EQ(n_done(), std::vector<double>{1});
+  for (int i : {1, 2, 3}) {
+    Store(sweep_.jobs[i]);
+    archive.Add(JobId(sweep_.jobs[i]));
+  }
+  EXPECT_EQ(n_done(), std::vector<double>{1}) << "Add rewrote the table";
+  archive.WriteTable();
+  EXPECT_EQ(n_done(), (std::vector<double>{2, 2}));
+  // In step, with its table current: a new start checks it and writes nothing.
+  const auto size = fs::file_size(ArchivePath());
+  const auto mtime = fs::last_write_time(ArchivePath());
+  Archive again(ArchivePath(), store_, sweep_);
+  EXPECT_EQ(again.Synchronize(store_.StoredRuns()), "archive checked (4 stored runs)");
+  again.WriteTable();
+  EXPECT_EQ(fs::file_size(ArchivePath()), size);
+  EXPECT_EQ(fs::last_write_time(ArchivePath()), mtime);
+}
+
+TEST_F(ArchiveTest, AStaleTableIsRewrittenAtStartUp) {
+  for (int i : {0, 1}) Store(sweep_.jobs[i]);
+  {
+    Archive archive(ArchivePath(), store_, sweep_);
+    archive.Synchronize(store_.StoredRuns());
+    Store(sweep_.jobs[2]);
+    archive.Add(JobId(sweep_.jobs[2]));  // and killed before WriteTable
+  }
+  Archive restarted(ArchivePath(), store_, sweep_);
+  EXPECT_EQ(restarted.Synchronize(store_.StoredRuns()), "archive checked (3 stored runs), table rewritten");
+  h5::File file = h5::File::OpenReadOnly(ArchivePath());
+  EXPECT_EQ(file.Root().OpenGroup("campaign/table").ReadDoubles("n_done"), (std::vector<double>{2, 1}));
+}
+
+}  // namespace
+}  // namespace ss
