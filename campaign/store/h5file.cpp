@@ -284,7 +284,8 @@ std::string ReadStringAttr(hid_t obj, const std::string& name)
 // Chunks of whole rows of about this size: big enough for deflate to work well, small enough
 // that reading a few samples does not inflate the whole dataset.
 const std::size_t kChunkBytes = std::size_t(256) << 10;
-// zlib's level: 4 compresses the series within a few percent of 9 at a fraction of the time.
+// zlib's level. On a real run's series (20001 samples) level 4 gives 485 KB against 1531 KB
+// contiguous, in 26 ms against 2 ms; level 1 gives 499 KB in 23 ms, level 6 481 KB in 31 ms.
 const unsigned kDeflateLevel = 4;
 // Below this a chunk index (a B-tree node of a few KiB in the oldest format) costs more than
 // compression saves: a short run's series stay contiguous.
