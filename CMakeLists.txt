@@ -8,6 +8,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 add_compile_options(-Wall -Wextra -Wpedantic)
+include(GNUInstallDirs)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)

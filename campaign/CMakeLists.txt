@@ -36,3 +36,5 @@ target_link_libraries(stickslip_app PUBLIC stickslip_exec PRIVATE spdlog::spdlog
 add_executable(stickslip app/main.cpp)
 target_link_libraries(stickslip PRIVATE stickslip_app CLI11::CLI11)
 set_target_properties(stickslip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# cmake --install BUILD --prefix P gives P/bin/stickslip (it links the system's shared libraries).
+install(TARGETS stickslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -16,6 +16,9 @@ stickslip_test_module(core stickslip_core)
 stickslip_test_module(analysis stickslip_analysis)
 stickslip_test_module(campaign stickslip_app)
 
+# Release basics: the installed executable runs and names its versions.
+add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+
 # End-to-end tests of the command line and the figures, as a user runs them.
 add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)

@@ -5,10 +5,15 @@
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
+#include "campaign/store/build_info.h"
+#include "campaign/store/h5file.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
   app.require_subcommand(1);
+  // What a result names: the same versions as an archive's root attributes.
+  app.set_version_flag("--version", "stickslip " + ss::SoftwareVersion() + " (git " + ss::GitCommit() +
+                                        "), Box2D " + ss::Box2dVersion() + ", HDF5 " + ss::h5::LibraryVersion());
 
   std::string job_path, out_path;
   bool overwrite = false;
