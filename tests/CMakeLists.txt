@@ -1,3 +1,9 @@
+# Tiers, as ctest labels (ctest -L unit, -L integration, -L slow; .ci/run runs them all):
+#   unit         GoogleTest cases and the build fences: seconds in all (ctest -L unit -j2)
+#   integration  the command line, the figures, install, campaigns under mpirun: minutes
+#   slow         random SIGKILLs with resumes, and a real Slurm job cut by its time limit
+# MPI tests say how many ranks they start (PROCESSORS) and run alone (RUN_SERIAL).
+#
 # One GoogleTest executable per module; a test file's prefix says which module it tests.
 include(GoogleTest)
 
@@ -8,7 +14,7 @@ function(stickslip_test_module name libs)
     target_link_libraries(${name}_tests PRIVATE ${libs} GTest::gtest_main)
     target_compile_definitions(${name}_tests PRIVATE
       STICKSLIP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" STICKSLIP_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${name}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit)
   endif()
 endfunction()
 
@@ -18,20 +24,24 @@ stickslip_test_module(campaign stickslip_app)
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install PROPERTIES TIMEOUT 300 LABELS integration)
 
 # End-to-end tests of the command line and the figures, as a user runs them.
 add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
-set_tests_properties(cli_run figures PROPERTIES TIMEOUT 600)
+set_tests_properties(cli_run figures PROPERTIES TIMEOUT 600 LABELS integration)
 
-# Integration tests of campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real
-# one-node Slurm cluster. Timing-dependent, so they run alone.
+# Campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real one-node Slurm cluster
+# (2 tasks). Timing-dependent, so they run alone.
 add_test(NAME campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME campaign_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:stickslip>)
-set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "integration;mpi")
+set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(campaign PROPERTIES PROCESSORS 3 LABELS "integration;mpi")
+set_tests_properties(campaign_kill_resume PROPERTIES PROCESSORS 3 LABELS "slow;mpi")
+set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
 add_test(NAME method_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
-set_tests_properties(method_chart PROPERTIES TIMEOUT 600)
+set_tests_properties(method_chart PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Fences: a file of a part that includes a dependency the part does not own fails to build.
 # Each probe is compiled as a file of that part would be (the part's own include directories,

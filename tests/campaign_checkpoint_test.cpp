@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/exec/resumable_run.h"
@@ -101,9 +102,14 @@ TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
   def.checkpoint_path = path;
   std::string log;
   def.log = [&](const std::string& line) { log += line + "\n"; };
+  // .prev is the first checkpoint (step 500), byte for byte.
+  std::ifstream prev(path + ".prev", std::ios::binary), first(path + ".first", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(prev), {}), std::string(std::istreambuf_iterator<char>(first), {}));
   const auto out = RunResumable(job_, def);
   ASSERT_TRUE(out);
   EXPECT_NE(log.find("damaged or truncated"), std::string::npos) << log;
+  // It resumed from .prev's step, not from the start (which would give the same result).
+  EXPECT_NE(log.find("resuming from the checkpoint at step 500\n"), std::string::npos) << log;
   EXPECT_EQ(out->series.theta_intruder, RunJob(job_).series.theta_intruder);
 }
 

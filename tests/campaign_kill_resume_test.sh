@@ -123,7 +123,7 @@ ended_by_itself() {
   pid=""
   if [[ $rc != 0 ]]; then
     problem "$1: the campaign exited $rc on its own; its output:"
-    awk -v m="=== $last_start" '$0 == m {on = 1} on' "$root/trials.log" | grep -v '^\[' | tail -40 | sed 's/^/    /'
+    awk -v m="=== $last_start" '$0 == m {on = 1} on' "$root/trials.log" | grep -v ' progress \[' | tail -40 | sed 's/^/    /'
   fi
 }
 

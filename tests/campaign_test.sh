@@ -431,7 +431,7 @@ test_unstable_jobs_recorded_and_retried() {
   tiny_sweep sweep.json "0.5" "1, 2" 3000 "0.2"
   sed -i 's/"grids": \[{/"grids": [{"max_overlap": [0.1, 0.0001], /' sweep.json
   campaign first.log sweep.json -o a.h5 || fail "a campaign with unstable jobs exited non-zero: $(tail -5 first.log)"
-  grep -v '^\[' first.log
+  grep -v ' progress \[' first.log
   "$bin" status a.h5 > status.out
   cat status.out
   grep -qE "jobs 4: done 2 +failed 0 +unstable 2 +pending 0" status.out || fail "status does not count 2 unstable"
@@ -470,7 +470,7 @@ test_archive_without_run_folder_not_discarded() {
   cp "$ref/sweep.json" "$ref/a.h5" .
   a_md5=$(md5sum < a.h5)
   if campaign lone.log sweep.json -o a.h5; then
-    grep -v '^\[' lone.log
+    grep -v ' progress \[' lone.log
     if ! grep -qE "[^0-9]0 to run on" lone.log; then
       [[ $(md5sum < a.h5) == "$a_md5" ]] || echo "the archive's 8 runs were replaced by a rebuild from an empty run folder"
       problems+=("an archive holding 8 finished runs, without its run folder, was rebuilt from nothing and all 8 jobs rerun")
@@ -478,7 +478,7 @@ test_archive_without_run_folder_not_discarded() {
       "${compare[@]}" --campaign "$ref/a.h5" a.h5 || problems+=("the archive kept without its run folder differs")
     fi
   else
-    grep -v '^\[' lone.log
+    grep -v ' progress \[' lone.log
     [[ $(md5sum < a.h5) == "$a_md5" ]] || problems+=("refused, but the archive changed")
   fi
   # Files at -o that are no campaign's archive: a `stickslip run` result, a text file.
@@ -551,6 +551,17 @@ wait_for() {
   return 1
 }
 
+# wait_for_line FILE TEXT PID: until FILE holds a line with TEXT (true) or PID has ended / 60 s.
+wait_for_line() {
+  local file=$1 text=$2 pid=$3
+  for _ in $(seq 1200); do
+    grep -qF -- "$text" "$file" 2>/dev/null && return 0
+    kill -0 "$pid" 2>/dev/null || return 1
+    sleep 0.05
+  done
+  return 1
+}
+
 # SIGTERM (one process) or SIGUSR1 (to mpirun, which forwards it) stops a campaign at its jobs'
 # next save points, with exit code 3; the same command then resumes the jobs from their
 # checkpoints, and the archive equals one made without any stop.
@@ -571,7 +582,7 @@ test_stop_signal_saves_and_resumes() {
     if [[ $how == single ]]; then kill -TERM $pid; else kill -USR1 $pid; fi
     if wait $pid; then rc=0; else rc=$?; fi
     : > "$sessions_file"
-    echo "--- $how, stopped:"; grep -v '^\[' $how-stop.log | head -12
+    echo "--- $how, stopped:"; grep -v ' progress \[' $how-stop.log | head -12
     [[ $rc == 3 ]] || fail "$how: a stop request gave exit code $rc, expected 3"
     grep -q "stopped on request" $how-stop.log || fail "$how: no 'stopped on request' message"
     ls $how.h5.runs/*.checkpoint.h5 > /dev/null || fail "$how: no checkpoint left to resume from"
@@ -582,7 +593,7 @@ test_stop_signal_saves_and_resumes() {
     else
       mpi_campaign $how-resume.log long.json -o $how.h5 || fail "$how: resume: $(tail -5 $how-resume.log)"
     fi
-    echo "--- $how, resumed:"; grep -v '^\[' $how-resume.log | head -8
+    echo "--- $how, resumed:"; grep -v ' progress \[' $how-resume.log | head -8
     grep -q "resuming from the checkpoint" $how-resume.log || fail "$how: no job resumed from its checkpoint"
     assert_equal_archives ref.h5 $how.h5
     [[ -z $(ls $how.h5.runs | grep checkpoint) ]] || fail "$how: checkpoints left after completion: $(ls $how.h5.runs)"
@@ -600,10 +611,10 @@ test_second_signal_quits_at_once() {
   setsid "$bin" campaign slow.json -o b.h5 > stop.log 2>&1 &
   pid=$!
   echo $pid >> "$sessions_file"
-  wait_for "b.h5.runs/sweep.json" $pid || fail "the campaign did not start: $(cat stop.log)"
-  sleep 1
+  # Its first progress line says a job is running (rank 0 has handed one to its own thread).
+  wait_for_line stop.log " progress [" $pid || fail "the campaign did not start its jobs: $(cat stop.log)"
   kill -TERM $pid
-  sleep 0.5
+  wait_for_line stop.log "stop requested" $pid || fail "no word of the stop request: $(cat stop.log)"
   kill -0 $pid 2>/dev/null || fail "one signal stopped the campaign at once; it should wait for a save point"
   local t0=$SECONDS rc
   kill -TERM $pid

@@ -21,9 +21,13 @@ assert f.attrs["box2d_version"].startswith("2.4"), f.attrs["box2d_version"]
 run = f["runs"][job_id]
 for a in ("phi", "mu_d_pb", "mu_s_pb", "seed", "dt", "velocity_iterations", "position_iterations",
           "restitution_threshold", "sleeping", "intruder_hold", "record_interval", "status", "reason",
-          "host", "start_time", "end_time", "wall_seconds", "steps_per_second", "job_json"):
+          "host", "start_time", "end_time", "wall_seconds", "steps_per_second", "job_json", "reason_code",
+          "point_id"):
     assert a in run.attrs, a
 assert run.attrs["status"] == "done", run.attrs["status"]
+assert run.attrs["reason_code"] == "none" and len(run.attrs["point_id"]) == 16, dict(run.attrs)
+c = f["constants"]
+assert abs(c["drive_omega"][()] - 0.00432) < 1e-12 and c["lab_force_unit"].attrs["unit"] == "N", dict(c)
 assert run.attrs["phi"] == 0.7724 and run.attrs["seed"] == 5
 names = ["step", "time", "theta_drive", "theta_intruder", "omega_intruder", "spring_force",
          "max_overlap", "contacts", "kinetic_energy", "intruder_radius"]
@@ -55,7 +59,9 @@ PY
 
 # The figure command draws this real file: non-empty PNGs.
 "$src/analysis/figures" "$dir/run.h5" -o "$dir/figures" > "$dir/figures.out"
-[[ -s $(head -1 "$dir/figures.out") ]] && head -c 8 "$(head -1 "$dir/figures.out")" | grep -q PNG
+png=$(head -1 "$dir/figures.out")
+[[ -s $png ]] || { echo "FAIL: the figures command wrote no file: '$png'"; exit 1; }
+head -c 8 "$png" | grep -q PNG || { echo "FAIL: $png is not a PNG"; exit 1; }
 
 # A file that exists is never replaced without --overwrite, and is left as it was.
 before=$(md5sum < "$dir/run.h5")
@@ -67,5 +73,6 @@ grep -q "exists" "$dir/err"
 echo '{"phi": 0.7724, "mu_d_pb": 0.5, "mu_s_pb": 0.4, "seed": 1, "steps": 10}' > "$dir/bad.json"
 if "$bin" run "$dir/bad.json" -o "$dir/bad.h5" 2>"$dir/err"; then echo "accepted a bad job"; exit 1; fi
 grep -q "mu_d_pb" "$dir/err"
-[[ ! -e "$dir/bad.h5" ]] && ! ls "$dir" | grep -q tmp
+[[ ! -e $dir/bad.h5 ]] || { echo "FAIL: a bad job wrote $dir/bad.h5"; exit 1; }
+if ls "$dir" | grep -q tmp; then echo "FAIL: a temporary file was left behind: $(ls "$dir")"; exit 1; fi
 echo "cli run ok"
