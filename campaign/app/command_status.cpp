@@ -4,6 +4,7 @@
 #include <map>
 
 #include "campaign/app/commands.h"
+#include "campaign/spec/run_outcome.h"
 #include "campaign/store/h5file.h"
 
 namespace ss {
@@ -11,11 +12,15 @@ namespace ss {
 int StatusCommand(const std::string& path) {
   h5::File file = h5::File::OpenReadOnly(path);
   h5::Group root = file.Root();
-  std::map<std::string, int> counts;
+  std::map<RunStatus, int> counts;
   std::size_t stored = 0;
   if (root.Has("runs")) {
     h5::Group runs = root.OpenGroup("runs");
-    for (const std::string& id : runs.Children()) ++counts[runs.OpenGroup(id).GetAttrString("status")], ++stored;
+    for (const std::string& id : runs.Children()) {
+      const std::string status = runs.OpenGroup(id).GetAttrString("status");
+      ++counts[ParseRunStatus(status).value_or(RunStatus::kFailed)];  // an unknown status is no success
+      ++stored;
+    }
   }
   long long jobs = static_cast<long long>(stored);
   if (root.Has("campaign")) {
@@ -24,8 +29,8 @@ int StatusCommand(const std::string& path) {
     std::printf("campaign %s (sweep %s)\n", campaign.GetAttrString("name").c_str(),
                 campaign.GetAttrString("sweep_hash").c_str());
   }
-  std::printf("jobs %lld: done %d  failed %d  unstable %d  pending %lld\n", jobs, counts["done"],
-              counts["failed"], counts["unstable"], jobs - static_cast<long long>(stored));
+  std::printf("jobs %lld: done %d  failed %d  unstable %d  pending %lld\n", jobs, counts[RunStatus::kDone],
+              counts[RunStatus::kFailed], counts[RunStatus::kUnstable], jobs - static_cast<long long>(stored));
   if (!root.Has("campaign/table")) return 0;
   h5::Group table = root.OpenGroup("campaign/table");
   const auto column = [&](const char* name) { return table.ReadDoubles(name); };
