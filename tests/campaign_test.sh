@@ -156,8 +156,23 @@ c = f["campaign"]
 assert "sweep_json" in c.attrs and "sweep_hash" in c.attrs, dict(c.attrs)
 sweep = json.loads(c.attrs["sweep_json"])
 assert sweep["name"] == "tiny", sweep
-rows = {c["table"][k].shape for k in c["table"]}
-assert rows == {(4,)}, rows  # one row per parameter point
+rows = {c["table"][k].shape[0] for k in c["table"] if not k.endswith("_edges")}
+assert rows == {4}, rows  # one row per parameter point
+# The planned jobs, each point's id, and the pooled PDFs: the mean of its runs' densities.
+jobs = c["jobs"]
+assert sorted(jobs["job_id"].asstr()[:]) == sorted(f["runs"]), list(jobs["job_id"].asstr()[:])
+for job_id, text, point in zip(jobs["job_id"].asstr()[:], jobs["job_json"].asstr()[:], jobs["point_id"].asstr()[:]):
+    assert f["runs"][job_id].attrs["job_json"] == text and f["runs"][job_id].attrs["point_id"] == point
+t = c["table"]
+assert t["velocity_pdf"].shape == (4, len(t["velocity_pdf_edges"]) - 1), t["velocity_pdf"].shape
+for row, point in enumerate(t["point_id"].asstr()[:]):
+    runs = [r for r in f["runs"].values() if r.attrs["point_id"] == point]
+    assert len(runs) == 2, point
+    for kind in ("velocity_pdf", "force_pdf"):
+        densities = [r["analysis"][kind][:] for r in runs if r["analysis"][kind][:].any()]
+        assert (t[kind][row] == sum(densities) / len(densities)).all() or \
+            abs(t[kind][row] - sum(densities) / len(densities)).max() < 1e-12, (kind, point)
+assert abs(f["constants/drive_omega"][()] - 0.00432) < 1e-15
 for k in ("phi", "mu_d_pb", "mu_s_pb", "mean_force", "n_done", "n_seeds"):
     assert k in c["table"], "table column " + k
 assert list(c["table/n_done"][:]) == [2, 2, 2, 2], c["table/n_done"][:]
@@ -166,6 +181,7 @@ for job_id, run in f["runs"].items():
               "start_time", "end_time", "wall_seconds", "steps_per_second", "steps_done"):
         assert a in run.attrs, (job_id, a)
     assert run.attrs["status"] == "done", (job_id, run.attrs["status"], run.attrs["reason"])
+    assert run.attrs["reason_code"] == "none", run.attrs["reason_code"]
     assert run.attrs["steps_done"] == 10000
     assert json.loads(run.attrs["job_json"])["seed"] == run.attrs["seed"]
     assert run["series/step"].shape == (101,), run["series/step"].shape
@@ -442,6 +458,7 @@ unstable = [r for r in runs.values() if r.attrs["status"] == "unstable"]
 assert len(unstable) == 2, [r.attrs["status"] for r in runs.values()]
 for r in unstable:
     assert "overlap" in r.attrs["reason"], r.attrs["reason"]
+    assert r.attrs["reason_code"] == "overlap", r.attrs["reason_code"]
     assert r.attrs["steps_done"] < 3000 and "series" in r and "analysis" in r
 PY
   before=$(fingerprint a.h5.runs | grep -v sweep.json)
