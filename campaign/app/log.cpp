@@ -7,11 +7,13 @@ namespace ss {
 
 namespace {
 
+std::string Pattern(int rank) { return "%Y-%m-%dT%H:%M:%S.%eZ rank " + std::to_string(rank) + " %v"; }
+
 spdlog::logger& Logger() {
   // stderr, unbuffered and thread-safe: rank 0's worker thread logs too.
   static const std::shared_ptr<spdlog::logger> logger = [] {
     auto l = std::make_shared<spdlog::logger>("stickslip", std::make_shared<spdlog::sinks::stderr_sink_mt>());
-    l->set_pattern("%Y-%m-%dT%H:%M:%S.%eZ rank 0 %v", spdlog::pattern_time_type::utc);
+    l->set_pattern(Pattern(0), spdlog::pattern_time_type::utc);
     l->flush_on(spdlog::level::trace);
     return l;
   }();
@@ -21,8 +23,7 @@ spdlog::logger& Logger() {
 }  // namespace
 
 void SetLogRank(int rank) {
-  Logger().set_pattern("%Y-%m-%dT%H:%M:%S.%eZ rank " + std::to_string(rank) + " %v",
-                       spdlog::pattern_time_type::utc);
+  Logger().set_pattern(Pattern(rank), spdlog::pattern_time_type::utc);
 }
 
 void Log(const std::string& line) { Logger().info(line); }
