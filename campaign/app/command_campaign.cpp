@@ -97,9 +97,7 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   try {
     sweep = ReadSweepFile(sweep_path);
   } catch (const SweepError& e) {
-    std::string text = "stickslip campaign: invalid sweep " + sweep_path + ":";
-    for (const auto& p : e.problems()) text += "\n  " + p;
-    Log(text);
+    LogProblems("stickslip campaign: invalid sweep " + sweep_path + ":", e.problems());
     return 1;
   }
   RunStore store(archive_path + ".runs");

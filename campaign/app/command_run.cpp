@@ -20,9 +20,7 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   try {
     job = ReadJobFile(job_path);
   } catch (const JobError& e) {
-    std::string text = "stickslip run: invalid job " + job_path + ":";
-    for (const auto& p : e.problems()) text += "\n  " + p;
-    Log(text);
+    LogProblems("stickslip run: invalid job " + job_path + ":", e.problems());
     return 1;
   }
   if (FileExists(out_path) && !overwrite) {

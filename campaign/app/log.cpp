@@ -28,4 +28,10 @@ void SetLogRank(int rank) {
 
 void Log(const std::string& line) { Logger().info(line); }
 
+void LogProblems(const std::string& heading, const std::vector<std::string>& problems) {
+  std::string text = heading;
+  for (const std::string& p : problems) text += "\n  " + p;
+  Log(text);
+}
+
 }  // namespace ss

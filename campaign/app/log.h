@@ -4,11 +4,14 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace ss {
 
 // Until called the rank is 0; a campaign sets it once MPI has started.
 void SetLogRank(int rank);
 void Log(const std::string& line);
+// One entry: the heading, then each problem on its own indented line.
+void LogProblems(const std::string& heading, const std::vector<std::string>& problems);
 
 }  // namespace ss
