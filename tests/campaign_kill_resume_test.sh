@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Resume without loss (DESIGN.md): an mpirun campaign SIGKILLed again and again at random
-# moments, then run to completion, gives the same archive as a campaign never interrupted.
+# Resume without loss (README, "Campaigns": nothing lost, nothing twice): an mpirun campaign
+# SIGKILLed again and again at random moments, then run to completion, gives the same archive as
+# a campaign never interrupted.
 #
 #   tests/campaign_kill_resume_test.sh BUILD/stickslip
 #
@@ -122,7 +123,7 @@ ended_by_itself() {
   pid=""
   if [[ $rc != 0 ]]; then
     problem "$1: the campaign exited $rc on its own; its output:"
-    awk -v m="=== $last_start" '$0 == m {on = 1} on' "$root/trials.log" | grep -v '^\[' | tail -40 | sed 's/^/    /'
+    awk -v m="=== $last_start" '$0 == m {on = 1} on' "$root/trials.log" | grep -v ' progress \[' | tail -40 | sed 's/^/    /'
   fi
 }
 

@@ -1,0 +1,199 @@
+// stickslip campaign SWEEP.json -o ARCHIVE.h5: the product's main job. Every rank runs this;
+// rank 0 checks everything before any work, then masters, the others work.
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "campaign/app/commands.h"
+#include "campaign/app/log.h"
+#include "campaign/app/progress_line.h"
+#include "campaign/exec/execute_job.h"
+#include "campaign/exec/mpi_transport.h"
+#include "campaign/exec/scheduler.h"
+#include "campaign/exec/stop_request.h"
+#include "campaign/spec/analysis_json.h"
+#include "campaign/spec/sweep.h"
+#include "campaign/store/archive.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/campaign_lock.h"
+
+namespace ss {
+
+namespace {
+
+using json = nlohmann::json;
+
+bool IsCampaignArchive(const std::string& path) {
+  if (!h5::IsReadableHdf5(path)) return false;
+  try {
+    h5::File file = h5::File::OpenReadOnly(path);
+    const h5::Group root = file.Root();
+    return root.Has("runs") && root.Has("campaign") && root.OpenGroup("campaign").HasAttr("sweep_json");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Why a sweep may not continue the stored campaign, or empty when it may: it may only add jobs.
+std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep, const std::vector<StoredRun>& runs) {
+  std::set<std::string> ids;
+  for (const JobDef& job : sweep.jobs) ids.insert(JobId(job));
+  std::set<std::string> lost;
+  for (const JobDef& job : stored.jobs)
+    if (!ids.count(JobId(job))) lost.insert(JobId(job));
+  for (const StoredRun& run : runs)
+    if (!ids.count(run.job_id)) lost.insert(run.job_id);
+  const bool analysis_changed = AnalysisToJson(stored.analysis) != AnalysisToJson(sweep.analysis);
+  if (lost.empty() && !analysis_changed) return {};
+
+  std::string why = "this sweep is not the stored campaign's, nor an extension of it:\n";
+  const json before = json::parse(stored.canonical_text), after = json::parse(sweep.canonical_text);
+  for (const json& op : json::diff(before, after)) {
+    const std::string path = op.at("path");
+    const json::json_pointer pointer(path);
+    why += "  " + op.at("op").get<std::string>() + " " + path;
+    if (before.contains(pointer)) why += ": " + before.at(pointer).dump();
+    if (op.contains("value")) why += " -> " + op.at("value").dump();
+    why += "\n";
+  }
+  if (!lost.empty())
+    why += "  " + std::to_string(lost.size()) + " stored job(s) would no longer belong to the campaign\n";
+  if (analysis_changed) why += "  the analysis settings changed (use `stickslip analyze` to recompute)\n";
+  why += "Use a new archive for a different campaign.";
+  return why;
+}
+
+void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored) {
+  std::set<std::string> done;
+  for (const StoredRun& run : stored) done.insert(run.job_id);
+  std::printf("%-16s %7s %7s %7s %6s %11s %6s %11s  %s\n", "job_id", "phi", "mu_d_pb", "mu_s_pb", "seed",
+              "steps", "grains", "est. time", "state");
+  double total = 0.0;
+  for (const JobDef& job : sweep.jobs) {
+    const std::string id = JobId(job);
+    const bool stored_run = done.count(id) > 0;
+    if (!stored_run) total += EstimatedSeconds(job);
+    std::printf("%-16s %7.4f %7.3f %7.3f %6llu %11lld %6d %11s  %s\n", id.c_str(), job.phi, job.mu_d_pb,
+                job.mu_s_pb, static_cast<unsigned long long>(job.seed), static_cast<long long>(job.steps),
+                job.counts.total(), FormatDuration(EstimatedSeconds(job)).c_str(),
+                stored_run ? "stored" : "to run");
+  }
+  std::printf("%zu jobs, %zu stored; about %s of one core to run the rest\n", sweep.jobs.size(), done.size(),
+              FormatDuration(total).c_str());
+}
+
+// The campaign's JobRunner: the real run, its file stored, its lines in this rank's log.
+JobRunner StoringRunner(const RunStore& store) {
+  return [&store](const JobDef& job, const ScheduleDef& def, int rank, const std::function<void(double)>& progress) {
+    const std::string id = JobId(job);
+    return ExecuteJob(job, def, store, rank, progress, [&](const std::string& line) { Log("job " + id + ": " + line); });
+  };
+}
+
+int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
+  const std::string& sweep_path = o.sweep_path;
+  const std::string& archive_path = o.archive_path;
+  SweepDef sweep;
+  try {
+    sweep = ReadSweepFile(sweep_path);
+  } catch (const SweepError& e) {
+    LogProblems("stickslip campaign: invalid sweep " + sweep_path + ":", e.problems());
+    return 1;
+  }
+  RunStore store(archive_path + ".runs");
+  if (o.dry_run) {
+    PrintDryRun(sweep, store.StoredRuns());
+    return 0;
+  }
+  CampaignLock lock(archive_path + ".lock");
+  store.RemoveLeftovers();
+  std::vector<StoredRun> runs = store.StoredRuns();  // the one scan of the run files
+  if (!store.ReadSweepText() && runs.empty() && FileExists(archive_path)) {
+    // An archive without its run folder: recover the folder from it rather than replace it.
+    if (!IsCampaignArchive(archive_path)) {
+      Log("stickslip campaign: " + archive_path + " exists and is not a stickslip campaign archive; refusing to replace it");
+      return 1;
+    }
+    Log("recovered " + std::to_string(ImportArchive(archive_path, store)) + " runs from " + archive_path + " into " +
+        store.directory());
+    runs = store.StoredRuns();
+  }
+  if (const auto stored_text = store.ReadSweepText()) {
+    const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);
+    if (!why.empty()) {
+      Log("stickslip campaign: " + why);
+      return 1;
+    }
+  } else if (!runs.empty()) {
+    Log("stickslip campaign: " + store.directory() + " holds runs but no sweep.json; refusing to guess");
+    return 1;
+  }
+
+  store.CreateDirectory();
+  store.WriteSweepText(sweep.canonical_text);
+  if (o.retry_failed) {
+    for (const StoredRun& run : runs)
+      if (run.status != RunStatus::kDone) store.SetAside(run.job_id);
+    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const StoredRun& r) { return r.status != RunStatus::kDone; }),
+               runs.end());
+  }
+  Archive archive(archive_path, store, sweep);
+  Log(archive.Synchronize(runs));
+
+  std::set<std::string> stored;
+  for (const StoredRun& run : runs) stored.insert(run.job_id);
+  std::vector<JobDef> pending;
+  for (const JobDef& job : sweep.jobs)
+    if (!stored.count(JobId(job))) pending.push_back(job);
+  Log("campaign " + sweep.name + ": " + std::to_string(sweep.jobs.size()) + " jobs, " +
+      std::to_string(stored.size()) + " stored, " + std::to_string(pending.size()) + " to run on " +
+      std::to_string(transport.size()) + " rank(s)");
+
+  std::size_t failed = 0;
+  SchedulerEvents events;
+  events.stored = [&](const std::string& id, RunStatus status) {
+    archive.Add(id);
+    if (status == RunStatus::kDone) return;
+    ++failed;
+    Log("job " + id + " " + ToString(status) + " (see status)");
+  };
+  events.progress = [](const CampaignProgress& p) { Log(CampaignProgressLine(p)); };
+  scheduled = true;  // from here on the scheduler tells the workers when to stop
+  const std::size_t unfinished =
+      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
+  archive.WriteTable();
+  if (unfinished > 0) {
+    Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +
+        " job(s) unfinished, running ones saved at checkpoints; run the same command to resume");
+    return kInterruptedExitCode;
+  }
+  Log("campaign " + sweep.name + " complete: " + std::to_string(sweep.jobs.size()) + " jobs in " + archive_path +
+      (failed ? ", " + std::to_string(failed) + " of this session's runs failed or unstable" : ""));
+  return 0;
+}
+
+}  // namespace
+
+int CampaignCommand(const CampaignOptions& options) {
+  InstallStopHandlers();
+  MpiTransport transport;
+  SetLogRank(transport.rank());
+  const RunStore store(options.archive_path + ".runs");
+  if (transport.rank() != 0) {
+    RunWorker(transport, StoringRunner(store));
+    return 0;
+  }
+  int rc = 0;
+  bool scheduled = false;
+  try {
+    rc = Master(options, transport, scheduled);
+  } catch (const std::exception& e) {
+    Log(std::string("stickslip campaign: ") + e.what());
+    rc = 1;
+  }
+  if (!scheduled) StopWorkers(transport);  // after a refusal, the workers' only word
+  else if (rc != 0 && rc != kInterruptedExitCode) transport.Abort(rc);
+  return rc;
+}
+
+}  // namespace ss

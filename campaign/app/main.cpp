@@ -1,0 +1,76 @@
+// stickslip: one executable, one subcommand per job a user has.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "campaign/app/commands.h"
+#include "campaign/app/log.h"
+#include "campaign/store/build_info.h"
+#include "campaign/store/h5file.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
+  app.require_subcommand(1);
+  // What a result names: the same versions as an archive's root attributes.
+  app.set_version_flag("--version", "stickslip " + ss::SoftwareVersion() + " (git " + ss::GitCommit() +
+                                        "), Box2D " + ss::Box2dVersion() + ", HDF5 " + ss::h5::LibraryVersion());
+
+  std::string job_path, out_path;
+  bool overwrite = false;
+  CLI::App* run = app.add_subcommand("run", "Run one job file and write its result file");
+  run->add_option("job", job_path, "job JSON file")->required();
+  run->add_option("-o,--output", out_path, "result HDF5 file")->required();
+  run->add_flag("--overwrite", overwrite, "replace an existing output file");
+
+  std::string analyze_path;
+  ss::AnalysisDef def;
+  CLI::App* analyze = app.add_subcommand("analyze", "Recompute every run's analysis in a file");
+  analyze->add_option("file", analyze_path, "run file or archive")->required()->check(CLI::ExistingFile);
+  analyze->add_option("--omega-threshold", def.omega_threshold, "stick threshold, rad per time unit")->capture_default_str();
+  analyze->add_option("--min-stick-duration", def.min_stick_duration, "time units")->capture_default_str();
+  analyze->add_option("--skip-revolutions", def.skip_revolutions, "transient excluded, drive revolutions")->capture_default_str();
+  analyze->add_option("--velocity-bins", def.velocity_bins)->capture_default_str();
+  analyze->add_option("--velocity-min", def.velocity_min)->capture_default_str();
+  analyze->add_option("--velocity-max", def.velocity_max)->capture_default_str();
+  analyze->add_option("--force-bins", def.force_bins)->capture_default_str();
+  analyze->add_option("--force-min", def.force_min)->capture_default_str();
+  analyze->add_option("--force-max", def.force_max)->capture_default_str();
+  analyze->add_option("--min-sticks", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
+
+  ss::BenchOptions b;
+  CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
+  bench->add_option("--steps", b.steps, "steps per loop and setting (at dt 0.001; the same time at other dt)")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_option("--chunk", b.chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_flag("--scaling", b.scaling, "ms per step against grain count and iterations instead");
+  bench->add_flag("--save-points", b.save_points, "the cost of save points and checkpoints (one per chunk) instead");
+  bench->add_option("--state", b.state_path, "start every method from this checkpoint (see --make-state)")->check(CLI::ExistingFile);
+  bench->add_option("--make-state", b.make_state_path, "run the reference job, save its state to this file, and stop");
+  bench->add_option("--make-state-time", b.make_state_time, "time units before --make-state saves")->capture_default_str()->check(CLI::PositiveNumber);
+
+  ss::CampaignOptions c;
+  CLI::App* campaign = app.add_subcommand("campaign", "Run a sweep, alone or under mpirun; resumes where it stopped");
+  campaign->add_option("sweep", c.sweep_path, "sweep JSON file")->required();
+  campaign->add_option("-o,--output", c.archive_path, "campaign archive (HDF5)")->required();
+  campaign->add_flag("--retry-failed", c.retry_failed, "run failed and unstable jobs again");
+  campaign->add_flag("--dry-run", c.dry_run, "list the jobs and their estimated cost; run nothing");
+  campaign->add_option("--checkpoint-seconds", c.checkpoint_seconds,
+                       "wall time between a running job's checkpoints (taken at save points)")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+
+  std::string status_path;
+  CLI::App* status = app.add_subcommand("status", "Counts and a per-point table from an archive");
+  status->add_option("archive", status_path, "campaign archive")->required()->check(CLI::ExistingFile);
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*run) return ss::RunCommand(job_path, out_path, overwrite);
+    if (*analyze) return ss::AnalyzeCommand(analyze_path, def);
+    if (*bench) return ss::BenchCommand(b);
+    if (*campaign) return ss::CampaignCommand(c);
+    if (*status) return ss::StatusCommand(status_path);
+  } catch (const std::exception& e) {
+    ss::Log(std::string("stickslip: ") + e.what());
+    return 1;
+  }
+  return 1;
+}

@@ -1,0 +1,51 @@
+#include "campaign/spec/analysis_json.h"
+
+#include <type_traits>
+
+namespace ss {
+
+namespace {
+
+// Every field once: name and member, so the two directions cannot drift apart.
+template <typename Visit>
+void ForEachField(AnalysisDef& d, Visit visit) {
+  visit("omega_threshold", d.omega_threshold);
+  visit("min_stick_duration", d.min_stick_duration);
+  visit("skip_revolutions", d.skip_revolutions);
+  visit("velocity_bins", d.velocity_bins);
+  visit("velocity_min", d.velocity_min);
+  visit("velocity_max", d.velocity_max);
+  visit("force_bins", d.force_bins);
+  visit("force_min", d.force_min);
+  visit("force_max", d.force_max);
+  visit("min_sticks_for_statistics", d.min_sticks_for_statistics);
+}
+
+}  // namespace
+
+nlohmann::json AnalysisToJson(const AnalysisDef& def) {
+  nlohmann::json j = nlohmann::json::object();
+  AnalysisDef copy = def;
+  ForEachField(copy, [&](const char* key, const auto& value) { j[key] = value; });
+  return j;
+}
+
+AnalysisDef AnalysisFromJson(const nlohmann::json& j, std::vector<std::string>& problems) {
+  AnalysisDef def;
+  const nlohmann::json known = AnalysisToJson(def);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!known.contains(it.key())) problems.push_back("analysis." + it.key() + ": unknown key");
+  ForEachField(def, [&](const char* key, auto& value) {
+    if (!j.contains(key)) return;
+    const nlohmann::json& v = j.at(key);
+    constexpr bool is_int = std::is_integral_v<std::decay_t<decltype(value)>>;
+    if (is_int ? v.is_number_integer() : v.is_number())
+      value = v.get<std::decay_t<decltype(value)>>();
+    else
+      problems.push_back(std::string("analysis.") + key + ": expected " + (is_int ? "an integer" : "a number") +
+                         ", got " + v.dump());
+  });
+  return def;
+}
+
+}  // namespace ss

@@ -1,0 +1,202 @@
+#include "campaign/store/run_file.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <ctime>
+
+#include "campaign/spec/job_json.h"
+#include "campaign/spec/parameter_point.h"
+#include "campaign/spec/run_outcome.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/build_info.h"
+#include "core/units.h"
+
+namespace ss {
+
+std::string UtcNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string HostName() {
+  char name[256] = {};
+  gethostname(name, sizeof name - 1);
+  return name;
+}
+
+void WriteFileHeader(h5::Group& root) {
+  root.SetAttr("software", "stickslip");
+  root.SetAttr("version", SoftwareVersion());
+  root.SetAttr("git_commit", GitCommit());
+  root.SetAttr("box2d_version", Box2dVersion());
+  root.SetAttr("hdf5_version", h5::LibraryVersion());
+  root.SetAttr("format_version", kArchiveFormatVersion);
+  // What readers would otherwise copy from core/units.h (and then from each other).
+  h5::Group c = root.CreateGroup("constants");
+  c.WriteScalar("drive_omega", kDriveOmega, "rad/sqrt(d/g)");
+  c.WriteScalar("revolution_time", kRevolutionTime, "sqrt(d/g)");
+  c.WriteScalar("spring_constant", kSpringConstant, "m g d/rad");
+  c.WriteScalar("intruder_mass", kIntruderMass, "m");
+  c.WriteScalar("intruder_diameter", kIntruderDiameter, "d");
+  c.WriteScalar("small_diameter", kSmallDiameter, "d");
+  c.WriteScalar("large_diameter", kLargeDiameter, "d");
+  c.WriteScalar("lab_small_diameter", kLabSmallDiameter, "m");
+  c.WriteScalar("lab_gravity", kLabGravity, "m/s^2");
+  c.WriteScalar("lab_torsion_constant", kLabTorsionConstant, "N m/rad");
+  c.WriteScalar("lab_time_unit", kLabTimeUnit, "s");
+  c.WriteScalar("lab_force_unit", kLabForceUnit, "N");
+  c.WriteScalar("lab_drive_omega", kLabDriveOmega, "rad/s");
+}
+
+namespace {
+
+void WriteJobAttributes(h5::Group& run, const JobDef& job) {
+  const nlohmann::json canonical = CanonicalJson(job);
+  run.SetAttr("job_json", canonical.dump());
+  // Every scalar of the canonical job as its own attribute, so h5py users filter on them directly.
+  for (auto it = canonical.begin(); it != canonical.end(); ++it) {
+    const auto& v = it.value();
+    if (v.is_boolean()) run.SetAttr(it.key(), v.get<bool>() ? 1 : 0);
+    else if (v.is_number_integer()) run.SetAttr(it.key(), v.get<std::int64_t>());
+    else if (v.is_number()) run.SetAttr(it.key(), v.get<double>());
+    else if (v.is_string()) run.SetAttr(it.key(), v.get<std::string>());
+  }
+}
+
+}  // namespace
+
+void WriteSeriesGroup(h5::Group& parent, const Series& s) {
+  h5::Group g = parent.CreateGroup("series");
+  constexpr auto packed = h5::Storage::kCompressed;
+  g.WriteDataset("step", s.step, "step", {}, packed);
+  g.WriteDataset("time", s.time, "sqrt(d/g)", {}, packed);
+  g.WriteDataset("theta_drive", s.theta_drive, "rad", {}, packed);
+  g.WriteDataset("theta_intruder", s.theta_intruder, "rad", {}, packed);
+  g.WriteDataset("omega_intruder", s.omega_intruder, "rad/sqrt(d/g)", {}, packed);
+  g.WriteDataset("spring_force", s.spring_force, "m g", {}, packed);
+  g.WriteDataset("max_overlap", s.max_overlap, "d", {}, packed);
+  g.WriteDataset("contacts", s.contacts, "1", {}, packed);
+  g.WriteDataset("kinetic_energy", s.kinetic_energy, "m g d", {}, packed);
+  g.WriteDataset("intruder_radius", s.intruder_radius, "d", {}, packed);
+}
+
+Series ReadSeriesGroup(const h5::Group& parent) {
+  const h5::Group g = parent.OpenGroup("series");
+  Series s;
+  s.step = g.ReadInt64s("step");
+  s.time = g.ReadDoubles("time");
+  s.theta_drive = g.ReadDoubles("theta_drive");
+  s.theta_intruder = g.ReadDoubles("theta_intruder");
+  s.omega_intruder = g.ReadDoubles("omega_intruder");
+  s.spring_force = g.ReadDoubles("spring_force");
+  s.max_overlap = g.ReadDoubles("max_overlap");
+  s.contacts = g.ReadInt32s("contacts");
+  s.kinetic_energy = g.ReadDoubles("kinetic_energy");
+  s.intruder_radius = g.ReadDoubles("intruder_radius");
+  return s;
+}
+
+void WriteSnapshotsGroup(h5::Group& parent, const Snapshots& s) {
+  h5::Group g = parent.CreateGroup("snapshots");
+  g.WriteDataset("step", s.step, "step");
+  g.WriteDataset("radius", s.radius, "d");
+  std::vector<float> xy;
+  for (const auto& frame : s.xy) xy.insert(xy.end(), frame.begin(), frame.end());
+  g.WriteDataset("xy", xy, "d", {s.xy.size(), s.radius.size(), 2}, h5::Storage::kCompressed);
+}
+
+Snapshots ReadSnapshotsGroup(const h5::Group& parent) {
+  const h5::Group g = parent.OpenGroup("snapshots");
+  Snapshots s;
+  s.step = g.ReadInt64s("step");
+  s.radius = g.ReadDoubles("radius");
+  const std::vector<float> xy = g.ReadFloats("xy");
+  const std::size_t frame = 2 * s.radius.size();
+  for (std::size_t i = 0; frame > 0 && i + frame <= xy.size(); i += frame)
+    s.xy.emplace_back(xy.begin() + i, xy.begin() + i + frame);
+  return s;
+}
+
+h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, const RunMeta& meta) {
+  h5::Group runs = root.Has("runs") ? root.OpenGroup("runs") : root.CreateGroup("runs");
+  h5::Group run = runs.CreateGroup(JobId(job));
+  run.SetAttr("job_id", JobId(job));
+  run.SetAttr("point_id", PointId(job));
+  WriteJobAttributes(run, job);
+  run.SetAttr("status", ToString(out.status));
+  run.SetAttr("reason", out.reason);
+  run.SetAttr("reason_code", ReasonCode(out.status, out.reason));
+  run.SetAttr("host", meta.host);
+  run.SetAttr("rank", meta.rank);
+  run.SetAttr("start_time", meta.start_time);
+  run.SetAttr("end_time", meta.end_time);
+  run.SetAttr("wall_seconds", out.wall_seconds);
+  run.SetAttr("steps_done", out.steps_done);
+  run.SetAttr("steps_per_second", out.wall_seconds > 0 ? out.steps_done / out.wall_seconds : 0.0);
+  WriteSeriesGroup(run, out.series);
+  if (!out.snapshots.step.empty()) WriteSnapshotsGroup(run, out.snapshots);
+  return run;
+}
+
+void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& def) {
+  if (run.Has("analysis")) run.Remove("analysis");
+  h5::Group a = run.CreateGroup("analysis");
+  a.SetAttr("n_sticks", st.n_sticks);
+  a.SetAttr("mean_force", st.mean_force);
+  a.SetAttr("force_se", st.force_se);
+  a.SetAttr("force_se_converged", st.force_se_converged ? 1 : 0);
+  a.SetAttr("force_p10", st.force_p10);
+  a.SetAttr("force_p90", st.force_p90);
+  a.SetAttr("creep_velocity", st.creep_velocity);
+  a.SetAttr("waiting_time", st.waiting_time);
+  a.SetAttr("stuck_fraction", st.stuck_fraction);
+  a.SetAttr("few_sticks", st.few_sticks ? 1 : 0);
+  a.SetAttr("analysed_time", st.analysed_time);
+  a.SetAttr("analysed_samples", static_cast<std::int64_t>(st.analysed_samples));
+  a.SetAttr("omega_threshold", def.omega_threshold);
+  a.SetAttr("min_stick_duration", def.min_stick_duration);
+  a.SetAttr("skip_revolutions", def.skip_revolutions);
+  a.SetAttr("min_sticks_for_statistics", def.min_sticks_for_statistics);
+  std::vector<double> sticks;
+  for (const Stick& s : st.sticks) sticks.insert(sticks.end(), {s.t_begin, s.t_end});
+  a.WriteDataset("sticks", sticks, "sqrt(d/g)", {st.sticks.size(), 2});
+  a.WriteDataset("velocity_pdf", st.velocity_pdf.density, "sqrt(d/g)/rad");
+  a.WriteDataset("velocity_pdf_edges", st.velocity_pdf.edges, "rad/sqrt(d/g)");
+  a.WriteDataset("force_pdf", st.force_pdf.density, "1/(m g)");
+  a.WriteDataset("force_pdf_edges", st.force_pdf.edges, "m g");
+}
+
+RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
+  h5::Group series = run.OpenGroup("series");
+  return AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"),
+                    series.ReadDoubles("omega_intruder"), series.ReadDoubles("spring_force"), def);
+}
+
+RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
+  const RunStatistics stats = AnalyzeSeries(run, def);
+  WriteAnalysis(run, stats, def);
+  return stats;
+}
+
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
+                           const RunMeta& meta, const AnalysisDef& def) {
+  const std::string temporary = TemporaryPathFor(path);
+  RunStatistics stats;
+  {
+    h5::File file = h5::File::Create(temporary);
+    h5::Group root = file.Root();
+    WriteFileHeader(root);
+    h5::Group run = WriteRun(root, job, output, meta);
+    stats = AnalyzeStoredRun(run, def);
+    file.Close();
+  }
+  CommitFile(temporary, path);
+  return stats;
+}
+
+}  // namespace ss

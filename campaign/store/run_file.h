@@ -1,0 +1,54 @@
+// One run in the archive layout (README, "Archive layout"): /runs/<job_id> with its parameters,
+// status and metadata as attributes, its series, snapshots and analysis. A single-run file and a
+// campaign archive write runs through these same functions.
+#pragma once
+
+#include <string>
+
+#include "analysis/analysis_settings.h"
+#include "analysis/run_statistics.h"
+#include "campaign/store/h5file.h"
+#include "core/job.h"
+#include "core/run.h"
+
+namespace ss {
+
+constexpr int kArchiveFormatVersion = 1;
+
+struct RunMeta {
+  std::string host;
+  int rank = 0;
+  std::string start_time, end_time;  // ISO 8601, UTC
+};
+
+// What every run file and archive begins with: root attributes naming the software, its
+// version and commit, Box2D, HDF5 and the format; and /constants, the physical constants of the
+// model and of the lab units (core/units.h), one scalar dataset each with its unit.
+void WriteFileHeader(h5::Group& root);
+
+// Writes /runs/<job_id> (creating /runs if needed). The group must not exist yet.
+// Series and snapshots are compressed (shuffle + deflate).
+h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& output, const RunMeta& meta);
+
+// The series/ and snapshots/ groups, shared by run files and checkpoints.
+void WriteSeriesGroup(h5::Group& parent, const Series& series);
+Series ReadSeriesGroup(const h5::Group& parent);
+void WriteSnapshotsGroup(h5::Group& parent, const Snapshots& snapshots);
+Snapshots ReadSnapshotsGroup(const h5::Group& parent);
+
+// Replaces the run's analysis/ group with these statistics.
+void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef& def);
+
+// Analyses a stored run's series without writing anything.
+RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
+// Analyses a stored run's series and stores the result next to it.
+RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
+
+// A whole single-run file, written to a temporary name, fsynced and renamed: whole or absent.
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
+                           const RunMeta& meta, const AnalysisDef& def);
+
+std::string UtcNow();
+std::string HostName();
+
+}  // namespace ss
