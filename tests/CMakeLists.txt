@@ -18,8 +18,15 @@ stickslip_test_module(campaign stickslip_campaign)
 
 # End-to-end tests of the command line and the figures, as a user runs them.
 add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:stickslip>)
-add_test(NAME figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
-set_tests_properties(cli_run figures PROPERTIES TIMEOUT 600)
+set_tests_properties(cli_run PROPERTIES TIMEOUT 600)
+
+# The Python tools (analysis/stickslip_plots) under pytest with Debian's python3: unit tests of
+# the readers and statistics, and each command end to end through its launcher.
+set(pytest /usr/bin/python3 -m pytest -q -p no:cacheprovider)
+add_test(NAME python_unit COMMAND ${pytest} -m "not integration" ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python_unit PROPERTIES TIMEOUT 120 LABELS unit)
+add_test(NAME figures COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
+set_tests_properties(figures PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Integration tests of campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real
 # one-node Slurm cluster. Timing-dependent, so they run alone.

@@ -1,0 +1,1 @@
+"""Reading a stickslip HDF5 file into plain records; nothing here computes physics."""

@@ -1,0 +1,97 @@
+"""Parameter points: all job keys but the seed, identified by point_id, as in C++.
+
+A campaign archive lists its planned jobs in /campaign/jobs and its seed-pooled statistics per
+point in /campaign/table; a run file holds one run, hence one point and no table."""
+
+import json
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..stats.pdf import Pdf
+from .archive import is_campaign, require
+from .attributes import strings
+
+JOBS = "campaign/jobs"
+TABLE = "campaign/table"
+POOLED_PDFS = ("velocity_pdf", "force_pdf")
+
+
+@dataclass
+class PlannedJob:
+    job_id: str
+    job: dict          # the fully resolved job, as the run will store it
+    point_id: str
+
+
+@dataclass
+class Point:
+    point_id: str
+    job: dict                                   # every job key but the seed
+    job_ids: list = field(default_factory=list)    # its planned jobs, in sweep order
+    runs: list = field(default_factory=list)       # its stored runs
+    table: dict = field(default_factory=dict)      # its /campaign/table row; empty without one
+    pdfs: dict = field(default_factory=dict)       # seed-pooled PDFs from the table
+
+    @property
+    def done_runs(self):
+        return [r for r in self.runs if r.done]
+
+    def value(self, key):
+        return self.job[key]
+
+
+def read_planned_jobs(h5):
+    """/campaign/jobs in sweep order."""
+    require(h5, [f"{JOBS}/job_id", f"{JOBS}/job_json", f"{JOBS}/point_id"], "campaign archive")
+    group = h5[JOBS]
+    return [PlannedJob(job_id, json.loads(text), point_id) for job_id, text, point_id
+            in zip(strings(group["job_id"]), strings(group["job_json"]), strings(group["point_id"]))]
+
+
+def read_table(h5):
+    """{point_id: (scalar columns, pooled PDFs)} from /campaign/table."""
+    names = ["point_id"] + [f"{p}{suffix}" for p in POOLED_PDFS for suffix in ("", "_edges")]
+    require(h5, [f"{TABLE}/{n}" for n in names], "campaign archive")
+    table = h5[TABLE]
+    ids = strings(table["point_id"])
+    if not ids:
+        return {}
+    columns = {name: np.asarray(ds[()], dtype=float) for name, ds in table.items()
+               if ds.ndim == 1 and ds.dtype.kind in "iuf" and not name.endswith("_edges")}
+    edges = {p: np.asarray(table[f"{p}_edges"][()], dtype=float) for p in POOLED_PDFS}
+    densities = {p: np.asarray(table[p][()], dtype=float).reshape(len(ids), -1) for p in POOLED_PDFS}
+    rows = {}
+    for i, point_id in enumerate(ids):
+        scalars = {name: float(values[i]) for name, values in columns.items()}
+        pdfs = {}
+        for p in POOLED_PDFS:
+            density = densities[p][i]
+            # A point without done runs, or none with a sample in range, pools to zeros.
+            if np.all(np.isfinite(density)) and np.any(density > 0):
+                pdfs[p] = Pdf(edges[p], density)
+        rows[point_id] = (scalars, pdfs)
+    return rows
+
+
+def without_seed(job):
+    return {k: v for k, v in job.items() if k != "seed"}
+
+
+def read_points(h5, runs):
+    """The file's points in sweep order (a run file: its runs' points), each with its runs."""
+    points = {}
+    if is_campaign(h5):
+        for planned in read_planned_jobs(h5):
+            point = points.setdefault(planned.point_id,
+                                      Point(planned.point_id, without_seed(planned.job)))
+            point.job_ids.append(planned.job_id)
+        for point_id, (scalars, pdfs) in read_table(h5).items():
+            if point_id in points:
+                points[point_id].table, points[point_id].pdfs = scalars, pdfs
+    for run in runs:
+        point = points.setdefault(run.point_id, Point(run.point_id, without_seed(run.job)))
+        point.runs.append(run)
+        if run.job_id not in point.job_ids:     # a run file: its runs are its jobs
+            point.job_ids.append(run.job_id)
+    return list(points.values())
