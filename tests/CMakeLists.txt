@@ -26,7 +26,8 @@ set(pytest /usr/bin/python3 -m pytest -q -p no:cacheprovider)
 add_test(NAME python_unit COMMAND ${pytest} -m "not integration" ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(python_unit PROPERTIES TIMEOUT 120 LABELS unit)
 add_test(NAME figures COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
-set_tests_properties(figures PROPERTIES TIMEOUT 600 LABELS integration)
+add_test(NAME method_chart COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
+set_tests_properties(figures method_chart PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Integration tests of campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real
 # one-node Slurm cluster. Timing-dependent, so they run alone.
@@ -34,5 +35,3 @@ add_test(NAME campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TA
 add_test(NAME campaign_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS "integration;mpi")
-add_test(NAME method_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
-set_tests_properties(method_chart PROPERTIES TIMEOUT 600)

@@ -1,58 +1,30 @@
-#!/usr/bin/python3
-"""Tests of the method chart, analysis/method_chart, on small synthetic method campaigns.
+"""analysis/method_chart on small synthetic method campaigns, run through its launcher.
 
-A plain script (no pytest): /usr/bin/python3 tests/test_method_chart.py [--keep DIR]
-It writes folders of run files (and one archive) with h5py following README.md "Archive layout",
-runs analysis/method_chart on them through subprocess as a user would, and checks what it
-writes. Exits non-zero on a failure. --keep DIR leaves the inputs and outputs in DIR.
-
-The campaign: two regimes (mu_d_pb 0.36 and 0.05), 3 seeds each, five settings:
+The campaign: two regimes (mu_d_pb 0.36 and 0.05), 3 seeds each, six settings:
   reference          dt 0.001, vi 100, pi 100 (the paper's method), wall 100 s
   vi10               the reference's statistics plus 0.1 noise floors: cheap and accurate, 20 s
   vi5                mean force biased by 5 noise floors in both regimes, 10 s
   vi10 pi3           accurate at 0.36, mean force biased by 3 noise floors at 0.05, 15 s
-  dt0.05 vi10 pi10   unstable (max_overlap), 1 s
+  dt0.05 vi10 pi10   unstable (overlap), 1 s
   vi10 pi10 spring k=3e9  unstable (intruder off its circle), 2 s
 so the cheapest setting within the noise floor in both regimes is vi10.
 """
 
-import json
 import math
 import os
-import shutil
-import subprocess
-import sys
 
 import h5py
 import numpy as np
+import pytest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # script_checks beside this file
-from script_checks import Results, work_folder, dataset, png_ok  # noqa: E402
+from conftest import launcher, run
+from stickslip_fixtures import (CONSTANTS, job, job_id_of, new_file, png_ok, point_id_of,
+                                write_campaign, write_run)
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-CHART = os.path.join(ROOT, "analysis", "method_chart")
-REVOLUTION = 2 * math.pi / 0.00432
-CELL = {"inner": {"count": 32, "radius": 4.0, "side": 0.682},
-        "intruder_orbit_radius": 9.0,
-        "outer": {"count": 112, "radius": 14.0, "side": 0.683}}
-
-SWEEP = {
-    "name": "method_test",
-    "defaults": {"phi": 0.7724, "mu_s_pb": 1.0, "revolutions": 0.2, "dt": 0.001,
-                 "velocity_iterations": 100, "position_iterations": 100, "cell": CELL,
-                 "record_every": 0.1},
-    "seeds": 3,
-    "grids": [
-        {"mu_d_pb": [0.36, 0.05], "seeds": [1, 2, 3]},
-        {"mu_d_pb": [0.36, 0.05], "velocity_iterations": [5, 10]},
-        {"mu_d_pb": [0.36, 0.05], "velocity_iterations": 10, "position_iterations": [3]},
-        {"mu_d_pb": [0.36, 0.05], "velocity_iterations": 10, "position_iterations": 10,
-         "dt": [0.05]},
-        {"mu_d_pb": [0.36, 0.05], "velocity_iterations": 10, "position_iterations": 10,
-         "intruder_hold": "spring", "radial_stiffness": [3e9]},
-    ],
-    "analysis": {"skip_revolutions": 0.05, "min_sticks_for_statistics": 5},
-}
+CHART = launcher("method_chart")
+REVOLUTION = CONSTANTS["revolution_time"]
+OUTPUTS = ("method_chart.png", "method_table.md", "stability_map.png")
+pytestmark = pytest.mark.integration
 
 # name -> (method overrides, wall seconds, {regime: mean-force bias in noise floors}, status)
 SETTINGS = {
@@ -62,14 +34,18 @@ SETTINGS = {
     "vi10 pi3": ({"velocity_iterations": 10, "position_iterations": 3}, 15.0,
                  {0.36: 0.1, 0.05: 3.0}, "done"),
     "dt0.05 vi10 pi10": ({"velocity_iterations": 10, "position_iterations": 10, "dt": 0.05,
-                          "record_interval": 2}, 1.0,
-                         {}, "unstable"),
+                          "record_interval": 2}, 1.0, {}, "unstable"),
     "vi10 pi10 spring k=3e9": ({"velocity_iterations": 10, "position_iterations": 10,
                                 "intruder_hold": "spring", "radial_stiffness": 3e9}, 2.0, {},
                                "unstable"),
 }
-REASONS = {"dt0.05 vi10 pi10": "max_overlap 0.31 d > 0.1 d at step 1200",
-           "vi10 pi10 spring k=3e9": "intruder_radius 9.3 d off its circle by 0.3 d > 0.05 d"}
+# Messages differ from seed to seed, in words too; the reason code groups them.
+REASONS = {
+    "dt0.05 vi10 pi10": ("overlap", ["overlap 0.31 d above the limit 0.1 d at step 1200",
+                                     "grains overlap by 0.4 d at step 900",
+                                     "overlap 0.12 d above the limit 0.1 d at step 30"]),
+    "vi10 pi10 spring k=3e9": ("radius", ["intruder_radius 9.3 d off its circle by 0.3 d"] * 3),
+}
 
 # Reference statistics per regime and seed (seeds 1, 2, 3). NaN: no sticks in that run.
 REFERENCE_STATS = {
@@ -83,25 +59,10 @@ FORCE_EDGES = np.linspace(0.0, 400.0, 81)
 VELOCITY_EDGES = np.linspace(-0.002, 0.04, 211)
 
 
-def fnv1a64(data):
-    h = 0xcbf29ce484222325
-    for b in data:
-        h = ((h ^ b) * 0x100000001b3) & 0xFFFFFFFFFFFFFFFF
-    return f"{h:016x}"
-
-
-def resolved_job(overrides, mu_d, seed):
+def method_job(name, mu_d, seed):
+    overrides = SETTINGS[name][0]
     dt = overrides.get("dt", 0.001)
-    job = {"cell": CELL, "continuous": False, "dt": 0.001, "intruder_hold": "joint",
-           "max_overlap": 0.1, "max_radius_error": 0.05, "mu_d_pb": mu_d, "mu_s_pb": 1.0,
-           "n_large": 114, "n_small": 312, "phi": 0.7724, "position_iterations": 100,
-           "radial_stiffness": 10000000.0, "record_interval": 100,
-           "restitution_threshold": 0.0, "seed": seed, "sleeping": False,
-           "save_interval": 100000,   # resolved by the program, absent from the sweep text
-           "snapshot_interval": 0, "steps": int(round(0.2 * REVOLUTION / dt)),
-           "velocity_iterations": 100}
-    job.update(overrides)
-    return job
+    return job(mu_d_pb=mu_d, seed=seed, steps=int(round(0.2 * REVOLUTION / dt)), **overrides)
 
 
 def density(edges, centre, width):
@@ -110,135 +71,70 @@ def density(edges, centre, width):
     return p / np.sum(p * np.diff(edges))
 
 
-def write_run_file(folder, name, mu_d, seed, archive_runs=None):
-    overrides, wall, biases, status = SETTINGS[name]
-    job = resolved_job(overrides, mu_d, seed)
-    text = json.dumps(job, sort_keys=True, separators=(",", ":"))
-    job_id = fnv1a64(text.encode())
-    if archive_runs is None:
-        h5 = h5py.File(os.path.join(folder, f"{job_id}.h5"), "w")
-        h5.attrs.update(dict(software="stickslip", version="0.1.0", git_commit="test",
-                             box2d_version="2.4.1", format_version=1))
-        runs = h5.create_group("runs")
-    else:
-        h5, runs = None, archive_runs
-    g = runs.create_group(job_id)
-    steps = job["steps"]
-    steps_done = steps if status == "done" else steps // 3
-    g.attrs.update(dict(
-        job_json=text, phi=0.7724, mu_d_pb=mu_d, mu_s_pb=1.0, seed=np.uint64(seed),
-        steps=np.int64(steps), n_large=114, n_small=312, dt=job["dt"],
-        velocity_iterations=job["velocity_iterations"],
-        position_iterations=job["position_iterations"], restitution_threshold=0.0, sleeping=0,
-        continuous=0, intruder_hold=job["intruder_hold"],
-        radial_stiffness=job["radial_stiffness"], record_interval=job["record_interval"],
-        snapshot_interval=0, status=status,
-        reason=REASONS.get(name, ""),
-        host="testhost", rank=1, start_time="2024-01-01T00:00:00Z",
-        end_time="2024-01-01T00:01:00Z", wall_seconds=wall * (1 + 0.01 * seed),
-        steps_done=np.int64(steps_done), steps_per_second=steps_done / wall))
+def write_method_run(h5, name, mu_d, seed):
+    _, wall, biases, status = SETTINGS[name]
+    x = method_job(name, mu_d, seed)
+    steps_done = x["steps"] if status == "done" else x["steps"] // 3
     n = steps_done // 100
-    s = g.create_group("series")
-    dataset(s, "step", np.arange(n) * 100, "step", np.int64)
-    dataset(s, "time", np.arange(n) * 100 * job["dt"], "sqrt(d/g)")
-    for series in ("theta_drive", "theta_intruder", "omega_intruder", "spring_force",
-                   "kinetic_energy"):
-        dataset(s, series, np.zeros(n), "1")
     overlap = np.full(n, 0.004 if status == "done" else 0.02)
     if status != "done" and n:
         overlap[-1] = 0.31
-    dataset(s, "max_overlap", overlap, "d")
-    dataset(s, "contacts", np.full(n, 900), "1", np.int32)
-    dataset(s, "intruder_radius", np.full(n, 9.0 + 2e-5), "d")
+    series = dict(step=(np.arange(n) * 100, "step"), time=(np.arange(n) * 100 * x["dt"], "sqrt(d/g)"),
+                  max_overlap=(overlap, "d"), intruder_radius=(np.full(n, 9.0 + 2e-5), "d"))
+    analysis = pdfs = None
     if status == "done":
         stats = {k: v[seed - 1] for k, v in REFERENCE_STATS[mu_d].items()}
         floor = np.std(REFERENCE_STATS[mu_d]["mean_force"], ddof=1)
-        bias = biases.get(mu_d, 0.0)
         if name != "reference":
             # Every seed shifted by the same amount: the setting's mean moves by exactly that.
             small = {k: 0.1 * np.nanstd(v, ddof=1) if np.isfinite(v).sum() > 1 else 0.0
                      for k, v in REFERENCE_STATS[mu_d].items()}
             for k in ("stuck_fraction", "creep_velocity", "waiting_time"):
                 stats[k] = stats[k] + small[k]
-            stats["mean_force"] = stats["mean_force"] + bias * floor
-        a = g.create_group("analysis")
-        a.attrs.update(dict(stats, n_sticks=5, force_se=2.0, force_p10=0.0, force_p90=200.0,
-                            few_sticks=0, analysed_samples=n, skip_revolutions=0.05,
-                            min_sticks_for_statistics=5))
+            stats["mean_force"] = stats["mean_force"] + biases.get(mu_d, 0.0) * floor
+        analysis = dict(stats, n_sticks=5, force_se=2.0, force_p10=0.0, force_p90=200.0,
+                        few_sticks=0, analysed_samples=n, skip_revolutions=0.05,
+                        min_sticks_for_statistics=5)
         # The reference's PDFs, seed by seed; the other settings reuse them (PDF distance 0).
         ref_force = REFERENCE_STATS[mu_d]["mean_force"][seed - 1]
-        dataset(a, "force_pdf", density(FORCE_EDGES, ref_force, 30.0), "1/(m g)")
-        dataset(a, "force_pdf_edges", FORCE_EDGES, "m g")
-        dataset(a, "velocity_pdf", density(VELOCITY_EDGES, 0.004 + 0.0005 * seed, 0.003),
-                "sqrt(d/g)/rad")
-        dataset(a, "velocity_pdf_edges", VELOCITY_EDGES, "rad/sqrt(d/g)")
-        dataset(a, "sticks", np.zeros((0, 2)), "sqrt(d/g)")
-    if h5 is not None:
-        h5.close()
-    return job_id
+        pdfs = {"force_pdf": (density(FORCE_EDGES, ref_force, 30.0), FORCE_EDGES),
+                "velocity_pdf": (density(VELOCITY_EDGES, 0.004 + 0.0005 * seed, 0.003),
+                                 VELOCITY_EDGES)}
+    code, messages = REASONS.get(name, ("", [""] * 3))
+    return write_run(h5, x, status=status, reason=messages[seed - 1], reason_code=code,
+                     wall_seconds=wall * (1 + 0.01 * seed), steps_done=steps_done, series=series,
+                     analysis=analysis, pdfs=pdfs)
 
 
 def all_jobs():
-    return [(name, mu_d, seed) for name in SETTINGS for mu_d in (0.36, 0.05)
-            for seed in (1, 2, 3)]
+    return [(name, mu_d, seed) for name in SETTINGS for mu_d in (0.36, 0.05) for seed in (1, 2, 3)]
 
 
-def make_folder(folder, jobs, sweep=True):
-    shutil.rmtree(folder, ignore_errors=True)      # a --keep folder from an earlier run
-    os.makedirs(folder)
-    if sweep:
-        with open(os.path.join(folder, "sweep.json"), "w") as f:
-            json.dump(SWEEP, f, sort_keys=True)
-    return [write_run_file(folder, *job) for job in jobs]
+def make_archive(path, present, planned=None):
+    """An archive planning `planned` (default: all jobs) with runs stored for `present`."""
+    with new_file(path) as h5:
+        for x in present:
+            write_method_run(h5, *x)
+        write_campaign(h5, [method_job(*x) for x in (planned or all_jobs())])
+    return str(path)
 
 
-def make_archive(path, jobs):
-    with h5py.File(path, "w") as h5:
-        h5.attrs.update(dict(software="stickslip", version="0.1.0", git_commit="test",
-                             box2d_version="2.4.1", format_version=1))
-        runs = h5.create_group("runs")
-        for job in jobs:
-            write_run_file(None, *job, archive_runs=runs)
-        c = h5.create_group("campaign")
-        c.attrs["sweep_json"] = json.dumps(SWEEP, sort_keys=True)
-        c.attrs["sweep_hash"] = "0123456789abcdef"
-
-
-# --- Checks --------------------------------------------------------------------------------
-
-def run_chart(source, outdir):
-    return subprocess.run([CHART, source, "-o", outdir], capture_output=True, text=True,
-                          timeout=600)
-
-
-OUTPUTS = ("method_chart.png", "method_table.md", "stability_map.png")
-
-
-def check_outputs(results, label, proc, outdir):
-    results.check(proc.returncode == 0, f"{label}: exit code 0 (got {proc.returncode})"
-                  + ("" if proc.returncode == 0 else f"\n{proc.stderr}"))
-    results.check("Traceback" not in proc.stderr, f"{label}: no traceback"
-                  + ("" if "Traceback" not in proc.stderr else f"\n{proc.stderr}"))
+def chart(archive, outdir):
+    proc = run([CHART, archive, "-o", str(outdir)])
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
     printed = set(proc.stdout.split())
     for name in OUTPUTS:
         path = os.path.join(outdir, name)
-        if name.endswith(".png"):
-            results.check(png_ok(path), f"{label}: {name} is a valid PNG")
-        else:
-            results.check(os.path.isfile(path) and os.path.getsize(path) > 200,
-                          f"{label}: {name} written")
-        results.check(path in printed, f"{label}: {name} path printed")
-    path = os.path.join(outdir, "method_table.md")
-    return open(path).read() if os.path.isfile(path) else ""
+        assert path in printed
+        assert png_ok(path) if name.endswith(".png") else os.path.getsize(path) > 200
+    return open(os.path.join(outdir, "method_table.md")).read(), proc
 
 
 def table_rows(table, regime_heading):
     """{setting name: {column: cell}} of the table under the heading that starts so."""
     lines = table.splitlines()
-    try:
-        start = next(i for i, line in enumerate(lines) if line.startswith("## " + regime_heading))
-    except StopIteration:
-        return {}
+    start = next(i for i, line in enumerate(lines) if line.startswith("## " + regime_heading))
     header, rows = None, {}
     for line in lines[start + 1:]:
         if line.startswith("## "):
@@ -249,8 +145,7 @@ def table_rows(table, regime_heading):
         if header is None:
             header = cells
             continue
-        name = cells[0].replace(" (ref)", "")
-        rows[name] = dict(zip(header, cells))
+        rows[cells[0].replace(" (ref)", "")] = dict(zip(header, cells))
     return rows
 
 
@@ -261,141 +156,142 @@ def value(cell):
         return math.nan
 
 
-def main():
-    results = Results()
-    with work_folder("stickslip_method_chart_") as work:
-        print("launcher")
-        results.check(os.access(CHART, os.X_OK), "analysis/method_chart is executable")
-        proc = subprocess.run([CHART, "--help"], capture_output=True, text=True, timeout=120)
-        results.check(proc.returncode == 0 and "--outdir" in proc.stdout, "--help works")
-
-        print("complete campaign (folder of run files)")
-        folder = os.path.join(work, "full.h5.runs")
-        make_folder(folder, all_jobs())
-        out = os.path.join(work, "full_out")
-        proc = run_chart(folder, out)
-        table = check_outputs(results, "full", proc, out)
-        results.check("cheapest setting within the noise floor in both regimes: **vi10**"
-                      in table, "full: vi10 named the cheapest setting within the noise floor")
-        stick = table_rows(table, "mu_d_pb = 0.36")
-        inter = table_rows(table, "mu_d_pb = 0.05")
-        results.check(set(stick) == set(SETTINGS) and set(inter) == set(SETTINGS),
-                      f"full: every setting in both regimes ({sorted(stick)})")
-        for regime, rows in (("0.36", stick), ("0.05", inter)):
-            biased = rows.get("vi5", {})
-            dev = value(biased.get("max dev", ""))
-            results.check(abs(dev - 5.0) <= 0.5,
-                          f"full {regime}: vi5 deviation {dev} within 10% of 5")
-            results.check(abs(value(biased.get("mean F", "")) - 5.0) <= 0.5,
-                          f"full {regime}: vi5 mean-force deviation ≈ 5")
-            results.check(biased.get("mean F", "").endswith("± 0**"),
-                          f"full {regime}: the same bias on every seed has no paired error "
-                          f"({biased.get('mean F')})")
-            unstable = rows.get("dt0.05 vi10 pi10", {})
-            results.check("unstable" in unstable.get("status", "")
-                          and unstable.get("max dev") == "unstable",
-                          f"full {regime}: dt0.05 vi10 pi10 listed as unstable")
-            accurate = rows.get("vi10", {})
-            results.check(value(accurate.get("max dev", "")) <= 1.0,
-                          f"full {regime}: vi10 within the noise floor "
-                          f"({accurate.get('max dev')})")
-            results.check(abs(value(accurate.get("speed-up", "")) - 5.0) < 0.2,
-                          f"full {regime}: vi10 speed-up ≈ 5× ({accurate.get('speed-up')})")
-            ref = rows.get("reference", {})
-            results.check(value(ref.get("max dev", "")) == 0.0
-                          and ref.get("runs done/total") == "3/3",
-                          f"full {regime}: the reference has deviation 0 and 3/3 runs")
-        results.check(abs(value(inter.get("vi10 pi3", {}).get("max dev", "")) - 3.0) <= 0.3,
-                      "full 0.05: vi10 pi3 deviation ≈ 3 (so it does not qualify)")
-        results.check("creep_velocity (1 finite reference value(s); 2 needed)" in table
-                      and "waiting_time (0 finite reference value(s); 2 needed)" in table,
-                      "full 0.05: the NaN statistics are reported as not usable")
-        results.check("Pareto front" in table, "full: Pareto front listed")
-        front = [line.split(":", 1)[-1] for line in table.splitlines()
-                 if line.startswith("Pareto front")]
-        results.check(len(front) == 2 and front[0].startswith(" vi5 (")
-                      and "vi10 pi3 (" in front[0] and "vi10 (" not in front[0],
-                      "full 0.36: the front is vi5, vi10 pi3, ... (vi10 dominated by vi10 pi3)")
-        results.check(len(front) == 2 and "vi10 (" in front[1] and "reference (" in front[1],
-                      "full 0.05: the front holds vi10 and the reference")
-        spring = stick.get("vi10 pi10 spring k=3e9", {})
-        results.check("unstable" in spring.get("status", "") and "intruder_radius"
-                      in spring.get("status", ""),
-                      "full: the stiff spring is unstable, with its reason")
-
-        print("the same campaign as one archive")
-        archive = os.path.join(work, "full.h5")
-        make_archive(archive, all_jobs())
-        out = os.path.join(work, "archive_out")
-        proc = run_chart(archive, out)
-        table2 = check_outputs(results, "archive", proc, out)
-        results.check("cheapest setting within the noise floor in both regimes: **vi10**"
-                      in table2, "archive: the same verdict")
-
-        print("partial: one regime, a setting with one run, runs pending")
-        jobs = [j for j in all_jobs() if j[1] == 0.36
-                and not (j[0] == "vi10" and j[2] > 1)]
-        folder = os.path.join(work, "partial.h5.runs")
-        make_folder(folder, jobs)
-        out = os.path.join(work, "partial_out")
-        proc = run_chart(folder, out)
-        table = check_outputs(results, "partial", proc, out)
-        results.check("not finished" in table and "one done run only" in table,
-                      "partial: missing runs and single-run settings reported")
-        results.check("1/3" in table_rows(table, "mu_d_pb = 0.36").get("vi10", {}).get(
-            "runs done/total", ""), "partial: vi10 shows 1/3 runs")
-        results.check("no setting can be checked in both regimes" in table
-                      or "None qualifies" in table,
-                      "partial: no both-regime verdict without the second regime")
-
-        print("partial: the reference with one seed in a regime")
-        jobs = [j for j in all_jobs() if not (j[0] == "reference" and j[1] == 0.05 and j[2] > 1)]
-        folder = os.path.join(work, "oneref.h5.runs")
-        make_folder(folder, jobs)
-        out = os.path.join(work, "oneref_out")
-        proc = run_chart(folder, out)
-        table = check_outputs(results, "one reference seed", proc, out)
-        results.check("a noise floor needs 2 or more" in table and "None qualifies" in table,
-                      "one reference seed: no noise floor there, and said so")
-
-        print("partial: no reference, no sweep")
-        jobs = [j for j in all_jobs() if j[0] != "reference"]
-        folder = os.path.join(work, "noref.h5.runs")
-        make_folder(folder, jobs, sweep=False)
-        out = os.path.join(work, "noref_out")
-        proc = run_chart(folder, out)
-        table = check_outputs(results, "no reference", proc, out)
-        results.check("no reference setting" in table and "no sweep found" in table,
-                      "no reference: costs only, and said so")
-
-        print("partial: nothing finished yet")
-        folder = os.path.join(work, "empty.h5.runs")
-        make_folder(folder, [])
-        out = os.path.join(work, "empty_out")
-        proc = run_chart(folder, out)
-        table = check_outputs(results, "empty", proc, out)
-        results.check("not finished" in table, "empty: every planned run reported missing")
-
-        print("bad inputs")
-        proc = run_chart(os.path.join(work, "does_not_exist.h5"), os.path.join(work, "x"))
-        results.check(proc.returncode != 0 and "does not exist" in proc.stderr
-                      and "Traceback" not in proc.stderr, "a missing input: clear error")
-        junk = os.path.join(work, "junk.h5")
-        with open(junk, "w") as f:
-            f.write("not hdf5\n")
-        proc = run_chart(junk, os.path.join(work, "junk_out"))
-        results.check(proc.returncode != 0 and "cannot open" in proc.stderr
-                      and "Traceback" not in proc.stderr, "a non-HDF5 file: clear error")
-        folder = os.path.join(work, "junkrun.h5.runs")
-        make_folder(folder, all_jobs()[:6])
-        shutil.copy(junk, os.path.join(folder, "ffffffffffffffff.h5"))
-        out = os.path.join(work, "junkrun_out")
-        proc = run_chart(folder, out)
-        check_outputs(results, "a broken run file in the folder", proc, out)
-        results.check("cannot open" in proc.stderr, "a broken run file: skipped with a note")
-    print(f"{results.passed} passed, {results.failed} failed")
-    return 1 if results.failed else 0
+@pytest.fixture(scope="module")
+def full(tmp_path_factory):
+    work = tmp_path_factory.mktemp("method")
+    archive = make_archive(work / "full.h5", all_jobs())
+    table, _ = chart(archive, work / "out")
+    return table
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+def test_launcher_is_executable_and_has_help():
+    assert os.access(CHART, os.X_OK)
+    proc = run([CHART, "--help"])
+    assert proc.returncode == 0 and "--outdir" in proc.stdout
+
+
+def test_verdict_names_the_cheapest_setting_within_the_noise_floor(full):
+    assert "cheapest setting within the noise floor in both regimes: **vi10**" in full
+
+
+def test_every_setting_in_both_regimes(full):
+    assert set(table_rows(full, "mu_d_pb = 0.36")) == set(SETTINGS)
+    assert set(table_rows(full, "mu_d_pb = 0.05")) == set(SETTINGS)
+
+
+@pytest.mark.parametrize("regime", ["0.36", "0.05"])
+def test_deviations_costs_and_statuses(full, regime):
+    rows = table_rows(full, f"mu_d_pb = {regime}")
+    biased = rows["vi5"]
+    assert abs(value(biased["max dev"]) - 5.0) <= 0.5
+    assert abs(value(biased["mean F"]) - 5.0) <= 0.5
+    # The same bias on every seed: the paired differences have no spread.
+    assert biased["mean F"].endswith("± 0**")
+    assert "unstable" in rows["dt0.05 vi10 pi10"]["status"]
+    assert rows["dt0.05 vi10 pi10"]["max dev"] == "unstable"
+    assert value(rows["vi10"]["max dev"]) <= 1.0
+    assert abs(value(rows["vi10"]["speed-up"]) - 5.0) < 0.2
+    assert value(rows["reference"]["max dev"]) == 0.0
+    assert rows["reference"]["runs done/total"] == "3/3"
+
+
+def test_a_bias_in_one_regime_only_disqualifies(full):
+    assert abs(value(table_rows(full, "mu_d_pb = 0.05")["vi10 pi3"]["max dev"]) - 3.0) <= 0.3
+
+
+def test_statistics_without_enough_finite_reference_values_are_not_usable(full):
+    assert "creep_velocity (1 finite reference value(s); 2 needed)" in full
+    assert "waiting_time (0 finite reference value(s); 2 needed)" in full
+
+
+def test_pareto_fronts(full):
+    front = [line.split(":", 1)[-1] for line in full.splitlines() if line.startswith("Pareto front")]
+    assert len(front) == 2
+    # 0.36: vi5, vi10 pi3, ... (vi10 is dominated by the cheaper, equally accurate vi10 pi3).
+    assert front[0].startswith(" vi5 (") and "vi10 pi3 (" in front[0] and "vi10 (" not in front[0]
+    assert "vi10 (" in front[1] and "reference (" in front[1]
+
+
+def test_unstable_runs_are_grouped_by_reason_code_with_one_full_message(full):
+    status = table_rows(full, "mu_d_pb = 0.36")["dt0.05 vi10 pi10"]["status"]
+    assert "unstable 3/3: overlap 0.31 d above the limit 0.1 d at step 1200 (and 2 similar)" in status
+    spring = table_rows(full, "mu_d_pb = 0.36")["vi10 pi10 spring k=3e9"]["status"]
+    assert "intruder_radius 9.3 d off its circle" in spring and "(and 2 similar)" in spring
+
+
+def test_pooled_pdfs_are_the_archives(tmp_path):
+    """A setting whose runs' PDFs equal the reference's, but whose pooled PDF in the table does
+    not, deviates by the table's PDF: pooled PDFs are read, not recomputed."""
+    archive = make_archive(tmp_path / "a.h5", all_jobs())
+    point = point_id_of(method_job("vi5", 0.36, 1))
+    with h5py.File(archive, "r+") as h5:
+        table = h5["campaign/table"]
+        ids = [p.decode() for p in table["point_id"][()]]
+        reference = ids.index(point_id_of(method_job("reference", 0.36, 1)))
+        row = ids.index(point)
+        shifted = density(FORCE_EDGES, 160.0, 30.0)
+        table["force_pdf"][row] = shifted
+        ref_pooled = table["force_pdf"][reference]
+        ref_pdfs = [h5["runs"][job_id_of(method_job("reference", 0.36, s))]["analysis/force_pdf"][()]
+                    for s in (1, 2, 3)]
+    dx = np.diff(FORCE_EDGES)
+    pairs = [np.sum(np.abs(a - b) * dx) for i, a in enumerate(ref_pdfs) for b in ref_pdfs[i + 1:]]
+    expected = np.sum(np.abs(shifted - ref_pooled) * dx) / np.mean(pairs)
+    table_md, _ = chart(archive, tmp_path / "out")
+    assert abs(value(table_rows(table_md, "mu_d_pb = 0.36")["vi5"]["F PDF"]) - expected) < 0.01
+    assert value(table_rows(table_md, "mu_d_pb = 0.36")["vi10"]["F PDF"]) == 0.0
+
+
+def test_partial_campaign_one_regime_pending_runs(tmp_path):
+    present = [j for j in all_jobs() if j[1] == 0.36 and not (j[0] == "vi10" and j[2] > 1)]
+    table, _ = chart(make_archive(tmp_path / "a.h5", present), tmp_path / "out")
+    assert "not finished" in table and "one done run only" in table
+    assert "1/3" in table_rows(table, "mu_d_pb = 0.36")["vi10"]["runs done/total"]
+    assert "None qualifies" in table
+
+
+def test_one_reference_seed_in_a_regime_gives_no_noise_floor(tmp_path):
+    present = [j for j in all_jobs() if not (j[0] == "reference" and j[1] == 0.05 and j[2] > 1)]
+    table, _ = chart(make_archive(tmp_path / "a.h5", present), tmp_path / "out")
+    assert "a noise floor needs 2 or more" in table and "None qualifies" in table
+
+
+def test_no_reference_gives_costs_only(tmp_path):
+    jobs = [j for j in all_jobs() if j[0] != "reference"]
+    table, _ = chart(make_archive(tmp_path / "a.h5", jobs, planned=jobs), tmp_path / "out")
+    assert "no reference setting" in table
+    assert "vi10" in table_rows(table, "mu_d_pb = 0.36")
+
+
+def test_nothing_finished_yet_reports_every_planned_run_missing(tmp_path):
+    table, _ = chart(make_archive(tmp_path / "a.h5", []), tmp_path / "out")
+    for regime in ("mu_d_pb = 0.36 (stick-slip)", "mu_d_pb = 0.05 (intermittent)"):
+        assert f"{regime}: 18 run(s) not finished" in table
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda p: None, "No such file"),
+    (lambda p: p.write_text("not hdf5\n"), "cannot open"),
+])
+def test_unreadable_input_is_a_clear_error(tmp_path, make, message):
+    path = tmp_path / "input.h5"
+    make(path)
+    proc = run([CHART, str(path), "-o", str(tmp_path / "out")])
+    assert proc.returncode == 2 and message in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_a_run_file_is_not_a_campaign(tmp_path):
+    with new_file(tmp_path / "run.h5") as h5:
+        write_method_run(h5, "reference", 0.36, 1)
+    proc = run([CHART, str(tmp_path / "run.h5"), "-o", str(tmp_path / "out")])
+    assert proc.returncode == 2 and "not a campaign archive" in proc.stderr
+
+
+def test_an_archive_from_before_reason_codes_is_refused(tmp_path):
+    archive = make_archive(tmp_path / "a.h5", all_jobs()[:6])
+    with h5py.File(archive, "r+") as h5:
+        for group in h5["runs"].values():
+            del group.attrs["reason_code"]
+    proc = run([CHART, archive, "-o", str(tmp_path / "out")])
+    assert proc.returncode == 2 and "has no attribute reason_code" in proc.stderr
+    assert "stickslip analyze" in proc.stderr and "Traceback" not in proc.stderr

@@ -9,6 +9,7 @@ import pytest
 from stickslip_fixtures import CONSTANTS, job, job_id_of, new_file, write_campaign, write_run
 from stickslip_plots.figures.curves import curves, varying_keys
 from stickslip_plots.figures.units import Units
+from stickslip_plots.method.settings import PAPER_METHOD, make_settings, name_settings
 from stickslip_plots.read.archive import ArchiveError
 from stickslip_plots.read.constants import read_constants
 from stickslip_plots.read.points import read_points
@@ -158,3 +159,18 @@ def test_a_curve_holds_points_sharing_every_other_key(tmp_path):
     assert sorted(len(c.points) for c in found) == [2, 2]
     assert varying_keys(found) == ["velocity_iterations"]
 
+
+def test_settings_are_named_by_what_differs_from_the_reference():
+    class P:                                  # a point as make_settings sees it
+        def __init__(self, **overrides):
+            self.job = {k: v for k, v in job(**overrides).items() if k != "seed"}
+            self.runs, self.job_ids = [], []
+    points = [P(), P(velocity_iterations=10), P(dt=0.05, record_interval=2, steps=400),
+              P(dt=0.05, record_interval=100, steps=400),
+              P(intruder_hold="spring", radial_stiffness=3e9),
+              P(sleeping=True, mu_d_pb=0.05)]
+    settings = make_settings(points, PAPER_METHOD)
+    reference = next(s for s in settings if s.reference)
+    name_settings(settings, reference, PAPER_METHOD)
+    assert [s.name for s in settings] == ["reference", "vi10", "dt0.05", "dt0.05 rec100",
+                                          "spring k=3e9", "sleep"]

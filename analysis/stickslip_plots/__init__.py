@@ -1,4 +1,4 @@
-"""stickslip's figures: readers of the HDF5 layout in README.md
+"""stickslip's figures and method chart: readers of the HDF5 layout in README.md
 ("Archive layout").
 
 Python reads; it never re-implements. What a run was (its resolved job, the physical constants,
@@ -8,4 +8,5 @@ its point, its pooled PDFs) is stored in the file by the C++ side and taken from
             the seed, by point_id) with their seed-pooled statistics from /campaign/table
   stats/    pure functions on those records: PDF distances, paired-by-seed deviations
   figures/  the paper's Figs. 3-10            (stickslip-figures, analysis/figures)
+  method/   speed against accuracy of methods (stickslip-method-chart, analysis/method_chart)
 """
