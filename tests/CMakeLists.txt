@@ -27,7 +27,9 @@ add_test(NAME python_unit COMMAND ${pytest} -m "not integration" ${CMAKE_CURRENT
 set_tests_properties(python_unit PROPERTIES TIMEOUT 120 LABELS unit)
 add_test(NAME figures COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
 add_test(NAME method_chart COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
-set_tests_properties(figures method_chart PROPERTIES TIMEOUT 600 LABELS integration)
+add_test(NAME movie COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_movie.py)
+set_tests_properties(movie PROPERTIES ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
+set_tests_properties(figures method_chart movie PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Integration tests of campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real
 # one-node Slurm cluster. Timing-dependent, so they run alone.
