@@ -19,6 +19,11 @@ def save(fig, outdir, name, written, dpi=120):
     return path
 
 
+def notes_of(program):
+    """A note function: one line on stderr saying what was skipped and why."""
+    return lambda message: print(f"{program}: note: {message}", file=sys.stderr)
+
+
 def announce(path):
     try:
         print(path, flush=True)

@@ -1,8 +1,5 @@
 """The paper's Figs. 3-10 from a run file or a campaign archive (Carlevaro et al. 2020)."""
 
-import sys
+from ..plotting import notes_of
 
-
-def note(message):
-    """One line on stderr saying what was skipped and why; stdout carries only written paths."""
-    print(f"figures: note: {message}", file=sys.stderr)
+note = notes_of("figures")

@@ -1,7 +1,5 @@
 """Speed against accuracy of the simulation method, from a method campaign's archive."""
 
-import sys
+from ..plotting import notes_of
 
-
-def note(message):
-    print(f"method_chart: note: {message}", file=sys.stderr)
+note = notes_of("method_chart")

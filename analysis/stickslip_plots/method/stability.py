@@ -8,7 +8,7 @@ from matplotlib.lines import Line2D
 from matplotlib.transforms import offset_copy
 
 from ..plotting import plt, save
-from .chart import place_labels
+from .labels import place_labels
 from .formatting import short_number, wrap
 
 # An explicit spring integrated with step dt oscillates at sqrt(k/M) and is stable only while

@@ -1,8 +1,6 @@
 """The paper's Fig. 1 (the pack, the intruder, the spring and its driven end) and a movie of one
 stick-slip cycle, from a run's grain snapshots."""
 
-import sys
+from ..plotting import notes_of
 
-
-def note(message):
-    print(f"movie: note: {message}", file=sys.stderr)
+note = notes_of("movie")

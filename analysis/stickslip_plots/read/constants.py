@@ -2,7 +2,7 @@
 
 from dataclasses import dataclass, fields
 
-from .archive import ArchiveError, REGENERATE
+from .archive import require
 
 
 @dataclass(frozen=True)
@@ -21,10 +21,6 @@ class Constants:
 
 def read_constants(h5):
     """Constants from /constants; ArchiveError naming whatever is missing."""
-    group = h5.get("constants")
     names = [f.name for f in fields(Constants)]
-    missing = names if group is None else [n for n in names if n not in group]
-    if missing:
-        where = "/constants" if group is None else "/constants/" + ", /constants/".join(missing)
-        raise ArchiveError(f"{h5.filename} has no {where}: {REGENERATE}")
-    return Constants(**{n: float(group[n][()]) for n in names})
+    require(h5, [f"constants/{n}" for n in names])
+    return Constants(**{n: float(h5["constants"][n][()]) for n in names})
