@@ -220,7 +220,7 @@ def regime_label(physics, varying):
 
 def regime_problem(reference, reference_point):
     if reference is None:
-        return "no reference setting (dt 0.001, vi 100, pi 100, joint) in the data"
+        return "no reference setting in the data"
     runs = reference_point.runs if reference_point else []
     if any(r.status == "unstable" for r in runs):
         return "the reference itself went unstable here"

@@ -32,7 +32,7 @@ from . import note
 from .accuracy import build_regimes
 from .chart import chart_figure
 from .local_errors import read_local_errors
-from .settings import PAPER_METHOD, make_settings, name_settings, pick_reference
+from .settings import PAPER_METHOD, described, make_settings, name_settings, pick_reference
 from .stability import stability_figure
 from .table import missing_report, verdict_of, write_table
 
@@ -73,8 +73,7 @@ def main(argv=None):
     reference = pick_reference(settings, note)
     name_settings(settings, reference, PAPER_METHOD)
     if reference is None:
-        note("no reference setting (dt 0.001, vi 100, pi 100, joint, no sleeping, restitution "
-             "threshold 0): costs only, no accuracy")
+        note(f"no reference setting ({described(PAPER_METHOD)}): costs only, no accuracy")
     regimes = build_regimes(settings, reference, errors)
     missing = missing_report(regimes)
     for line in missing:

@@ -18,6 +18,11 @@ PAPER_METHOD = {"dt": 0.001, "velocity_iterations": 100, "position_iterations": 
                 "intruder_hold": "joint", "sleeping": False, "restitution_threshold": 0.0}
 
 
+def described(reference_def):
+    """"dt 0.001, velocity_iterations 100, ...": the reference's definition, for messages."""
+    return ", ".join(f"{k} {json.dumps(v)}" for k, v in reference_def.items())
+
+
 def physics_of(job):
     return {k: job[k] for k in PHYSICS if k in job}
 
