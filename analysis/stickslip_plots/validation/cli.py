@@ -1,0 +1,63 @@
+"""stickslip-validation ARCHIVE.h5 -o OUTDIR [--margin M]
+
+The validation of methods against the reference (sweeps/validation.json), from a campaign's
+archive: per point and setting, each statistic's paired deviation in noise floors with its 90%
+interval, and an equivalence verdict (stickslip_plots/validation/equivalence.py defines them).
+Writes validation_table.md, validation.csv and validation.png into OUTDIR, printing each path."""
+
+import argparse
+import os
+import sys
+
+from ..plotting import announce, notes_of
+from ..read.archive import ArchiveError, is_campaign, open_file
+from ..read.constants import read_constants
+from ..read.points import read_points
+from ..read.runs import read_runs
+from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_reference, physics_of
+from .compare import compare_all
+from .figure import validation_figure
+from .report import write_csv, write_markdown
+
+note = notes_of("validation")
+
+
+def label_of(physics):
+    return ", ".join(f"{k} {physics[k]:g}" for k in ("phi", "mu_d_pb", "mu_s_pb"))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="validation", description=__doc__.split("\n\n")[1])
+    parser.add_argument("input", help="campaign archive (.h5)")
+    parser.add_argument("-o", "--outdir", default=".", help="output folder (default: .)")
+    parser.add_argument("--margin", type=float, default=1.0, help="equivalence margin in noise floors (default 1)")
+    args = parser.parse_args(argv)
+    try:
+        with open_file(args.input) as h5:
+            if not is_campaign(h5):
+                raise ArchiveError(f"{args.input} is not a campaign archive (no /campaign)")
+            constants = read_constants(h5)
+            points = read_points(h5, read_runs(h5))
+    except ArchiveError as error:
+        print(f"validation: {error}", file=sys.stderr)
+        return 2
+    settings = make_settings(points, PAPER_METHOD)
+    reference = pick_reference(settings, note)
+    if reference is None:
+        print("validation: no setting is the reference (the paper's method) in this archive", file=sys.stderr)
+        return 2
+    name_settings(settings, reference, PAPER_METHOD)
+    comparisons = compare_all(settings, reference, constants.revolution_time)
+    labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
+    os.makedirs(args.outdir, exist_ok=True)
+    written = []
+    for name, write in (("validation_table.md", write_markdown), ("validation.csv", write_csv)):
+        path = os.path.join(args.outdir, name)
+        write(path, comparisons, labels, args.margin)
+        announce(path)
+    validation_figure(comparisons, labels, args.margin, args.outdir, written)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,98 @@
+"""Every setting against the reference at every point: one Comparison per (setting, point) and
+statistic, from the runs' own analysis (what C++ computed and stored)."""
+
+import math
+from dataclasses import dataclass, field
+
+from .equivalence import paired_scalar, pooled_pdf_distance, Deviation
+
+SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity",
+           "waiting_time", "sticks_per_revolution")
+PDFS = ("force_pdf", "velocity_pdf")
+STATISTICS = SCALARS + PDFS
+
+
+def run_value(run, name, revolution_time):
+    """A statistic of one done run; sticks per revolution from its sticks and analysed time."""
+    if name == "sticks_per_revolution":
+        time = run.stats.get("analysed_time", math.nan)
+        return run.stats.get("n_sticks", math.nan) * revolution_time / time if time > 0 else math.nan
+    return run.stats.get(name, math.nan)
+
+
+def by_seed(point, name, revolution_time):
+    runs = [r for r in point.runs if r.done and r.stats]
+    if name in PDFS:
+        return {r.seed: r.pdfs[name] for r in runs if name in r.pdfs}
+    return {r.seed: run_value(r, name, revolution_time) for r in runs}
+
+
+def floor_of(values):
+    """The reference's seed-to-seed standard deviation (ddof 1) of a scalar; NaN below 2."""
+    finite = [v for v in values.values() if math.isfinite(v)]
+    if len(finite) < 2:
+        return math.nan
+    mean = sum(finite) / len(finite)
+    return math.sqrt(sum((v - mean) ** 2 for v in finite) / (len(finite) - 1))
+
+
+@dataclass
+class Comparison:
+    setting: object                  # method.settings.Setting
+    point: object                    # read.points.Point of this setting
+    reference_point: object
+    deviations: dict = field(default_factory=dict)    # statistic -> Deviation
+    floors: dict = field(default_factory=dict)        # statistic -> floor (own units; PDFs: L1)
+    means: dict = field(default_factory=dict)         # statistic -> (method mean, reference mean)
+
+    @property
+    def done(self):
+        return [r for r in self.point.runs if r.done]
+
+    @property
+    def unstable(self):
+        return [r for r in self.point.runs if r.status == "unstable"]
+
+    def largest(self):
+        """The statistic with the largest upper bound of |deviation|, and that Deviation."""
+        usable = [(n, d) for n, d in self.deviations.items() if math.isfinite(d.bound)]
+        return max(usable, key=lambda nd: nd[1].bound) if usable else (None, Deviation())
+
+    def verdict(self, margin):
+        if self.unstable:
+            return "unstable"
+        verdicts = [d.verdict(margin) for d in self.deviations.values() if math.isfinite(d.bound)]
+        if not verdicts:
+            return "n/a"
+        for v in ("different", "inconclusive"):
+            if v in verdicts:
+                return v
+        return "equivalent"
+
+
+def mean(values):
+    finite = [v for v in values.values() if not hasattr(v, "density") and math.isfinite(v)]
+    return sum(finite) / len(finite) if finite else math.nan
+
+
+def compare(setting, reference, key, revolution_time):
+    point, ref_point = setting.points[key], reference.points[key]
+    c = Comparison(setting, point, ref_point)
+    for name in STATISTICS:
+        values, ref = by_seed(point, name, revolution_time), by_seed(ref_point, name, revolution_time)
+        if name in PDFS:
+            c.deviations[name] = pooled_pdf_distance(values, ref)
+        else:
+            c.floors[name] = floor_of(ref)
+            c.means[name] = (mean(values), mean(ref))
+            c.deviations[name] = paired_scalar(values, ref, c.floors[name])
+    return c
+
+
+def compare_all(settings, reference, revolution_time):
+    """{point key: [Comparison per setting but the reference]}, points in the reference's order."""
+    out = {}
+    for key in reference.points:
+        out[key] = [compare(s, reference, key, revolution_time)
+                    for s in settings if s is not reference and key in s.points]
+    return out

@@ -1,0 +1,90 @@
+"""validation_table.md and validation.csv: every deviation with its interval, and the verdicts."""
+
+import csv
+import math
+import statistics
+
+from ..method.formatting import fmt
+from .compare import PDFS, STATISTICS
+
+SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
+         "stuck_fraction": "stuck frac", "creep_velocity": "creep v", "waiting_time": "wait t",
+         "sticks_per_revolution": "sticks/rev", "force_pdf": "F PDF", "velocity_pdf": "v PDF"}
+
+
+def cost_ms(runs):
+    """Median ms of one core per simulated time unit over the done runs (campaign wall time)."""
+    costs = [1000.0 * r.wall_seconds / (r.steps_done * r.job["dt"]) for r in runs
+             if r.done and r.steps_done > 0 and r.wall_seconds > 0]
+    return statistics.median(costs) if costs else math.nan
+
+
+def cell(d, margin):
+    if not math.isfinite(d.bound):
+        return "—"
+    text = f"{d.value:+.2f} [{d.lower:+.2f}, {d.upper:+.2f}]"
+    verdict = d.verdict(margin)
+    return f"**{text}**" if verdict == "different" else (f"*{text}*" if verdict == "inconclusive" else text)
+
+
+def sticks(point):
+    return sum(int(r.stats.get("n_sticks", 0)) for r in point.runs if r.done and r.stats)
+
+
+def write_markdown(path, comparisons, labels, margin):
+    lines = [
+        "# Validation: each setting against the reference", "",
+        f"Deviation of each statistic in noise floors (the reference's seed-to-seed standard "
+        f"deviation; PDFs: pooled L1 distance over the reference's mean seed-to-seed L1), with "
+        f"its two-sided 90% interval over the paired seeds. **equivalent**: the upper 90% bound "
+        f"of |deviation| is below the margin {margin:g}; **different** (bold): the lower bound is "
+        f"above it; *inconclusive* (italic) otherwise. Cost: median ms of one core per "
+        f"simulated time unit in the campaign (campaign wall time, shared machine: use "
+        f"`stickslip bench` for speed claims).", ""]
+    for key, rows in comparisons.items():
+        if not rows:
+            continue
+        ref = rows[0].reference_point
+        ref_done = [r for r in ref.runs if r.done]
+        lines += [f"## {labels[key]}", "",
+                  f"Reference: {len(ref_done)} of {len(ref.job_ids)} runs done, {sticks(ref)} sticks, "
+                  f"cost {fmt(cost_ms(ref.runs))} ms/t.u.; noise floors: "
+                  + ", ".join(f"{SHORT[n]} {fmt(rows[0].floors.get(n, math.nan))}"
+                              for n in STATISTICS if n not in PDFS), ""]
+        header = ["setting", "runs", "sticks", "ms/t.u."] + [SHORT[n] for n in STATISTICS] + ["largest bound", "verdict"]
+        lines += ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+        for c in rows:
+            name, worst = c.largest()
+            runs = f"{len(c.done)}/{len(c.point.job_ids)}" + (f", {len(c.unstable)} unstable" if c.unstable else "")
+            bound = f"{worst.bound:.2f} ({SHORT[name]}, n={worst.n})" if name else "—"
+            lines.append("| " + " | ".join([c.setting.name, runs, str(sticks(c.point)), fmt(cost_ms(c.point.runs))]
+                                          + [cell(c.deviations[n], margin) for n in STATISTICS]
+                                          + [bound, c.verdict(margin)]) + " |")
+        lines.append("")
+    lines += [
+        "Seeds to decide: where a verdict is inconclusive, the number of paired seeds at which the "
+        "upper bound would fall below the margin if the mean and per-seed spread stayed as "
+        "measured (none: the mean itself is at or beyond the margin).", ""]
+    for key, rows in comparisons.items():
+        for c in rows:
+            undecided = [(n, d) for n, d in c.deviations.items() if d.verdict(margin) == "inconclusive"]
+            if undecided:
+                need = ", ".join(f"{SHORT[n]} {d.seeds_to_decide(margin) or 'none'}" for n, d in undecided)
+                lines.append(f"- {labels[key]}, {c.setting.name}: {need}")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def write_csv(path, comparisons, labels, margin):
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["point", "setting", "statistic", "n", "deviation", "se", "lower90", "upper90",
+                    "bound_abs", "verdict", "method_mean", "reference_mean", "noise_floor"])
+        for key, rows in comparisons.items():
+            for c in rows:
+                for n in STATISTICS:
+                    d = c.deviations[n]
+                    m, r = c.means.get(n, (math.nan, math.nan))
+                    w.writerow([labels[key], c.setting.name, n, d.n] +
+                               [f"{x:.6g}" for x in (d.value, d.se, d.lower, d.upper, d.bound)] +
+                               [d.verdict(margin)] + [f"{x:.6g}" for x in (m, r, c.floors.get(n, math.nan))])

@@ -1,0 +1,138 @@
+"""The validation's statistics (stickslip_plots/validation) against cases whose answer is known,
+and analysis/validation end to end on a synthetic validation campaign."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+
+from conftest import launcher, run
+from stickslip_fixtures import CONSTANTS, job, new_file, png_ok, write_campaign, write_run
+from stickslip_plots.stats.pdf import Pdf
+from stickslip_plots.validation.equivalence import (Deviation, paired_scalar, pooled_pdf_distance,
+                                                   t95)
+
+EDGES = np.linspace(0.0, 1.0, 11)
+
+
+def pdf(weights):
+    w = np.asarray(weights, dtype=float)
+    return Pdf(EDGES, w / (w.sum() * 0.1))
+
+
+def test_t_quantiles_are_students():
+    assert t95(3) == pytest.approx(2.353)
+    assert t95(1) == pytest.approx(6.314)
+    assert t95(11) == pytest.approx(1.812)      # the next smaller tabulated df: conservative
+    assert t95(1000) == pytest.approx(1.645)
+
+
+def test_a_constant_bias_is_known_exactly():
+    ref = {1: 10.0, 2: 12.0, 3: 9.0, 4: 11.0}
+    biased = {s: v + 0.5 for s, v in ref.items()}
+    d = paired_scalar(biased, ref, 2.0)
+    assert d.value == pytest.approx(0.25) and d.se == pytest.approx(0.0) and d.n == 4
+    assert d.bound == pytest.approx(0.25) and d.verdict(1.0) == "equivalent"
+    assert paired_scalar({s: v + 5.0 for s, v in ref.items()}, ref, 2.0).verdict(1.0) == "different"
+
+
+def test_paired_interval_is_mean_plus_minus_t_se():
+    ref = {1: 0.0, 2: 0.0, 3: 0.0, 4: 0.0}
+    d = paired_scalar({1: 0.2, 2: -0.4, 3: 0.6, 4: 0.0}, ref, 1.0)
+    se = np.std([0.2, -0.4, 0.6, 0.0], ddof=1) / 2
+    assert d.value == pytest.approx(0.1) and d.se == pytest.approx(se)
+    assert d.upper == pytest.approx(0.1 + 2.353 * se) and d.lower == pytest.approx(0.1 - 2.353 * se)
+    assert d.bound == pytest.approx(0.1 + 2.353 * se)
+    assert d.least == 0.0                         # the interval holds zero
+    assert d.bound == pytest.approx(0.59, abs=0.01)
+    assert d.verdict(1.0) == "equivalent"
+    assert d.verdict(0.5) == "inconclusive"       # the bound is above 0.5, the interval holds 0
+    assert d.verdict(0.05) == "inconclusive"
+
+
+def test_no_sticks_and_too_few_seeds_give_no_verdict():
+    ref = {1: 1.0, 2: 2.0}
+    assert math.isnan(paired_scalar({1: math.nan, 2: 1.0}, ref, 1.0).bound)
+    assert paired_scalar({1: math.nan, 2: 1.0}, ref, 1.0).verdict(1.0) == "n/a"
+
+
+def test_seeds_to_decide_grow_with_the_spread():
+    narrow = Deviation(0.2, 0.2, 4, 0.2 - 2.353 * 0.2, 0.2 + 2.353 * 0.2)
+    wide = Deviation(0.2, 0.4, 4, 0.2 - 2.353 * 0.4, 0.2 + 2.353 * 0.4)
+    assert narrow.seeds_to_decide(1.0) <= wide.seeds_to_decide(1.0)
+    n = wide.seeds_to_decide(1.0)
+    assert t95(n - 1) * 0.4 * 2 / math.sqrt(n) < 0.8 <= t95(n - 2) * 0.4 * 2 / math.sqrt(n - 1)
+    assert Deviation(1.2, 0.1, 4, 1.0, 1.4).seeds_to_decide(1.0) is None
+
+
+def test_identical_pdfs_are_zero_apart_and_a_shift_is_not():
+    ref = {s: pdf(np.roll([1, 2, 3, 4, 3, 2, 1, 1, 1, 1], s)) for s in range(1, 5)}
+    same = paired = pooled_pdf_distance(ref, ref)
+    assert same.value == 0.0 and same.se == 0.0 and same.verdict(1.0) == "equivalent"
+    shifted = {s: Pdf(EDGES, np.roll(p.density, 3)) for s, p in ref.items()}
+    far = pooled_pdf_distance(shifted, ref)
+    assert far.value > 0.5 and far.n == 4
+    assert paired.n == 4
+
+
+# --- End to end: a synthetic validation campaign at one point, 4 seeds --------------------
+
+FLOOR = np.std([100.0, 110.0, 95.0, 105.0], ddof=1)
+REFERENCE = {"mean_force": [100.0, 110.0, 95.0, 105.0], "stuck_fraction": [0.6, 0.7, 0.65, 0.62]}
+SETTINGS = {  # name: (method overrides, mean-force offset per seed in floors)
+    "reference": ({"velocity_iterations": 100}, [0, 0, 0, 0]),
+    "same": ({"velocity_iterations": 5}, [0, 0, 0, 0]),
+    "biased": ({"velocity_iterations": 10}, [5, 5, 5, 5]),
+    "noisy": ({"velocity_iterations": 30}, [1.5, -1.0, 0.5, -0.8]),
+}
+
+
+def write_validation(path):
+    jobs = []
+    with new_file(path) as h5:
+        for name, (method, offsets) in SETTINGS.items():
+            for i, seed in enumerate(range(1, 5)):
+                j = job(seed=seed, steps=2_000_000, **method)
+                jobs.append(j)
+                stats = dict(n_sticks=20, analysed_time=1454.4, analysed_samples=14544, few_sticks=0,
+                             mean_force=REFERENCE["mean_force"][i] + offsets[i] * FLOOR,
+                             stuck_fraction=REFERENCE["stuck_fraction"][i], force_p10=10.0 + i,
+                             force_p90=200.0 + i, creep_velocity=2e-4 + 1e-5 * i, waiting_time=50.0 + i)
+                density = np.ones(80) / 400.0
+                write_run(h5, j, wall_seconds=100.0, analysis=stats,
+                          pdfs={"force_pdf": (density, np.linspace(0, 400, 81))})
+        write_campaign(h5, jobs, name="validation")
+
+
+@pytest.mark.integration
+def test_validation_command_gives_the_known_verdicts(tmp_path):
+    archive = tmp_path / "validation.h5"
+    write_validation(archive)
+    out = tmp_path / "out"
+    r = run([launcher("validation"), str(archive), "-o", str(out)])
+    assert r.returncode == 0, r.stderr
+    for name in ("validation_table.md", "validation.csv", "validation.png"):
+        assert str(out / name) in r.stdout
+    assert png_ok(out / "validation.png")
+    rows = {line.split("|")[1].strip(): line for line in (out / "validation_table.md").read_text().splitlines()
+            if line.startswith("| vi")}
+    assert rows["vi5"].rstrip(" |").endswith("equivalent")
+    assert rows["vi10"].rstrip(" |").endswith("different")
+    assert rows["vi30"].rstrip(" |").endswith("inconclusive")
+    with open(out / "validation.csv") as f:
+        rows = list(csv.DictReader(f))
+    biased = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "mean_force")
+    assert float(biased["deviation"]) == pytest.approx(5.0, rel=1e-6)   # 5 floors, exactly
+    assert float(biased["se"]) == pytest.approx(0.0, abs=1e-9) and biased["n"] == "4"
+
+
+@pytest.mark.integration
+def test_validation_refuses_an_archive_without_a_reference(tmp_path):
+    archive = tmp_path / "v.h5"
+    with new_file(archive) as h5:
+        j = job(seed=1, velocity_iterations=5)
+        write_run(h5, j, analysis=dict(n_sticks=1, few_sticks=1, analysed_time=10.0, mean_force=1.0))
+        write_campaign(h5, [j])
+    r = run([launcher("validation"), str(archive), "-o", str(tmp_path / "o")])
+    assert r.returncode == 2 and "no setting is the reference" in r.stderr
