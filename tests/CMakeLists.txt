@@ -28,8 +28,19 @@ set_tests_properties(install PROPERTIES TIMEOUT 300 LABELS integration)
 
 # End-to-end tests of the command line and the figures, as a user runs them.
 add_test(NAME cli_run COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_run_test.sh $<TARGET_FILE:stickslip>)
-add_test(NAME figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
-set_tests_properties(cli_run figures PROPERTIES TIMEOUT 600 LABELS integration)
+set_tests_properties(cli_run PROPERTIES TIMEOUT 600 LABELS integration)
+
+# The Python tools (analysis/stickslip_plots) under pytest with Debian's python3: unit tests of
+# the readers and statistics, and each command end to end through its launcher.
+set(pytest /usr/bin/python3 -m pytest -q -p no:cacheprovider)
+add_test(NAME python_unit COMMAND ${pytest} -m "not integration" ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(python_unit PROPERTIES TIMEOUT 120 LABELS unit)
+add_test(NAME figures COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_figures.py)
+add_test(NAME method_chart COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
+add_test(NAME movie COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_movie.py)
+add_test(NAME validation COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_validation.py)
+set_tests_properties(movie PROPERTIES ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
+set_tests_properties(figures method_chart movie validation PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real one-node Slurm cluster
 # (2 tasks). Timing-dependent, so they run alone.
@@ -40,8 +51,6 @@ set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 
 set_tests_properties(campaign PROPERTIES PROCESSORS 3 LABELS "integration;mpi")
 set_tests_properties(campaign_kill_resume PROPERTIES PROCESSORS 3 LABELS "slow;mpi")
 set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
-add_test(NAME method_chart COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_method_chart.py)
-set_tests_properties(method_chart PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Fences: a file of a part that includes a dependency the part does not own fails to build.
 # Each probe is compiled as a file of that part would be (the part's own include directories,
