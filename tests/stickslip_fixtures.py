@@ -201,17 +201,3 @@ def png_ok(path):
         head = f.read(24)
     width, height = int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")
     return head[:8] == PNG_MAGIC and head[12:16] == b"IHDR" and width > 100 and height > 100
-
-
-def add_what_the_binary_does_not_write_yet(path):
-    """Until the campaign side writes them: /constants, and each run's point_id and reason_code,
-    added to a file the binary wrote. Whatever the binary already writes is left as it is."""
-    with h5py.File(path, "r+") as h5:
-        if "constants" not in h5:
-            write_constants(h5)
-        for run in h5["runs"].values():
-            job_dict = json.loads(as_text(run.attrs["job_json"]))
-            if "point_id" not in run.attrs:
-                run.attrs["point_id"] = point_id_of(job_dict)
-            if "reason_code" not in run.attrs:
-                run.attrs["reason_code"] = ""

@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 from conftest import ROOT, launcher, run
-from stickslip_fixtures import (SMALL_CELL, add_what_the_binary_does_not_write_yet, job, new_file,
+from stickslip_fixtures import (SMALL_CELL, job, new_file,
                                 png_ok, write_run)
 from stickslip_plots.movie.cell import on_circle, ring_triangles, spring_path
 from stickslip_plots.movie.cycle import choose, cycles, frames
@@ -89,7 +89,6 @@ def short_run(tmp_path_factory):
                     [binary(), "analyze", path, "--skip-revolutions", "0.0007",
                      "--min-stick-duration", "0.3"]):
         subprocess.run(command, check=True, capture_output=True, timeout=600)
-    add_what_the_binary_does_not_write_yet(path)
     return path
 
 
