@@ -54,10 +54,11 @@ void RunLoop::Record() {
 }
 
 void RunLoop::Check(const Sample& sample) {
-  std::string why = CheckStability(sim_, sample);
-  if (!why.empty()) {
+  StabilityVerdict verdict = CheckStability(sim_, sample);
+  if (verdict.what != Instability::kNone) {
     out_.status = RunStatus::kUnstable;
-    out_.reason = std::move(why);
+    out_.reason = std::move(verdict.message);
+    out_.reason_code = ToString(verdict.what);
   }
 }
 

@@ -28,6 +28,7 @@ struct RunHooks {
 struct RunOutput {
   RunStatus status = RunStatus::kDone;
   std::string reason;
+  std::string reason_code = "none";  // machine-readable: a monitor's (core/stability_monitor.h), "exception"
   Series series;
   Snapshots snapshots;
   std::int64_t steps_done = 0;

@@ -11,19 +11,30 @@ std::int64_t CheckInterval(const MethodDef& method) {
   return std::clamp<std::int64_t>(by_time, 1, method.record_interval);
 }
 
-std::string CheckStability(const Simulation& sim, const Sample& sample) {
+const char* ToString(Instability what) {
+  switch (what) {
+    case Instability::kNone: return "none";
+    case Instability::kNaN: return "nan";
+    case Instability::kRadius: return "radius";
+    case Instability::kEscaped: return "escaped";
+    case Instability::kOverlap: return "overlap";
+  }
+  return "unstable";
+}
+
+StabilityVerdict CheckStability(const Simulation& sim, const Sample& sample) {
   const JobDef& job = sim.job();
   std::ostringstream why;
   if (!std::isfinite(sample.theta_intruder) || !std::isfinite(sample.omega_intruder) ||
       !std::isfinite(sample.kinetic_energy)) {
     why << "NaN or infinity in the intruder's state or the grains' energy at step " << sample.step;
-    return why.str();
+    return {Instability::kNaN, why.str()};
   }
   const double radius_error = std::abs(sample.intruder_radius - job.cell.intruder_orbit_radius);
   if (!(radius_error <= job.monitor.max_radius_error)) {
     why << "intruder " << radius_error << " d off its circle (limit " << job.monitor.max_radius_error
         << " d) at step " << sample.step;
-    return why.str();
+    return {Instability::kRadius, why.str()};
   }
   // Behind the triangles' bases a grain has left the channel for good.
   const double r_min = job.cell.inner.radius, r_max = job.cell.outer.radius;
@@ -33,13 +44,13 @@ std::string CheckStability(const Simulation& sim, const Sample& sample) {
     const double r = std::hypot(p.x, p.y);
     if (!(r > r_min && r < r_max)) {
       why << "grain " << i << " outside the channel (r = " << r << " d) at step " << sample.step;
-      return why.str();
+      return {Instability::kEscaped, why.str()};
     }
   }
   if (sample.max_overlap > job.monitor.max_overlap) {
     why << "overlap " << sample.max_overlap << " d above the limit " << job.monitor.max_overlap
         << " d at step " << sample.step;
-    return why.str();
+    return {Instability::kOverlap, why.str()};
   }
   return {};
 }

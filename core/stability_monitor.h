@@ -16,8 +16,21 @@ constexpr double kMaxTimeBetweenChecks = 0.1;  // time units
 // Steps between two monitor checks: the record interval, or less when dt is large.
 std::int64_t CheckInterval(const MethodDef& method);
 
-// Empty when all is well, else the reason: NaN, a grain outside the channel, an overlap above
-// MonitorDef::max_overlap, or the intruder off its circle by more than max_radius_error.
-std::string CheckStability(const Simulation& sim, const Sample& sample);
+// Which monitor tripped, as stored beside the message (the run's reason_code).
+enum class Instability {
+  kNone,
+  kNaN,       // NaN or infinity in the intruder's state or the grains' energy
+  kRadius,    // the intruder off its circle by more than MonitorDef::max_radius_error
+  kEscaped,   // a grain outside the channel
+  kOverlap,   // an overlap above MonitorDef::max_overlap
+};
+const char* ToString(Instability what);  // "none", "nan", "radius", "escaped", "overlap"
+
+struct StabilityVerdict {
+  Instability what = Instability::kNone;
+  std::string message;  // empty when all is well
+};
+
+StabilityVerdict CheckStability(const Simulation& sim, const Sample& sample);
 
 }  // namespace ss

@@ -150,5 +150,23 @@ TEST_F(ArchiveTest, AStaleTableIsRewrittenAtStartUp) {
   EXPECT_EQ(file.Root().OpenGroup("campaign/table").ReadDoubles("n_done"), (std::vector<double>{2, 1}));
 }
 
+// Found when campaigns begun before runs carried their point id and reason code were resumed:
+// the archive held runs its readers refuse. They get both on their way into the archive.
+TEST_F(ArchiveTest, RunsStoredBeforePointIdsGetThemInTheArchive) {
+  Store(sweep_.jobs[0]);
+  {
+    h5::File file = h5::File::OpenReadWrite(store_.PathOf(JobId(sweep_.jobs[0])));
+    h5::Group run = file.Root().OpenGroup("runs/" + JobId(sweep_.jobs[0]));
+    run.RemoveAttr("point_id");
+    run.RemoveAttr("reason_code");
+  }
+  Archive archive(ArchivePath(), store_, sweep_);
+  archive.Synchronize(store_.StoredRuns());
+  h5::File file = h5::File::OpenReadOnly(ArchivePath());
+  const h5::Group run = file.Root().OpenGroup("runs/" + JobId(sweep_.jobs[0]));
+  EXPECT_EQ(run.GetAttrString("point_id"), PointId(sweep_.jobs[0]));
+  EXPECT_EQ(run.GetAttrString("reason_code"), "none");
+}
+
 }  // namespace
 }  // namespace ss

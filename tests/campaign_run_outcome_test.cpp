@@ -1,6 +1,5 @@
 // Statuses and reason codes as stored text. Each reason code is checked against a monitor that
-// really tripped (core/stability_monitor.cpp), so a reworded monitor message fails here rather
-// than being stored as the catch-all "unstable".
+// really tripped (core/stability_monitor.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,22 +18,24 @@ TEST(RunOutcomeTest, StatusTextRoundTrips) {
   EXPECT_FALSE(ParseRunStatus("Done"));
 }
 
-TEST(RunOutcomeTest, DoneAndFailedRunsHaveTheirOwnCodes) {
-  EXPECT_EQ(ReasonCode(RunStatus::kDone, ""), "none");
-  EXPECT_EQ(ReasonCode(RunStatus::kFailed, "h5: cannot create file"), "exception");
-  EXPECT_EQ(ReasonCode(RunStatus::kUnstable, "something new"), "unstable");
+TEST(RunOutcomeTest, RunsStoredWithoutACodeGetOneFromTheirStatus) {
+  EXPECT_EQ(LegacyReasonCode(RunStatus::kDone), "none");
+  EXPECT_EQ(LegacyReasonCode(RunStatus::kFailed), "exception");
+  EXPECT_EQ(LegacyReasonCode(RunStatus::kUnstable), "unstable");
 }
 
 // A lone grain at (x, y) in the small cell, and the monitors' verdict on it.
-std::string Verdict(double x, double y, const std::function<void(Simulation&)>& disturb) {
+StabilityVerdict Verdict(double x, double y, const std::function<void(Simulation&)>& disturb) {
   Simulation sim(test::SmallJob(), {{x, y, 0.5}});
   disturb(sim);
   return CheckStability(sim, sim.Measure());
 }
 
 TEST(RunOutcomeTest, EveryMonitorGetsItsCode) {
-  const auto code = [](const std::string& reason) { return ReasonCode(RunStatus::kUnstable, reason); };
-  EXPECT_EQ(Verdict(0.0, 5.5, [](Simulation&) {}), "") << "the undisturbed scene is stable";
+  const auto code = [](const StabilityVerdict& v) { return std::string(ToString(v.what)); };
+  const StabilityVerdict calm = Verdict(0.0, 5.5, [](Simulation&) {});
+  EXPECT_EQ(code(calm), "none") << "the undisturbed scene is stable";
+  EXPECT_EQ(calm.message, "");
   EXPECT_EQ(code(Verdict(0.0, 5.5, [](Simulation& s) { s.scene().grains[0]->SetLinearVelocity({NAN, 0.0f}); })), "nan");
   EXPECT_EQ(code(Verdict(0.0, 5.5, [](Simulation& s) { s.scene().intruder->SetTransform({8.0f, 0.0f}, 0.0f); })),
             "radius");
@@ -44,7 +45,8 @@ TEST(RunOutcomeTest, EveryMonitorGetsItsCode) {
   job.monitor.max_overlap = 1e-6;  // no packing meets it: the first check trips
   const RunOutput out = RunJob(job);
   ASSERT_EQ(out.status, RunStatus::kUnstable);
-  EXPECT_EQ(code(out.reason), "overlap") << out.reason;
+  EXPECT_EQ(out.reason_code, "overlap") << out.reason;
+  EXPECT_NE(out.reason.find("overlap"), std::string::npos);
 }
 
 }  // namespace

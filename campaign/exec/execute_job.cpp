@@ -24,6 +24,7 @@ std::optional<RunStatus> ExecuteJob(const JobDef& job, const ScheduleDef& def, c
     out = RunOutput{};
     out.status = RunStatus::kFailed;
     out.reason = e.what();
+    out.reason_code = "exception";
   }
   meta.end_time = UtcNow();
   store.Write(job, out, meta, def.analysis);

@@ -12,10 +12,9 @@ namespace ss {
 // "done", "failed" or "unstable" back to the status; nothing for any other text.
 std::optional<RunStatus> ParseRunStatus(const std::string& text);
 
-// "none" for a done run and "exception" for a failed one (a run that threw). For an unstable
-// run, the monitor that tripped (core/stability_monitor.cpp): "nan", "radius" (the intruder off
-// its circle), "escaped" (a grain outside the channel) or "overlap"; "unstable" for a message
-// of any other form.
-std::string ReasonCode(RunStatus status, const std::string& reason);
+// The reason code of a run stored before runs carried one (core/stability_monitor.h gives it
+// since): "none" for a done run, "exception" for a failed one, "unstable" for an unstable one
+// whose monitor is not known.
+std::string LegacyReasonCode(RunStatus status);
 
 }  // namespace ss

@@ -74,6 +74,21 @@ std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
   return "archive checked (" + std::to_string(stats_.size()) + " stored runs)" + (stale ? ", table rewritten" : "");
 }
 
+namespace {
+
+// A run stored before runs carried their point id and reason code gets them on its way into the
+// archive, from what it does carry, so readers of the archive need no second path for it.
+void AddWhatOlderRunsLack(h5::Group run) {
+  if (!run.HasAttr("point_id"))
+    run.SetAttr("point_id", PointId(JobFromJson(nlohmann::json::parse(run.GetAttrString("job_json")))));
+  if (!run.HasAttr("reason_code")) {
+    const auto status = ParseRunStatus(run.GetAttrString("status"));
+    run.SetAttr("reason_code", status ? LegacyReasonCode(*status) : "unstable");
+  }
+}
+
+}  // namespace
+
 void Archive::Rebuild(const std::vector<StoredRun>& stored) {
   const std::string temporary = TemporaryPathFor(path_);
   {
@@ -87,6 +102,7 @@ void Archive::Rebuild(const std::vector<StoredRun>& stored) {
       h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(s.job_id));
       h5::Group source = run_file.Root().OpenGroup("runs");
       runs.CopyFrom(source, s.job_id);
+      AddWhatOlderRunsLack(runs.OpenGroup(s.job_id));
       RememberStatistics(s.job_id, runs.OpenGroup(s.job_id));
     }
     WriteCampaignGroup(root);
@@ -110,6 +126,7 @@ void Archive::Add(const std::string& job_id) {
     h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(job_id));
     runs.CopyFrom(run_file.Root().OpenGroup("runs"), job_id);
   }
+  AddWhatOlderRunsLack(runs.OpenGroup(job_id));
   RememberStatistics(job_id, runs.OpenGroup(job_id));
   file.Close();
   last_added_ = job_id;

@@ -609,6 +609,14 @@ std::string Group::GetAttrString(const std::string& name) const
 	return ReadStringAttr(m_id, name);
 }
 
+void Group::RemoveAttr(const std::string& name)
+{
+	if (H5Adelete(m_id, name.c_str()) < 0)
+	{
+		Fail("cannot remove attribute", m_id, name);
+	}
+}
+
 bool Group::HasAttr(const std::string& name) const
 {
 	htri_t exists = H5Aexists(m_id, name.c_str());

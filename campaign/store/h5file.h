@@ -72,6 +72,7 @@ public:
 	std::int64_t GetAttrInt(const std::string& name) const;
 	std::string GetAttrString(const std::string& name) const;
 	bool HasAttr(const std::string& name) const;
+	void RemoveAttr(const std::string& name);
 	std::vector<std::string> AttrNames() const; // sorted
 
 	// Datasets: dims empty means 1-D of data.size(); otherwise the product of dims must equal

@@ -130,7 +130,7 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, con
   WriteJobAttributes(run, job);
   run.SetAttr("status", ToString(out.status));
   run.SetAttr("reason", out.reason);
-  run.SetAttr("reason_code", ReasonCode(out.status, out.reason));
+  run.SetAttr("reason_code", out.reason_code);
   run.SetAttr("host", meta.host);
   run.SetAttr("rank", meta.rank);
   run.SetAttr("start_time", meta.start_time);
