@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/sweep.h"
@@ -429,7 +430,8 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
       {"phi_frictionless", 14 * 3}, {"phi_frictionless_reduced", 8}, {"phi_frictionless_mu_s0", 3},
       {"mu_d", 14 * 3},           {"mu_d_reduced", 8},
       {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
-      {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420}};
+      {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420},
+      {"validation", 9 * 3 * 4}, {"implicit_screen", 32}};
   for (const auto& [name, count] : jobs) {
     SCOPED_TRACE(name);
     const SweepDef def = ReadSweepFile(kSweepsDir + "/" + name + ".json");
@@ -467,6 +469,33 @@ TEST(SweepFiles, DemoTakesAFewMinutesOnTwoCores) {
   const SweepDef demo = ReadSweepFile(kSweepsDir + "/demo.json");
   EXPECT_LT(WallSeconds(demo, 2), 180.0);
   EXPECT_LT(demo.analysis.skip_revolutions, 0.1);  // the demo is far shorter than a revolution
+}
+
+// The validation pairs every setting with the paper's method on the same packings: each of its
+// three points runs the reference and every setting on seeds 1-4, for 1.5 revolutions, sampled
+// every 0.1 time units.
+TEST(SweepFiles, ValidationPairsEverySettingWithTheReference) {
+  std::map<std::pair<double, double>, std::map<std::string, std::set<std::uint64_t>>> seeds;
+  int references = 0;
+  for (const JobDef& job : ReadSweepFile(kSweepsDir + "/validation.json").jobs) {
+    const MethodDef& m = job.method;
+    const bool reference = m.dt == 0.001 && m.velocity_iterations == 100 && m.position_iterations == 100 &&
+                           m.basal_friction == BasalFrictionModel::kPaper && m.intruder_hold == IntruderHold::kJoint &&
+                           m.intruder_spin == IntruderSpin::kFixed && !m.sleeping && m.restitution_threshold == 0.0;
+    references += reference;
+    nlohmann::json method = CanonicalJson(job);
+    for (const char* physics : {"phi", "mu_d_pb", "mu_s_pb", "seed", "n_large", "n_small", "steps", "record_interval"})
+      method.erase(physics);
+    seeds[{job.phi, job.mu_d_pb}][method.dump()].insert(job.seed);
+    EXPECT_NEAR(m.record_interval * m.dt, 0.1, 1e-9);
+    EXPECT_NEAR(job.steps * m.dt, 1.5 * 2 * 3.14159265358979 / 0.00432, 0.01);
+  }
+  EXPECT_EQ(references, 3 * 4);
+  ASSERT_EQ(seeds.size(), 3u);
+  for (const auto& [point, settings] : seeds) {
+    EXPECT_EQ(settings.size(), 9u);
+    for (const auto& [method, s] : settings) EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3, 4})) << method;
+  }
 }
 
 // The paper's frictionless base is mu_d_pb 0 with mu_s_pb 1.0 (Table II, Sec. IV), not a base
