@@ -136,3 +136,7 @@ def test_validation_refuses_an_archive_without_a_reference(tmp_path):
         write_campaign(h5, [j])
     r = run([launcher("validation"), str(archive), "-o", str(tmp_path / "o")])
     assert r.returncode == 2 and "no setting is the reference" in r.stderr
+    # Another reference may be named: here the only setting, compared with nothing else.
+    r = run([launcher("validation"), str(archive), "-o", str(tmp_path / "o"),
+             "--reference", '{"velocity_iterations": 5}'])
+    assert r.returncode == 0, r.stderr

@@ -6,6 +6,7 @@ interval, and an equivalence verdict (stickslip_plots/validation/equivalence.py 
 Writes validation_table.md, validation.csv and validation.png into OUTDIR, printing each path."""
 
 import argparse
+import json
 import os
 import sys
 
@@ -31,6 +32,9 @@ def main(argv=None):
     parser.add_argument("input", help="campaign archive (.h5)")
     parser.add_argument("-o", "--outdir", default=".", help="output folder (default: .)")
     parser.add_argument("--margin", type=float, default=1.0, help="equivalence margin in noise floors (default 1)")
+    parser.add_argument("--reference", type=json.loads, default=PAPER_METHOD, metavar="JSON",
+                        help="the method keys that pick the reference setting, as a JSON object "
+                             "(default: the paper's method, %s)" % json.dumps(PAPER_METHOD))
     args = parser.parse_args(argv)
     try:
         with open_file(args.input) as h5:
@@ -41,12 +45,13 @@ def main(argv=None):
     except ArchiveError as error:
         print(f"validation: {error}", file=sys.stderr)
         return 2
-    settings = make_settings(points, PAPER_METHOD)
+    settings = make_settings(points, args.reference)
     reference = pick_reference(settings, note)
     if reference is None:
-        print("validation: no setting is the reference (the paper's method) in this archive", file=sys.stderr)
+        print(f"validation: no setting is the reference ({json.dumps(args.reference)}) in this archive",
+              file=sys.stderr)
         return 2
-    name_settings(settings, reference, PAPER_METHOD)
+    name_settings(settings, reference, args.reference)
     comparisons = compare_all(settings, reference, constants.revolution_time)
     labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
     os.makedirs(args.outdir, exist_ok=True)
