@@ -171,7 +171,7 @@ std::vector<BenchMethod> BenchMethods() {
 
 // Every method from the same saved state, for the same simulated time: ms per step and per time
 // unit, product against bare loop.
-int BenchFromState(const std::string& path, long long steps_at_reference_dt, long long chunk) {
+int BenchFromState(const std::string& path, long long steps_at_reference_dt, long long chunk, const std::string& only) {
   const JobDef saved_job = ReadCheckpointJob(path);
   std::string problem;
   const auto saved = ReadCheckpoint(path, saved_job, &problem);
@@ -181,6 +181,7 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
               saved_job.phi, saved->world.step * saved_job.method.dt, saved->world.contacts.size(), time);
   std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio", "contacts");
   for (const BenchMethod& bm : BenchMethods()) {
+    if (std::string(bm.name).find(only) == std::string::npos) continue;
     JobDef job = saved_job;
     job.method = bm.method;
     job.method.save_interval = 0;
@@ -218,7 +219,7 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
 
 int BenchCommand(const BenchOptions& o) {
   if (!o.make_state_path.empty()) return MakeBenchState(o.make_state_path, o.make_state_time);
-  if (!o.state_path.empty()) return BenchFromState(o.state_path, o.steps, o.chunk);
+  if (!o.state_path.empty()) return BenchFromState(o.state_path, o.steps, o.chunk, o.only);
   if (o.scaling) return ScalingTable(o.steps);
   if (o.save_points) return SavePointCost(o.steps, o.chunk);
   const long long steps = o.steps, chunk = o.chunk;

@@ -15,6 +15,7 @@ struct BenchOptions {
   std::string state_path;        // start from this checkpoint's state (a loaded, jammed pack)
   std::string make_state_path;   // instead: run the reference job and save its state here
   double make_state_time = 1454.4;  // time units before the state is saved: one revolution
+  std::string only;              // with state_path: only the methods whose name holds this
 };
 int BenchCommand(const BenchOptions& options);
 struct CampaignOptions {
