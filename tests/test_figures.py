@@ -5,6 +5,7 @@ threshold) until the spring force passes a random yield force, then flows viscou
 often on a frictional base and rarely on a frictionless one. Enough to give every figure shape.
 """
 
+import csv
 import math
 import os
 
@@ -77,7 +78,8 @@ def toy_analysis(t, theta_d, omega, force):
                  creep_velocity=omega[in_stick].mean() if len(sticks) else math.nan,
                  waiting_time=waiting, stuck_fraction=in_stick[steady].mean(),
                  few_sticks=int(len(sticks) < 20), skip_revolutions=1.0,
-                 min_sticks_for_statistics=20, analysed_samples=int(steady.sum()))
+                 min_sticks_for_statistics=20, analysed_samples=int(steady.sum()),
+                 analysed_time=float(t[steady][-1] - t[steady][0]) if steady.any() else 0.0)
     velocity = np.histogram(omega[steady], bins=np.linspace(-0.005, 0.06, 131), density=True)
     forces = np.histogram(f, bins=np.linspace(0, 400, 161), density=True)
     return attrs, sticks, {"velocity_pdf": velocity, "force_pdf": forces}
@@ -173,8 +175,9 @@ def check_drawn(proc, outdir, expected, absent=()):
         assert path in printed, f"{name} path not printed"
     for name in absent:
         assert not os.path.exists(os.path.join(outdir, name)), f"{name} should not be drawn"
-    assert set(printed) == {os.path.join(outdir, f) for f in pngs(outdir)}, \
-        "printed paths are exactly the PNGs written"
+    written = pngs(outdir) + [f for f in ("points.csv", "points.md") if os.path.exists(os.path.join(outdir, f))]
+    assert set(printed) == {os.path.join(outdir, f) for f in written}, \
+        "printed paths are exactly the files written"
 
 
 # --- Checks --------------------------------------------------------------------------------
@@ -200,6 +203,29 @@ def test_campaign_draws_every_figure_with_capped_time_series(files, tmp_path):
     # The phi sweep on two bases makes a two-value mu_d "sweep" at each of the other 4 phi,
     # and at phi 0.7724 the mu_s sweep gives two more (mu_s 0.36, 0.6 at mu_d 0 and 0.36).
     assert "summary_mu_d.png: 6 group(s) with only two values of mu_d_pb left out" in proc.stderr
+
+
+def test_campaign_writes_each_points_numbers_and_what_stands_behind_them(files, tmp_path):
+    proc = run([FIGURES, files["campaign"], "-o", str(tmp_path)])
+    assert proc.returncode == 0, proc.stderr
+    with open(tmp_path / "points.csv") as f:
+        rows = list(csv.DictReader(f))
+    with h5py.File(files["campaign"], "r") as h5:
+        table = h5["campaign/table"]
+        n_done = table["n_done"][()]
+        sticks = {(round(p, 4), round(d, 4), round(s, 4)): int(n) for p, d, s, n, k in zip(
+            table["phi"][()], table["mu_d_pb"][()], table["mu_s_pb"][()], table["total_sticks"][()], n_done) if k > 0}
+        analysed = sum(g["analysis"].attrs["analysed_time"] for g in h5["runs"].values()
+                       if "analysis" in g and g.attrs["status"] in ("done", b"done"))
+    assert len(rows) == len(sticks)
+    for r in rows:
+        key = (round(float(r["phi"]), 4), round(float(r["mu_d_pb"]), 4), round(float(r["mu_s_pb"]), 4))
+        assert int(r["sticks"]) == sticks[key]
+        assert r["rule_met"] == ("yes" if int(r["sticks"]) >= 20 else "no")
+    assert analysed > 0
+    assert sum(float(r["analysed_revolutions"]) for r in rows) == pytest.approx(analysed / REVOLUTION, rel=1e-5)  # 6 digits in the CSV
+    md = (tmp_path / "points.md").read_text()
+    assert md.count("\n") == len(rows) + 2 and "revolutions analysed" in md
 
 
 def test_launcher_uses_debian_python_when_another_comes_first(files, tmp_path, bad_python_env):

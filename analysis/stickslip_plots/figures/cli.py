@@ -10,6 +10,8 @@ Figures (file names in OUTDIR), from a run file or a campaign archive:
   summary_mu_d.png         the three statistics against mu_d_pb (Fig. 8)
   summary_mu_s.png         the three statistics against mu_s_pb (Fig. 9)
   pdf_mu_s.png             force and velocity PDFs coloured by mu_s_pb (Fig. 10)
+  points.csv, points.md    each point's numbers, sticks and analysed revolutions behind them
+                           (campaign archives; point_table.py)
 
 A point is every job key but the seed (point_id); its values are the archive's seed aggregates.
 A curve against one parameter joins the points that share every other job key (the grain counts
@@ -26,6 +28,7 @@ from ..read.points import read_points
 from ..read.runs import read_runs
 from . import note
 from .pdfs import pdf_friction_figure, pdf_phi_figure
+from .point_table import write_point_table
 from .summaries import summary_figure
 from .timeseries import CAP, choose_runs, timeseries_figure
 from .units import Units
@@ -82,6 +85,8 @@ def draw(h5, args, written):
 
     # Seed aggregates live in a campaign's table; a run file is one point without one.
     pooled = [p for p in points if p.table.get("n_done", 0) >= 1] if is_campaign(h5) else []
+    if pooled:
+        write_point_table(pooled, units, units.revolution_time, args.outdir, written)
     if not is_campaign(h5):
         note("a run file is one parameter point only: no PDF or summary figure (each needs a "
              "campaign sweeping phi, mu_d_pb or mu_s_pb)")

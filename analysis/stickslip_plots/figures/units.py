@@ -9,6 +9,7 @@ class Units:
 
     def __init__(self, constants, lab):
         self.lab = lab
+        self.revolution_time = constants.revolution_time                # sqrt(d/g), always
         self.time = constants.lab_time_unit if lab else 1.0            # per sqrt(d/g)
         self.angvel = 1.0 / constants.lab_time_unit if lab else 1.0    # per rad/sqrt(d/g)
         self.force = constants.lab_force_unit if lab else 1.0          # per m g
