@@ -53,33 +53,82 @@ LoopTimes TimeLoops(JobDef job, long long steps, long long chunk) {
   return t;
 }
 
+struct StateTiming {
+  double ms_per_step = 0.0, ms_per_time_unit = 0.0, bare_ms_per_step = 0.0, ratio = 0.0;
+  int contacts = 0;
+  bool stable = true;
+};
+
+// One method from a saved state for `time` time units: the product's loop against a bare loop of
+// the same world, alternating in chunks of about `chunk_time` time units.
+StateTiming TimeFromState(const JobDef& saved_job, const RunState& saved, const MethodDef& method, double time,
+                          double chunk_time) {
+  JobDef job = saved_job;
+  job.method = method;
+  job.method.save_interval = 0;
+  job.method.record_interval = std::max(1, static_cast<int>(std::lround(0.1 / method.dt)));
+  RunState state = saved;
+  // The same moment at this method's dt, so the drive angle goes on; the solver's memory is
+  // kept where the joints are the same ones, the rest starts from zero.
+  state.world.step = std::llround(saved.world.step * saved_job.method.dt / job.method.dt);
+  if (job.method.basal_friction != saved_job.method.basal_friction) state.world.joint_impulses.clear();
+  state.series = Series{};
+  const long long steps = std::max(1LL, std::llround(time / job.method.dt));
+  const long long chunk = std::max(1LL, std::llround(chunk_time / job.method.dt));
+  job.steps = state.world.step + steps;
+  RunLoop product(job, state);
+  Simulation bare(job, state.world);
+  RunHooks hooks;
+  hooks.progress = [](const RunProgress&) {};
+  double t_product = 0.0, t_bare = 0.0;
+  for (long long done = 0; done < steps; done += chunk) {
+    const long long until = state.world.step + std::min(steps, done + chunk);
+    auto start = std::chrono::steady_clock::now();
+    product.Advance(until, hooks);
+    t_product += Seconds(start);
+    start = std::chrono::steady_clock::now();
+    while (bare.step() < until) bare.Step();
+    t_bare += Seconds(start);
+  }
+  return {1e3 * t_product / steps, 1e3 * t_product / time, 1e3 * t_bare / steps, t_product / t_bare,
+          bare.Measure().contacts, product.output().status == RunStatus::kDone};
+}
+
 }  // namespace
 
-// Cost against grain count (Table I's range) and velocity iterations, on the paper's cell.
-int ScalingTable(long long steps) {
-  std::printf("ms per step (%lld steps each, after packing), default method but velocity iterations:\n", steps);
-  std::printf("%7s %7s", "phi", "grains");
-  const int iterations[] = {5, 10, 30, 100};
-  for (int vi : iterations) std::printf(" %9s", ("vi " + std::to_string(vi)).c_str());
-  std::printf(" %9s\n", "contacts");
+// The default method's cost against grain count (Table I's range) and dt, each pack first driven
+// for `kScalingWarmUp` time units at the default (a fresh packing is looser than a running one).
+constexpr double kScalingWarmUp = 50.0;  // time units
+
+int ScalingTable(long long steps_at_reference_dt) {
+  const double time = steps_at_reference_dt * 0.001;
+  const double dts[] = {0.001, 0.002, 0.005, 0.01};
+  std::printf("ms per simulated time unit, the default method at each dt, %.1f time units each, from a pack "
+              "driven for %.0f:\n", time, kScalingWarmUp);
+  std::printf("%7s %7s %9s", "phi", "grains", "contacts");
+  for (double dt : dts) std::printf(" %11s", ("dt " + std::to_string(dt).substr(0, 5)).c_str());
+  std::printf("\n");
   for (double phi : {0.6480, 0.6998, 0.7414, 0.7724, 0.7824}) {
     JobDef job;
     job.phi = phi;
-    job.steps = steps;
+    job.method.save_interval = 0;
+    const auto warm_steps = static_cast<long long>(std::llround(kScalingWarmUp / job.method.dt));
+    job.steps = warm_steps + 1;
     job = ResolveCounts(job);
-    std::printf("%7.4f %7d", phi, job.counts.total());
-    int contacts = 0;
-    for (int vi : iterations) {
-      job.method.velocity_iterations = vi;
-      Simulation sim(job);
-      const auto start = std::chrono::steady_clock::now();
-      while (sim.step() < steps) sim.Step();
-      std::printf(" %9.3f", 1e3 * Seconds(start) / steps);
+    RunLoop warm(job);
+    warm.Advance(warm_steps);
+    const RunState state = warm.State();
+    std::printf("%7.4f %7d %9zu", phi, job.counts.total(), state.world.contacts.size());
+    for (double dt : dts) {
+      MethodDef method = job.method;
+      method.dt = dt;
+      const StateTiming t = TimeFromState(job, state, method, time, time);
+      std::printf(" %11.1f%s", t.ms_per_time_unit, t.stable ? "" : "*");
       std::fflush(stdout);
-      contacts = sim.Measure().contacts;
     }
-    std::printf(" %9d\n", contacts);
+    std::printf("\n");
   }
+  std::printf("(* went unstable)\n");
   return 0;
 }
 
@@ -182,36 +231,9 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
   std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio", "contacts");
   for (const BenchMethod& bm : BenchMethods()) {
     if (std::string(bm.name).find(only) == std::string::npos) continue;
-    JobDef job = saved_job;
-    job.method = bm.method;
-    job.method.save_interval = 0;
-    job.method.record_interval = std::max(1, static_cast<int>(std::lround(0.1 / bm.method.dt)));
-    RunState state = *saved;
-    // The same moment at this method's dt, so the drive angle goes on; the solver's memory is
-    // kept where the joints are the same ones, the rest starts from zero.
-    state.world.step = std::llround(saved->world.step * saved_job.method.dt / job.method.dt);
-    if (job.method.basal_friction != saved_job.method.basal_friction) state.world.joint_impulses.clear();
-    state.series = Series{};
-    const long long steps = std::max(1LL, std::llround(time / job.method.dt));
-    job.steps = state.world.step + steps;
-    RunLoop product(job, state);
-    Simulation bare(job, state.world);
-    RunHooks hooks;
-    hooks.progress = [](const RunProgress&) {};
-    double t_product = 0.0, t_bare = 0.0;
-    const long long method_chunk = std::max(1LL, chunk * steps / std::max(1LL, steps_at_reference_dt));
-    for (long long done = 0; done < steps; done += method_chunk) {
-      const long long until = state.world.step + std::min(steps, done + method_chunk);
-      auto start = std::chrono::steady_clock::now();
-      product.Advance(until, hooks);
-      t_product += Seconds(start);
-      start = std::chrono::steady_clock::now();
-      while (bare.step() < until) bare.Step();
-      t_bare += Seconds(start);
-    }
-    const char* unstable = product.output().status == RunStatus::kDone ? "" : "  (went unstable)";
-    std::printf("%-26s %12.3f %12.1f %12.3f %8.4f %9d%s\n", bm.name, 1e3 * t_product / steps, 1e3 * t_product / time,
-                1e3 * t_bare / steps, t_product / t_bare, bare.Measure().contacts, unstable);
+    const StateTiming t = TimeFromState(saved_job, *saved, bm.method, time, chunk * 0.001);
+    std::printf("%-26s %12.3f %12.1f %12.3f %8.4f %9d%s\n", bm.name, t.ms_per_step, t.ms_per_time_unit,
+                t.bare_ms_per_step, t.ratio, t.contacts, t.stable ? "" : "  (went unstable)");
     std::fflush(stdout);
   }
   return 0;

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
   bench->add_option("--steps", b.steps, "steps per loop and setting (at dt 0.001; the same time at other dt)")->capture_default_str()->check(CLI::PositiveNumber);
   bench->add_option("--chunk", b.chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
-  bench->add_flag("--scaling", b.scaling, "ms per step against grain count and iterations instead");
+  bench->add_flag("--scaling", b.scaling, "the default method's ms per time unit against grain count and dt instead");
   bench->add_flag("--save-points", b.save_points, "the cost of save points and checkpoints (one per chunk) instead");
   bench->add_option("--state", b.state_path, "start every method from this checkpoint (see --make-state)")->check(CLI::ExistingFile);
   bench->add_option("--make-state", b.make_state_path, "run the reference job, save its state to this file, and stop");
