@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A release's basics: `cmake --install BUILD --prefix P` gives a P/bin/stickslip that runs on its
-# own. Its --version names the software's version, the git commit and the Box2D package's
+# own, and the Python tools as P/bin/stickslip-figures and the rest. Its --version names the software's version, the git commit and the Box2D package's
 # version (Debian's, not Box2D's own b2_version, which says 2.4.0), and a short job runs.
 #
 #   tests/install_test.sh BUILD_DIR
@@ -24,4 +24,11 @@ cd "$prefix"
 echo '{"phi": 0.7724, "mu_d_pb": 0.36, "mu_s_pb": 1.0, "seed": 1, "steps": 200}' > job.json
 "$bin" run job.json -o run.h5 > run.log 2>&1 || { echo "FAIL: the installed stickslip cannot run a job"; cat run.log; exit 1; }
 h5dump -a /version run.h5 | grep -q "\"$project\"" || { echo "FAIL: the run file does not name version $project"; exit 1; }
-echo "install ok: $bin"
+# The Python tools come along, and run from the prefix alone (Debian's python3, nothing else).
+"$prefix/bin/stickslip-figures" run.h5 -o figures > figures.log 2>&1 \
+  || { echo "FAIL: the installed stickslip-figures cannot draw"; cat figures.log; exit 1; }
+ls figures/timeseries_*.png > /dev/null || { echo "FAIL: stickslip-figures drew no time series"; exit 1; }
+for tool in stickslip-method-chart stickslip-movie stickslip-validation; do
+  "$prefix/bin/$tool" --help > /dev/null || { echo "FAIL: the installed $tool does not start"; exit 1; }
+done
+echo "install ok: $bin and the Python tools"
