@@ -13,7 +13,7 @@ def validation_figure(comparisons, labels, margin, outdir, written):
     keys = [k for k, rows in comparisons.items() if rows]
     if not keys:
         return None
-    fig, axes = plt.subplots(1, len(keys), figsize=(4.2 * len(keys) + 1.5, 5.5), sharey=True, squeeze=False)
+    fig, axes = plt.subplots(1, len(keys), figsize=(4.2 * len(keys) + 1.5, 6.5), sharey=True, squeeze=False)
     names = [s.setting.name for s in comparisons[keys[0]]]
     colours = plt.cm.tab10(np.linspace(0, 1, 10))
     for ax, key in zip(axes[0], keys):
@@ -38,7 +38,8 @@ def validation_figure(comparisons, labels, margin, outdir, written):
     axes[0][0].set_yticks(range(len(STATISTICS)))
     axes[0][0].set_yticklabels([SHORT[n] for n in STATISTICS])
     axes[0][0].invert_yaxis()
-    axes[0][-1].legend(fontsize=7, loc="lower right")
+    handles, names = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, names, fontsize=7, loc="lower center", ncol=min(4, len(names)), frameon=False)
     fig.suptitle(f"Each setting against the reference; dashed: the margin ±{margin:g}", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.04 + 0.025 * ((len(names) - 1) // 4 + 1), 1, 1))
     return save(fig, outdir, "validation.png", written)
