@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Rebuilds analysis/results/paper_reduced from nothing: the paper's reduced sweeps as campaigns
+# (resumable: the same command goes on where it stopped), then each one's figures and point
+# table, in simulation units and in the experiment's.
+#   analysis/results/paper_reduced/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
+#   analysis/results/paper_reduced/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
+set -euo pipefail
+top=$(cd "$(dirname "$0")/../../.." && pwd)
+draw_only=false
+[[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
+dir=${1:-$top/../campaigns}
+ranks=${2:-$(nproc)}
+sweeps=(phi_frictional_reduced mu_d_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
+mkdir -p "$dir"
+if ! $draw_only; then
+  for s in "${sweeps[@]}"; do
+    "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks"
+  done
+fi
+for s in "${sweeps[@]}"; do
+  [[ -f $dir/$s.h5 ]] || { echo "rebuild: no $dir/$s.h5 yet" >&2; continue; }
+  out=$top/analysis/results/paper_reduced/$s
+  "$top/analysis/figures" "$dir/$s.h5" -o "$out" > /dev/null
+  "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
+  echo "rebuild: $out"
+done
