@@ -41,6 +41,21 @@ class FieldReader {
       else Wrong(key, "an integer");
     }
   }
+  // One of a few names, each standing for a value of an enum; the error lists them all.
+  template <typename Enum>
+  void Choice(const char* key, const std::vector<std::pair<const char*, Enum>>& names, Enum& out) {
+    const json* v = Find(key);
+    if (!v) return;
+    std::string expected;
+    for (const auto& [name, value] : names) {
+      if (*v == name) {
+        out = value;
+        return;
+      }
+      expected += (expected.empty() ? "\"" : " or \"") + std::string(name) + "\"";
+    }
+    Wrong(key, expected);
+  }
   void Bool(const char* key, bool& out) {
     if (const json* v = Find(key)) {
       if (v->is_boolean()) out = v->get<bool>();
@@ -127,22 +142,14 @@ JobDef JobFromJson(const json& j) {
   r.Number("restitution_threshold", m.restitution_threshold);
   r.Bool("sleeping", m.sleeping);
   r.Bool("continuous", m.continuous);
-  if (const json* hold = r.Find("intruder_hold")) {
-    if (*hold == "joint") m.intruder_hold = IntruderHold::kJoint;
-    else if (*hold == "spring") m.intruder_hold = IntruderHold::kSpring;
-    else r.Wrong("intruder_hold", "\"joint\" or \"spring\"");
-  }
+  r.Choice<IntruderHold>("intruder_hold", {{"joint", IntruderHold::kJoint}, {"spring", IntruderHold::kSpring}},
+                         m.intruder_hold);
   r.Number("radial_stiffness", m.radial_stiffness);
-  if (const json* spin = r.Find("intruder_spin")) {
-    if (*spin == "fixed") m.intruder_spin = IntruderSpin::kFixed;
-    else if (*spin == "free") m.intruder_spin = IntruderSpin::kFree;
-    else r.Wrong("intruder_spin", "\"fixed\" or \"free\"");
-  }
-  if (const json* model = r.Find("basal_friction")) {
-    if (*model == "paper") m.basal_friction = BasalFrictionModel::kPaper;
-    else if (*model == "implicit") m.basal_friction = BasalFrictionModel::kImplicit;
-    else r.Wrong("basal_friction", "\"paper\" or \"implicit\"");
-  }
+  r.Choice<IntruderSpin>("intruder_spin", {{"fixed", IntruderSpin::kFixed}, {"free", IntruderSpin::kFree}},
+                         m.intruder_spin);
+  r.Choice<BasalFrictionModel>("basal_friction",
+                               {{"paper", BasalFrictionModel::kPaper}, {"implicit", BasalFrictionModel::kImplicit}},
+                               m.basal_friction);
   r.Integer("record_interval", m.record_interval);
   // record_every (time units) is the interval for comparing runs at different dt; it resolves to
   // record_interval steps, like revolutions to steps, so the job's id holds only the steps.
