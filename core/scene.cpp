@@ -126,7 +126,8 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
     scene.grain_mass.push_back(scene.grains.back()->GetMass());
   }
   if (method.basal_friction == BasalFrictionModel::kImplicit) {
-    // The limit is set before every step (core/basal_friction.h); none about the grain's spin.
+    // The force limit is set before every step (core/basal_friction.h); the torque limit stays 0:
+    // the paper has no rotational friction with the base.
     for (b2Body* grain : scene.grains) {
       b2FrictionJointDef def;
       def.bodyA = scene.anchor;
