@@ -12,6 +12,7 @@
 #include "campaign/exec/scheduler.h"
 #include "campaign/exec/stop_request.h"
 #include "campaign/spec/analysis_json.h"
+#include "campaign/spec/json_text.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
@@ -31,6 +32,15 @@ bool IsCampaignArchive(const std::string& path) {
     return root.Has("runs") && root.Has("campaign") && root.OpenGroup("campaign").HasAttr("sweep_json");
   } catch (const std::exception&) {
     return false;
+  }
+}
+
+// The sweep the stored runs belong to (ARCHIVE.runs/sweep.json), its file named if damaged.
+SweepDef StoredSweep(const RunStore& store, const std::string& text) {
+  try {
+    return ParseSweep(ParseJsonText(text));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(store.directory() + "/sweep.json (the sweep of the stored runs) is damaged: " + e.what());
   }
 }
 
@@ -119,7 +129,7 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
     runs = store.StoredRuns();
   }
   if (const auto stored_text = store.ReadSweepText()) {
-    const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);
+    const std::string why = Incompatibility(StoredSweep(store, *stored_text), sweep, runs);
     if (!why.empty()) {
       Log("stickslip campaign: " + why);
       return 1;

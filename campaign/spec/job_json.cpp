@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
+#include "campaign/spec/json_text.h"
 #include "core/run.h"
 
 namespace ss {
@@ -191,13 +190,11 @@ JobDef JobFromJson(const json& j) {
 }
 
 JobDef ReadJobFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw JobError({path + ": cannot open"});
   json j;
   try {
-    in >> j;
-  } catch (const json::parse_error& e) {
-    throw JobError({path + ": not valid JSON: " + e.what()});
+    j = ParseJsonText(ReadTextFile(path));
+  } catch (const JsonTextError& e) {
+    throw JobError({path + ": " + e.what()});
   }
   return JobFromJson(j);
 }

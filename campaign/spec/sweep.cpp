@@ -1,12 +1,12 @@
 #include "campaign/spec/sweep.h"
 
 #include <algorithm>
-#include <fstream>
 #include <map>
 
 #include "analysis/run_statistics.h"
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_text.h"
 
 namespace ss {
 
@@ -409,13 +409,11 @@ SweepDef ParseSweep(const json& sweep) {
 }
 
 SweepDef ReadSweepFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SweepError({path + ": cannot open"});
   json sweep;
   try {
-    in >> sweep;
-  } catch (const json::parse_error& e) {
-    throw SweepError({path + ": not valid JSON: " + e.what()});
+    sweep = ParseJsonText(ReadTextFile(path));
+  } catch (const JsonTextError& e) {
+    throw SweepError({path + ": " + e.what()});
   }
   return ParseSweep(sweep);
 }

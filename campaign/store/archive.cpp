@@ -7,6 +7,7 @@
 #include "analysis/histogram.h"
 #include "analysis/seed_aggregate.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_text.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
@@ -80,7 +81,7 @@ namespace {
 // archive, from what it does carry, so readers of the archive need no second path for it.
 void AddWhatOlderRunsLack(h5::Group run) {
   if (!run.HasAttr("point_id"))
-    run.SetAttr("point_id", PointId(JobFromJson(nlohmann::json::parse(run.GetAttrString("job_json")))));
+    run.SetAttr("point_id", PointId(JobFromJson(ParseJsonText(run.GetAttrString("job_json")))));
   if (!run.HasAttr("reason_code")) {
     const auto status = ParseRunStatus(run.GetAttrString("status"));
     run.SetAttr("reason_code", status ? LegacyReasonCode(*status) : "unstable");

@@ -5,6 +5,7 @@
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/h5file.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
 
 namespace ss {
@@ -99,7 +100,7 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
 JobDef ReadCheckpointJob(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is not a readable checkpoint");
   h5::File file = h5::File::OpenReadOnly(path);
-  return JobFromJson(nlohmann::json::parse(file.Root().GetAttrString("job_json")));
+  return JobFromJson(ParseJsonText(file.Root().GetAttrString("job_json")));
 }
 
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem) {
