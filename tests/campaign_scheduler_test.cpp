@@ -59,13 +59,27 @@ struct Campaign {
     SchedulerEvents events;
     events.stored = [&](const std::string& id, RunStatus status) { stored.emplace_back(id, status); };
     events.progress = [&](const CampaignProgress& p) { last_progress = p; };
-    const std::size_t unfinished = RunMaster(network.rank(0), jobs, def, run, events);
+    events.fault = [&](int rank, const std::string& id, const std::string& why) { faults.push_back({rank, id, why}); };
+    std::size_t unfinished = 0;
+    try {
+      unfinished = RunMaster(network.rank(0), jobs, def, run, events);
+    } catch (const std::runtime_error& e) {
+      thrown = e.what();
+      // What MPI_Abort does in a campaign: every worker stops, whatever it was waiting for.
+      for (int r = 1; r < network.rank(0).size(); ++r) network.rank(0).Send(r, Tag::kStop, "");
+    }
     for (std::thread& t : workers) t.join();
     return unfinished;
   }
 
+  struct Fault {
+    int rank;
+    std::string job_id, why;
+  };
   InProcessNetwork network;
   std::vector<std::pair<std::string, RunStatus>> stored;
+  std::vector<Fault> faults;
+  std::string thrown;  // what RunMaster threw, if it did
   CampaignProgress last_progress;
 };
 
@@ -151,6 +165,33 @@ TEST(SchedulerTest, AfterAStopRequestNothingMoreIsHandedOut) {
   EXPECT_LE(record.started.size(), 2u);
   EXPECT_TRUE(campaign.stored.empty());
   EXPECT_EQ(unfinished, jobs.size());
+}
+
+// The bug: a full disk while a job's run file was written ended the process in std::terminate
+// (exit 134), from rank 0's worker thread. A job that cannot be stored now reaches the master
+// as a fault naming its rank and job; it is not reported stored, not even as failed.
+TEST(SchedulerTest, AJobThatCannotBeStoredIsAFaultNamingItsRank) {
+  for (int faulty_rank : {0, 1}) {
+    SCOPED_TRACE(faulty_rank);
+    const std::vector<JobDef> jobs = Jobs(4);
+    std::string faulty_job;
+    std::mutex mutex;
+    Campaign campaign(2);
+    campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef&, int rank, auto&) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (rank == faulty_rank && faulty_job.empty()) {
+        faulty_job = JobId(job);
+        throw std::runtime_error("cannot write x.h5: no space left on device");
+      }
+      return std::optional<RunStatus>(RunStatus::kDone);
+    });
+    ASSERT_EQ(campaign.faults.size(), 1u);
+    EXPECT_EQ(campaign.faults[0].rank, faulty_rank);
+    EXPECT_EQ(campaign.faults[0].job_id, faulty_job);
+    EXPECT_EQ(campaign.faults[0].why, "cannot write x.h5: no space left on device");
+    EXPECT_NE(campaign.thrown.find("job " + faulty_job), std::string::npos) << campaign.thrown;
+    for (const auto& [id, status] : campaign.stored) EXPECT_NE(id, faulty_job);
+  }
 }
 
 TEST(SchedulerTest, MoreRanksThanJobsAndStopWorkersLetEveryWorkerExit) {

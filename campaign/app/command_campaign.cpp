@@ -17,6 +17,7 @@
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/campaign_lock.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -100,7 +101,20 @@ JobRunner StoringRunner(const RunStore& store) {
   };
 }
 
-int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
+// Said after every storage fault: what is safe and what to do.
+const char* const kAfterStorageFault =
+    "stickslip campaign: stopped; every stored run is intact; once the cause is gone (free space), run the "
+    "same command to resume";
+
+// Ends the campaign on every rank at once: a rank, or the master itself, could not store a file.
+// The running jobs lose what they did since their last checkpoint; nothing stored is touched.
+[[noreturn]] void StopOnStorageFault(MpiTransport& transport, const std::string& what) {
+  Log("stickslip campaign: " + what);
+  Log(kAfterStorageFault);
+  transport.Abort(kStorageFaultExitCode);
+}
+
+int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   const std::string& sweep_path = o.sweep_path;
   const std::string& archive_path = o.archive_path;
   SweepDef sweep;
@@ -115,8 +129,12 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
     PrintDryRun(sweep, store.StoredRuns());
     return 0;
   }
+  // A read-only folder is refused here, before the lock file or anything else is written.
+  RequireWritableFolder(DirectoryOf(archive_path));
+  if (FileExists(store.directory())) RequireWritableFolder(store.directory());
   CampaignLock lock(archive_path + ".lock");
   store.RemoveLeftovers();
+  RemoveTemporariesOf(archive_path);
   std::vector<StoredRun> runs = store.StoredRuns();  // the one scan of the run files
   if (!store.ReadSweepText() && runs.empty() && FileExists(archive_path)) {
     // An archive without its run folder: recover the folder from it rather than replace it.
@@ -162,12 +180,19 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   std::size_t failed = 0;
   SchedulerEvents events;
   events.stored = [&](const std::string& id, RunStatus status) {
-    archive.Add(id);
+    try {
+      archive.Add(id);
+    } catch (const std::exception& e) {
+      StopOnStorageFault(transport, e.what());
+    }
     if (status == RunStatus::kDone) return;
     ++failed;
     Log("job " + id + " " + ToString(status) + " (see status)");
   };
   events.progress = [](const CampaignProgress& p) { Log(CampaignProgressLine(p)); };
+  events.fault = [&](int rank, const std::string& id, const std::string& why) {
+    StopOnStorageFault(transport, "rank " + std::to_string(rank) + ", job " + id + ": " + why);
+  };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
       RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
@@ -197,6 +222,10 @@ int CampaignCommand(const CampaignOptions& options) {
   bool scheduled = false;
   try {
     rc = Master(options, transport, scheduled);
+  } catch (const StorageError& e) {
+    Log(std::string("stickslip campaign: ") + e.what());
+    Log(kAfterStorageFault);
+    rc = kStorageFaultExitCode;
   } catch (const std::exception& e) {
     Log(std::string("stickslip campaign: ") + e.what());
     rc = 1;

@@ -7,6 +7,7 @@
 #include "campaign/app/log.h"
 #include "campaign/store/build_info.h"
 #include "campaign/store/h5file.h"
+#include "campaign/store/storage_error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
@@ -68,6 +69,9 @@ int main(int argc, char** argv) {
     if (*bench) return ss::BenchCommand(b);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
+  } catch (const ss::StorageError& e) {
+    ss::Log(std::string("stickslip: ") + e.what());
+    return ss::kStorageFaultExitCode;
   } catch (const std::exception& e) {
     ss::Log(std::string("stickslip: ") + e.what());
     return 1;

@@ -2,6 +2,7 @@
 
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -20,6 +21,8 @@ std::optional<RunStatus> ExecuteJob(const JobDef& job, const ScheduleDef& def, c
     std::optional<RunOutput> finished = RunResumable(job, resumable);
     if (!finished) return std::nullopt;
     out = std::move(*finished);
+  } catch (const StorageError&) {
+    throw;  // a checkpoint could not be written: the job did not fail, the disk did
   } catch (const std::exception& e) {
     out = RunOutput{};
     out.status = RunStatus::kFailed;

@@ -12,7 +12,8 @@
 namespace ss {
 
 // The stored status, or nothing after a stop request (the state is saved in its checkpoint).
-// A job that throws is stored with status failed and the exception's text as its reason.
+// A job that throws is stored with status failed and the exception's text as its reason; a
+// StorageError (its checkpoint or run file could not be written) is thrown on, nothing stored.
 // `log` takes the job's checkpoint problems and resumptions.
 std::optional<RunStatus> ExecuteJob(const JobDef& job, const ScheduleDef& def, const RunStore& store, int rank,
                                     const std::function<void(double fraction)>& progress,

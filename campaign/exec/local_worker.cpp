@@ -48,12 +48,18 @@ void LocalWorker::Loop() {
       busy_ = true;
     }
     const std::string id = JobId(job);
-    const std::optional<RunStatus> status = run_(job, def_, 0, [&](double fraction) {
-      std::lock_guard<std::mutex> lock(mutex_);
-      events_.push_back({0, Tag::kProgress, id + " " + std::to_string(fraction)});
-    });
+    Message outcome{0, Tag::kStored, id + " "};
+    try {
+      const std::optional<RunStatus> status = run_(job, def_, 0, [&](double fraction) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        events_.push_back({0, Tag::kProgress, id + " " + std::to_string(fraction)});
+      });
+      outcome.text += status ? ToString(*status) : "interrupted";
+    } catch (const std::exception& e) {  // not stored: the master ends the campaign
+      outcome = {0, Tag::kFault, id + " " + e.what()};
+    }
     std::lock_guard<std::mutex> lock(mutex_);
-    events_.push_back({0, Tag::kStored, id + " " + (status ? ToString(*status) : "interrupted")});
+    events_.push_back(std::move(outcome));
     busy_ = false;
   }
 }

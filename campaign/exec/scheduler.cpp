@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <stdexcept>
 #include <thread>
 
 #include "campaign/exec/local_worker.h"
@@ -56,6 +57,10 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     if (m.tag == Tag::kProgress) {
       board.running[id] = std::stod(rest);
       return;
+    }
+    if (m.tag == Tag::kFault) {
+      if (events.fault) events.fault(m.source, id, rest);
+      throw std::runtime_error("rank " + std::to_string(m.source) + ", job " + id + ": " + rest);
     }
     if (m.tag != Tag::kStored) return;
     board.running.erase(id);
@@ -134,12 +139,18 @@ void RunWorker(Transport& transport, const JobRunner& run) {
     def.analysis = AnalysisFromJson(message.at("analysis"), problems);
     def.checkpoint_seconds = message.at("checkpoint_seconds");
     auto last = Clock::now();
-    const std::optional<RunStatus> status = run(job, def, transport.rank(), [&](double fraction) {
-      const auto now = Clock::now();
-      if (now - last < std::chrono::seconds(2)) return;
-      last = now;
-      transport.Send(0, Tag::kProgress, id + " " + std::to_string(fraction));
-    });
+    std::optional<RunStatus> status;
+    try {
+      status = run(job, def, transport.rank(), [&](double fraction) {
+        const auto now = Clock::now();
+        if (now - last < std::chrono::seconds(2)) return;
+        last = now;
+        transport.Send(0, Tag::kProgress, id + " " + std::to_string(fraction));
+      });
+    } catch (const std::exception& e) {
+      transport.Send(0, Tag::kFault, id + " " + e.what());  // the master ends the campaign
+      return;
+    }
     transport.Send(0, Tag::kStored, id + " " + (status ? ToString(*status) : "interrupted"));
     transport.Send(0, Tag::kReady, "");
   }

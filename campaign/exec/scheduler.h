@@ -42,6 +42,9 @@ struct SchedulerEvents {
   std::function<void(const std::string& job_id, RunStatus status)> stored;
   // Every 10 s, after a job is stored and when a stop request arrives.
   std::function<void(const CampaignProgress&)> progress;
+  // A rank could not store its job (a StorageError: a full disk): the campaign cannot go on.
+  // A campaign's handler ends every rank at once; if it returns, RunMaster throws.
+  std::function<void(int rank, const std::string& job_id, const std::string& why)> fault;
 };
 
 // Rank 0: runs `pending` over every rank (itself included) and returns when all are stored, or,
@@ -49,7 +52,8 @@ struct SchedulerEvents {
 // jobs left unfinished.
 std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending, const ScheduleDef& def,
                       const JobRunner& run, const SchedulerEvents& events);
-// Ranks > 0: run what the master sends until it says stop.
+// Ranks > 0: run what the master sends until it says stop, or until a job cannot be stored
+// (the master is told and ends the campaign).
 void RunWorker(Transport& transport, const JobRunner& run);
 // Rank 0 on a refusal before any work: tells every worker to exit.
 void StopWorkers(Transport& transport);

@@ -14,6 +14,7 @@ enum class Tag : int {
   kStop,       // master -> worker: nothing more, exit
   kProgress,   // worker -> master: "<job id> <fraction done>"
   kStored,     // worker -> master: "<job id> <status>" or "<job id> interrupted"
+  kFault,      // worker -> master: "<job id> <why>": the job could not be stored (a full disk)
 };
 
 constexpr int kAnyRank = -1;

@@ -12,6 +12,7 @@
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/run_file.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -92,7 +93,7 @@ void AddWhatOlderRunsLack(h5::Group run) {
 
 void Archive::Rebuild(const std::vector<StoredRun>& stored) {
   const std::string temporary = TemporaryPathFor(path_);
-  {
+  WriteOrRemove(path_, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     WriteFileHeader(root);
@@ -108,38 +109,50 @@ void Archive::Rebuild(const std::vector<StoredRun>& stored) {
     }
     WriteCampaignGroup(root);
     file.Close();
-  }
-  CommitFile(temporary, path_);
+    CommitFile(temporary, path_);
+  });
 }
 
 void Archive::Add(const std::string& job_id) {
-  h5::File file = h5::File::OpenReadWrite(path_);
-  h5::Group root = file.Root();
-  // HDF5 keeps variable-length strings in global heap collections of 4 KiB or more, and starts
-  // a new one in every session that writes a string unless one with room is already loaded.
-  // Reading the string written last loads the newest collection, so this run's strings fill it:
-  // without this, every stored run grew the archive by about 4 KB beyond its own size.
-  if (!last_added_.empty() && root.Has("runs/" + last_added_)) root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
-  else if (root.Has("campaign/table")) root.OpenGroup("campaign/table").GetAttrString("runs_hash");
-  h5::Group runs = root.OpenGroup("runs");
-  if (runs.Has(job_id)) runs.Remove(job_id);
-  {
-    h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(job_id));
-    runs.CopyFrom(run_file.Root().OpenGroup("runs"), job_id);
-  }
-  AddWhatOlderRunsLack(runs.OpenGroup(job_id));
-  RememberStatistics(job_id, runs.OpenGroup(job_id));
-  file.Close();
+  Update([&](h5::Group& root) {
+    // HDF5 keeps variable-length strings in global heap collections of 4 KiB or more, and starts
+    // a new one in every session that writes a string unless one with room is already loaded.
+    // Reading the string written last loads the newest collection, so this run's strings fill it:
+    // without this, every stored run grew the archive by about 4 KB beyond its own size.
+    if (!last_added_.empty() && root.Has("runs/" + last_added_)) root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
+    else if (root.Has("campaign/table")) root.OpenGroup("campaign/table").GetAttrString("runs_hash");
+    h5::Group runs = root.OpenGroup("runs");
+    if (runs.Has(job_id)) runs.Remove(job_id);
+    {
+      h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(job_id));
+      runs.CopyFrom(run_file.Root().OpenGroup("runs"), job_id);
+    }
+    AddWhatOlderRunsLack(runs.OpenGroup(job_id));
+    RememberStatistics(job_id, runs.OpenGroup(job_id));
+  });
   last_added_ = job_id;
 }
 
 void Archive::WriteTable() {
   if (table_hash_ == RunsHash()) return;
-  h5::File file = h5::File::OpenReadWrite(path_);
-  h5::Group campaign = file.Root().OpenGroup("campaign");
-  if (campaign.Has("table")) campaign.Remove("table");
-  WriteTableGroup(campaign);
-  file.Close();
+  Update([&](h5::Group& root) {
+    h5::Group campaign = root.OpenGroup("campaign");
+    if (campaign.Has("table")) campaign.Remove("table");
+    WriteTableGroup(campaign);
+  });
+}
+
+void Archive::Update(const std::function<void(h5::Group& root)>& change) {
+  // Written in place, so a failure cannot be undone here: a half-written archive is found and
+  // rebuilt from the run files at the next start (Matches).
+  try {
+    h5::File file = h5::File::OpenReadWrite(path_);
+    h5::Group root = file.Root();
+    change(root);
+    file.Close();
+  } catch (const std::exception& e) {
+    throw StorageError(path_, StorageProblem(DirectoryOf(path_), e.what()));
+  }
 }
 
 std::size_t ImportArchive(const std::string& archive_path, const RunStore& store) {
@@ -151,14 +164,14 @@ std::size_t ImportArchive(const std::string& archive_path, const RunStore& store
   for (const std::string& id : runs.Children()) {
     const std::string path = store.PathOf(id);
     const std::string temporary = TemporaryPathFor(path);
-    {
+    WriteOrRemove(path, temporary, [&] {
       h5::File run_file = h5::File::Create(temporary);
       h5::Group run_root = run_file.Root();
       WriteFileHeader(run_root);
       run_root.CreateGroup("runs").CopyFrom(runs, id);
       run_file.Close();
-    }
-    CommitFile(temporary, path);
+      CommitFile(temporary, path);
+    });
     ++imported;
   }
   store.WriteSweepText(root.OpenGroup("campaign").GetAttrString("sweep_json"));

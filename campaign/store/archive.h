@@ -9,6 +9,7 @@
 // stops, and at start-up when it does not show the stored runs (after a kill).
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,6 +38,8 @@ class Archive {
 
  private:
   bool Matches(const std::vector<StoredRun>& runs) const;
+  // Opens the archive for writing and applies `change`; any failure throws StorageError.
+  void Update(const std::function<void(h5::Group& root)>& change);
   void Rebuild(const std::vector<StoredRun>& runs);
   void RememberStatistics(const std::string& job_id, const h5::Group& run);
   std::string RunsHash() const;

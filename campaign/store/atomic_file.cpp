@@ -1,5 +1,6 @@
 #include "campaign/store/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 namespace ss {
 
@@ -21,12 +23,12 @@ void FsyncPath(const std::string& path, int flags) {
   if (rc != 0) throw std::runtime_error(path + ": fsync failed: " + std::strerror(errno));
 }
 
+}  // namespace
+
 std::string DirectoryOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
 }
-
-}  // namespace
 
 bool FileExists(const std::string& path) {
   struct stat st;
@@ -35,6 +37,18 @@ bool FileExists(const std::string& path) {
 
 std::string TemporaryPathFor(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid());
+}
+
+void RemoveTemporariesOf(const std::string& path) {
+  const std::string folder = DirectoryOf(path);
+  const std::string prefix = path.substr(path.find_last_of('/') + 1) + ".tmp.";
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) return;
+  std::vector<std::string> leftovers;
+  while (const dirent* entry = ::readdir(dir))
+    if (std::string(entry->d_name).rfind(prefix, 0) == 0) leftovers.push_back(folder + "/" + entry->d_name);
+  ::closedir(dir);
+  for (const std::string& leftover : leftovers) std::remove(leftover.c_str());
 }
 
 void CommitFile(const std::string& temporary, const std::string& path) {

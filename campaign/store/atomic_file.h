@@ -6,7 +6,10 @@
 namespace ss {
 
 bool FileExists(const std::string& path);
+std::string DirectoryOf(const std::string& path);  // "." for a bare file name
 std::string TemporaryPathFor(const std::string& path);
+// Removes the temporaries of `path` left by killed processes (call under the campaign's lock).
+void RemoveTemporariesOf(const std::string& path);
 // fsyncs `temporary`, renames it over `path`, and fsyncs the directory so the rename survives.
 void CommitFile(const std::string& temporary, const std::string& path);
 

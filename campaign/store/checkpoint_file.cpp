@@ -7,6 +7,7 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -74,7 +75,7 @@ std::vector<ContactImpulse> ReadContacts(const h5::Group& root) {
 
 void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state) {
   const std::string temporary = TemporaryPathFor(path);
-  {
+  WriteOrRemove(path, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     root.SetAttr("checkpoint_format", kCheckpointFormat);
@@ -91,10 +92,10 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     WriteSeriesGroup(root, state.series);
     WriteSnapshotsGroup(root, state.snapshots);
     file.Close();
-  }
-  // Keep the last good checkpoint until the new one is whole.
-  if (FileExists(path)) std::rename(path.c_str(), (path + ".prev").c_str());
-  CommitFile(temporary, path);
+    // Keep the last good checkpoint until the new one is whole.
+    if (FileExists(path)) std::rename(path.c_str(), (path + ".prev").c_str());
+    CommitFile(temporary, path);
+  });
 }
 
 JobDef ReadCheckpointJob(const std::string& path) {

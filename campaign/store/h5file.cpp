@@ -2,10 +2,12 @@
 #include "campaign/store/h5file.h"
 
 #include <hdf5.h>
+#include <sys/statvfs.h>
 
 #include "campaign/store/h5_detail.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -434,6 +436,64 @@ std::vector<T> ReadArray(hid_t loc, const std::string& name, hid_t memType)
 	return values;
 }
 
+// ---- room for a copy
+
+// What one object and all below it occupy in its file: object headers and dataset storage.
+std::uint64_t StoredBytes(hid_t loc, const std::string& name)
+{
+	std::uint64_t bytes = 0;
+	const auto add = [](hid_t obj, const char* member, const H5O_info_t* info, void* out) -> herr_t {
+		auto& total = *static_cast<std::uint64_t*>(out);
+		total += info->hdr.space.total;
+		if (info->type == H5O_TYPE_DATASET)
+		{
+			Owned dataset(H5Dopen2(obj, member, H5P_DEFAULT), H5Dclose);
+			if (!dataset.Valid())
+			{
+				return -1;
+			}
+			total += H5Dget_storage_size(dataset.Get());
+		}
+		return 0;
+	};
+	if (H5Ovisit_by_name2(loc, name.c_str(), H5_INDEX_NAME, H5_ITER_NATIVE, add, &bytes,
+			H5O_INFO_BASIC | H5O_INFO_HDR, H5P_DEFAULT) < 0)
+	{
+		Fail("cannot measure", loc, name);
+	}
+	return bytes;
+}
+
+// HDF5 1.10.8 crashes (SIGSEGV in H5T_close_real, from H5Ocopy) when the disk fills during a
+// copy, where every other write fails cleanly. So a copy starts only with room for twice what it
+// copies, plus the metadata flushed when the file closes; else it fails as a full disk would.
+void RequireSpaceToCopy(hid_t source, const std::string& name, hid_t destination)
+{
+	const std::uint64_t kCloseMarginBytes = 64 << 10;
+	const std::uint64_t needed = 2 * StoredBytes(source, name) + kCloseMarginBytes;
+	ssize_t size = H5Fget_name(destination, nullptr, 0);
+	std::string file(std::size_t(std::max<ssize_t>(size, 0)) + 1, '\0');
+	if (size <= 0 || H5Fget_name(destination, &file[0], file.size()) < 0)
+	{
+		Fail("cannot name the file of", destination);
+	}
+	file.resize(std::size_t(size));
+	const std::size_t slash = file.find_last_of('/');
+	const std::string folder = slash == std::string::npos ? "." : file.substr(0, std::max<std::size_t>(slash, 1));
+	struct statvfs fs{};
+	if (::statvfs(folder.c_str(), &fs) != 0)
+	{
+		return; // no answer: let HDF5 try
+	}
+	const std::uint64_t available = std::uint64_t(fs.f_bavail) * fs.f_frsize;
+	if (available < needed)
+	{
+		throw std::runtime_error("h5: copying '" + name + "' into " + file + " needs " +
+			std::to_string(needed) + " bytes, " + std::to_string(available) + " are free: " +
+			std::strerror(ENOSPC));
+	}
+}
+
 } // namespace
 
 // ---- free functions
@@ -559,6 +619,7 @@ void Group::Remove(const std::string& name)
 
 void Group::CopyFrom(const Group& source, const std::string& name)
 {
+	RequireSpaceToCopy(source.m_id, name, m_id);
 	if (H5Ocopy(source.m_id, name.c_str(), m_id, name.c_str(), H5P_DEFAULT, H5P_DEFAULT) < 0)
 	{
 		Fail("cannot copy", source.m_id, name);

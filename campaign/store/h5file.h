@@ -56,6 +56,9 @@ public:
 	void Remove(const std::string& name);
 
 	// Copies the object `name` of source (a group with all below it) to the same name here.
+	// Fails as a full disk would ("No space left on device") before it starts when the file's
+	// file system has less than twice the object's size free (see h5file.cpp: HDF5 1.10.8 crashes
+	// when the disk fills during a copy).
 	void CopyFrom(const Group& source, const std::string& name);
 
 	// Scalar attributes; setting one that exists replaces it (whatever its old type).

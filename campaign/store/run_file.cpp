@@ -10,6 +10,7 @@
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/build_info.h"
+#include "campaign/store/storage_error.h"
 #include "core/units.h"
 
 namespace ss {
@@ -187,15 +188,15 @@ RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const Run
                            const RunMeta& meta, const AnalysisDef& def) {
   const std::string temporary = TemporaryPathFor(path);
   RunStatistics stats;
-  {
+  WriteOrRemove(path, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     WriteFileHeader(root);
     h5::Group run = WriteRun(root, job, output, meta);
     stats = AnalyzeStoredRun(run, def);
     file.Close();
-  }
-  CommitFile(temporary, path);
+    CommitFile(temporary, path);
+  });
   return stats;
 }
 

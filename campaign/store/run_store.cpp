@@ -13,6 +13,7 @@
 
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -95,12 +96,15 @@ std::optional<std::string> RunStore::ReadSweepText() const {
 void RunStore::WriteSweepText(const std::string& text) const {
   const std::string path = directory_ + "/sweep.json";
   const std::string temporary = TemporaryPathFor(path);
-  {
-    std::ofstream out(temporary);
-    out << text;
-    if (!out) throw std::runtime_error(temporary + ": cannot write");
-  }
-  CommitFile(temporary, path);
+  WriteOrRemove(path, temporary, [&] {
+    {
+      std::ofstream out(temporary);
+      out << text;
+      out.close();
+      if (!out) throw std::runtime_error(std::strerror(errno));
+    }
+    CommitFile(temporary, path);
+  });
 }
 
 }  // namespace ss
