@@ -52,6 +52,12 @@ set_tests_properties(campaign PROPERTIES PROCESSORS 3 LABELS "integration;mpi")
 set_tests_properties(campaign_kill_resume PROPERTIES PROCESSORS 3 LABELS "slow;mpi")
 set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
 
+# Faults a long campaign meets (README, "When a campaign meets a fault"): a full disk on tiny tmpfs
+# mounts (as root; skipped, saying why, where mounting is not allowed) and a read-only folder.
+add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(full_disk PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 SKIP_RETURN_CODE 77
+                     LABELS "integration;mpi")
+
 # Fences: a file of a part that includes a dependency the part does not own fails to build.
 # Each probe is compiled as a file of that part would be (the part's own include directories,
 # transitive ones included) by building it from ctest; the test passes only when the compiler

@@ -103,8 +103,8 @@ JobRunner StoringRunner(const RunStore& store) {
 
 // Said after every storage fault: what is safe and what to do.
 const char* const kAfterStorageFault =
-    "stickslip campaign: stopped; every stored run is intact; once the cause is gone (free space), run the "
-    "same command to resume";
+    "stickslip campaign: stopped; every stored run is intact; once the file system takes writes again (space "
+    "freed, made writable), run the same command to resume";
 
 // Ends the campaign on every rank at once: a rank, or the master itself, could not store a file.
 // The running jobs lose what they did since their last checkpoint; nothing stored is touched.
