@@ -3,6 +3,10 @@
 // a run store of real (short) runs. And that storing runs does not rewrite the table.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+
 #include <unistd.h>
 
 #include <cmath>
@@ -110,7 +114,7 @@ TEST_F(ArchiveTest, HoldsThePlannedJobsTheConstantsAndPooledPdfs) {
   EXPECT_EQ(table.ReadDoubles("n_done"), (std::vector<double>{2, 1}));
 }
 
-TEST_F(ArchiveTest, StoringRunsLeavesTheTableUntilWriteTable) {
+TEST_F(ArchiveTest, StoringRunsLeavesTheTableUntilComplete) {
   Store(sweep_.jobs[0]);
   Archive archive(ArchivePath(), store_, sweep_);
   EXPECT_NE(archive.Synchronize(store_.StoredRuns()).find("rebuilt"), std::string::npos);
@@ -121,17 +125,17 @@ TEST_F(ArchiveTest, StoringRunsLeavesTheTableUntilWriteTable) {
   EXPECT_EQ(n_done(), std::vector<double>{1});
   for (int i : {1, 2, 3}) {
     Store(sweep_.jobs[i]);
-    archive.Add(JobId(sweep_.jobs[i]));
+    archive.Add({JobId(sweep_.jobs[i]), RunStatus::kDone});
   }
   EXPECT_EQ(n_done(), std::vector<double>{1}) << "Add rewrote the table";
-  archive.WriteTable();
+  archive.Complete();
   EXPECT_EQ(n_done(), (std::vector<double>{2, 2}));
   // In step, with its table current: a new start checks it and writes nothing.
   const auto size = fs::file_size(ArchivePath());
   const auto mtime = fs::last_write_time(ArchivePath());
   Archive again(ArchivePath(), store_, sweep_);
   EXPECT_EQ(again.Synchronize(store_.StoredRuns()), "archive checked (4 stored runs)");
-  again.WriteTable();
+  again.Complete();
   EXPECT_EQ(fs::file_size(ArchivePath()), size);
   EXPECT_EQ(fs::last_write_time(ArchivePath()), mtime);
 }
@@ -142,12 +146,75 @@ TEST_F(ArchiveTest, AStaleTableIsRewrittenAtStartUp) {
     Archive archive(ArchivePath(), store_, sweep_);
     archive.Synchronize(store_.StoredRuns());
     Store(sweep_.jobs[2]);
-    archive.Add(JobId(sweep_.jobs[2]));  // and killed before WriteTable
+    archive.Add({JobId(sweep_.jobs[2]), RunStatus::kDone});  // and killed before Complete
   }
   Archive restarted(ArchivePath(), store_, sweep_);
   EXPECT_EQ(restarted.Synchronize(store_.StoredRuns()), "archive checked (3 stored runs), table rewritten");
   h5::File file = h5::File::OpenReadOnly(ArchivePath());
   EXPECT_EQ(file.Root().OpenGroup("campaign/table").ReadDoubles("n_done"), (std::vector<double>{2, 1}));
+}
+
+// A reader's shared lock, as HDF5 takes it for a file opened read-only (flock on its own open
+// file, so it holds against this process's own opens too).
+class ReaderLock {
+ public:
+  explicit ReaderLock(const std::string& path) : fd_(::open(path.c_str(), O_RDONLY)) {
+    EXPECT_EQ(::flock(fd_, LOCK_SH | LOCK_NB), 0);
+  }
+  ~ReaderLock() { ::close(fd_); }
+  ino_t inode() const {
+    struct stat st {};
+    ::fstat(fd_, &st);
+    return st.st_ino;
+  }
+
+ private:
+  int fd_;
+};
+
+std::vector<std::string> ArchiveRuns(const std::string& path) {
+  h5::File file = h5::File::OpenReadOnly(path);
+  return file.Root().OpenGroup("runs").Children();
+}
+
+// The bug: a figure script or an h5py session holding the archive open made the master's next
+// copy fail ("unable to lock file"), and the campaign ended with exit 1.
+TEST_F(ArchiveTest, ARunWaitsWhileAReaderHoldsTheArchiveAndGoesInAfter) {
+  Store(sweep_.jobs[0]);
+  Archive archive(ArchivePath(), store_, sweep_, /*reader_wait_seconds=*/0);
+  archive.Synchronize(store_.StoredRuns());
+  {
+    ReaderLock reader(ArchivePath());
+    for (int i : {1, 2}) {
+      Store(sweep_.jobs[i]);
+      EXPECT_FALSE(archive.Add({JobId(sweep_.jobs[i]), RunStatus::kDone}));
+    }
+    EXPECT_EQ(archive.waiting(), 2u);
+    EXPECT_EQ(ArchiveRuns(ArchivePath()).size(), 1u);  // the reader sees the archive unchanged
+  }
+  Store(sweep_.jobs[3]);
+  EXPECT_TRUE(archive.Add({JobId(sweep_.jobs[3]), RunStatus::kDone}));  // and the two waiting ones
+  EXPECT_EQ(archive.waiting(), 0u);
+  EXPECT_EQ(archive.Complete(), "");
+  EXPECT_EQ(ArchiveRuns(ArchivePath()).size(), 4u);
+  Archive again(ArchivePath(), store_, sweep_);
+  EXPECT_EQ(again.Synchronize(store_.StoredRuns()), "archive checked (4 stored runs)");
+}
+
+TEST_F(ArchiveTest, AtTheEndAReaderStillHoldingTheArchiveKeepsTheOldFile) {
+  Store(sweep_.jobs[0]);
+  Archive archive(ArchivePath(), store_, sweep_, /*reader_wait_seconds=*/0);
+  archive.Synchronize(store_.StoredRuns());
+  ReaderLock reader(ArchivePath());
+  Store(sweep_.jobs[1]);
+  EXPECT_FALSE(archive.Add({JobId(sweep_.jobs[1]), RunStatus::kDone}));
+  EXPECT_NE(archive.Complete().find("a reader held the archive open"), std::string::npos);
+  struct stat st {};
+  ::stat(ArchivePath().c_str(), &st);
+  EXPECT_NE(st.st_ino, reader.inode()) << "the archive was written in place under the reader";
+  EXPECT_EQ(ArchiveRuns(ArchivePath()).size(), 2u);
+  Archive again(ArchivePath(), store_, sweep_);
+  EXPECT_EQ(again.Synchronize(store_.StoredRuns()), "archive checked (2 stored runs)");
 }
 
 // Found when campaigns begun before runs carried their point id and reason code were resumed:

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,6 +23,7 @@
 
 namespace fs = std::filesystem;
 using ss::h5::File;
+using ss::h5::FileLocked;
 using ss::h5::Group;
 using ss::h5::IsReadableHdf5;
 
@@ -341,7 +344,7 @@ TEST_F(H5FileTest, OpeningAMissingFileThrowsNamingThePath)
 	{
 		try
 		{
-			open(path);
+			open(path, 0);
 			ADD_FAILURE() << "opened a missing file";
 		}
 		catch (const std::runtime_error& error)
@@ -359,6 +362,35 @@ TEST_F(H5FileTest, OpeningAMissingFileThrowsNamingThePath)
 	{
 		EXPECT_NE(std::string(error.what()).find(noDir), std::string::npos) << error.what();
 	}
+}
+
+// HDF5 locks what it opens (flock): a writer takes it exclusively, a reader shared. Opening a
+// file so held is a FileLocked, which a campaign's master and readers wait on or work around.
+TEST_F(H5FileTest, AFileAnotherProcessHoldsIsFileLockedNotDamaged)
+{
+	const std::string path = PathFor("held.h5");
+	File::Create(path).Close();
+	const int writer = ::open(path.c_str(), O_RDONLY);
+	ASSERT_EQ(::flock(writer, LOCK_EX | LOCK_NB), 0);
+	for (auto open : {&File::OpenReadOnly, &File::OpenReadWrite})
+	{
+		try
+		{
+			open(path, 0);
+			ADD_FAILURE() << "opened a file held for writing";
+		}
+		catch (const FileLocked& error)
+		{
+			EXPECT_NE(std::string(error.what()).find("another process has it open"), std::string::npos)
+				<< error.what();
+		}
+	}
+	::flock(writer, LOCK_UN);
+	ASSERT_EQ(::flock(writer, LOCK_SH | LOCK_NB), 0); // now a reader
+	EXPECT_NO_THROW(File::OpenReadOnly(path, 0));
+	EXPECT_THROW(File::OpenReadWrite(path, 0), FileLocked);
+	::close(writer);
+	EXPECT_NO_THROW(File::OpenReadWrite(path, 0));
 }
 
 TEST_F(H5FileTest, ErrorsPrintNothing)

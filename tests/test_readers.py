@@ -174,3 +174,27 @@ def test_settings_are_named_by_what_differs_from_the_reference():
     name_settings(settings, reference, PAPER_METHOD)
     assert [s.name for s in settings] == ["reference", "vi10", "dt0.05", "dt0.05 rec100",
                                           "spring k=3e9", "sleep"]
+
+
+# --- A running campaign's archive ------------------------------------------------------------
+
+def test_a_file_held_for_writing_is_waited_for_then_refused_by_name(tmp_path, monkeypatch):
+    """The master of a running campaign holds the archive for writing while it copies a run in;
+    HDF5's lock (an exclusive flock) then refuses readers. open_file waits it out, and names the
+    file when the writer holds it longer than the reader waits."""
+    import fcntl
+    from stickslip_plots.read import archive
+    path = tmp_path / "a.h5"
+    with new_file(path):
+        pass
+    with open(path, "rb") as writer:
+        fcntl.flock(writer, fcntl.LOCK_EX)
+        with pytest.raises(ArchiveError) as error:
+            archive.open_file(str(path), wait_seconds=0.2)
+        assert "unable to lock file" in str(error.value) and str(path) in str(error.value)
+        # The writer lets go while the reader waits (on its first pause).
+        pauses = []
+        monkeypatch.setattr(archive.time, "sleep", lambda s: pauses.append(fcntl.flock(writer, fcntl.LOCK_UN)))
+        with archive.open_file(str(path)) as h5:
+            assert "constants" in h5
+        assert len(pauses) == 1

@@ -181,7 +181,9 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   SchedulerEvents events;
   events.stored = [&](const std::string& id, RunStatus status) {
     try {
-      archive.Add(id);
+      if (!archive.Add({id, status}) && archive.waiting() == 1)
+        Log("the archive is held open by another program (a reader): stored runs wait in " + store.directory() +
+            " and go in once it is free");
     } catch (const std::exception& e) {
       StopOnStorageFault(transport, e.what());
     }
@@ -196,7 +198,7 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
       RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
-  archive.WriteTable();
+  if (const std::string note = archive.Complete(); !note.empty()) Log(note);
   if (unfinished > 0) {
     Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +
         " job(s) unfinished, running ones saved at checkpoints; run the same command to resume");

@@ -1,5 +1,6 @@
 #include "campaign/store/archive.h"
 
+#include <algorithm>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -16,8 +17,8 @@
 
 namespace ss {
 
-Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep)
-    : path_(std::move(path)), store_(store), sweep_(sweep) {}
+Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds)
+    : path_(std::move(path)), reader_wait_seconds_(reader_wait_seconds), store_(store), sweep_(sweep) {}
 
 bool Archive::Matches(const std::vector<StoredRun>& stored) const {
   if (!h5::IsReadableHdf5(path_)) return false;
@@ -72,8 +73,9 @@ std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
       table_hash_ = root.OpenGroup("campaign/table").GetAttrString("runs_hash");
   }
   const bool stale = table_hash_ != RunsHash();
-  WriteTable();
-  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)" + (stale ? ", table rewritten" : "");
+  const std::string note = Complete();
+  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)" + (stale ? ", table rewritten" : "") +
+         (note.empty() ? "" : "; " + note);
 }
 
 namespace {
@@ -113,43 +115,71 @@ void Archive::Rebuild(const std::vector<StoredRun>& stored) {
   });
 }
 
-void Archive::Add(const std::string& job_id) {
-  Update([&](h5::Group& root) {
-    // HDF5 keeps variable-length strings in global heap collections of 4 KiB or more, and starts
-    // a new one in every session that writes a string unless one with room is already loaded.
-    // Reading the string written last loads the newest collection, so this run's strings fill it:
-    // without this, every stored run grew the archive by about 4 KB beyond its own size.
-    if (!last_added_.empty() && root.Has("runs/" + last_added_)) root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
-    else if (root.Has("campaign/table")) root.OpenGroup("campaign/table").GetAttrString("runs_hash");
-    h5::Group runs = root.OpenGroup("runs");
-    if (runs.Has(job_id)) runs.Remove(job_id);
-    {
-      h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(job_id));
-      runs.CopyFrom(run_file.Root().OpenGroup("runs"), job_id);
-    }
-    AddWhatOlderRunsLack(runs.OpenGroup(job_id));
-    RememberStatistics(job_id, runs.OpenGroup(job_id));
-  });
+void Archive::CopyIn(h5::Group& root, const std::string& job_id) {
+  // HDF5 keeps variable-length strings in global heap collections of 4 KiB or more, and starts
+  // a new one in every session that writes a string unless one with room is already loaded.
+  // Reading the string written last loads the newest collection, so this run's strings fill it:
+  // without this, every stored run grew the archive by about 4 KB beyond its own size.
+  if (!last_added_.empty() && root.Has("runs/" + last_added_)) root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
+  else if (root.Has("campaign/table")) root.OpenGroup("campaign/table").GetAttrString("runs_hash");
+  h5::Group runs = root.OpenGroup("runs");
+  if (runs.Has(job_id)) runs.Remove(job_id);
+  {
+    h5::File run_file = h5::File::OpenReadOnly(store_.PathOf(job_id));
+    runs.CopyFrom(run_file.Root().OpenGroup("runs"), job_id);
+  }
+  AddWhatOlderRunsLack(runs.OpenGroup(job_id));
+  RememberStatistics(job_id, runs.OpenGroup(job_id));
   last_added_ = job_id;
 }
 
-void Archive::WriteTable() {
-  if (table_hash_ == RunsHash()) return;
-  Update([&](h5::Group& root) {
-    h5::Group campaign = root.OpenGroup("campaign");
-    if (campaign.Has("table")) campaign.Remove("table");
-    WriteTableGroup(campaign);
-  });
+bool Archive::Add(const StoredRun& run) {
+  // Once a reader is known to hold the archive, the master does not stop to wait for it again.
+  const double wait = waiting_.empty() ? reader_wait_seconds_ : 0.0;
+  waiting_.push_back(run);
+  try {
+    Update(wait, [&](h5::Group& root) {
+      for (const StoredRun& r : waiting_) CopyIn(root, r.job_id);
+    });
+  } catch (const h5::FileLocked&) {
+    return false;
+  }
+  waiting_.clear();
+  return true;
 }
 
-void Archive::Update(const std::function<void(h5::Group& root)>& change) {
+std::string Archive::Complete() {
+  if (waiting_.empty() && table_hash_ == RunsHash()) return "";
+  try {
+    Update(reader_wait_seconds_, [&](h5::Group& root) {
+      for (const StoredRun& r : waiting_) CopyIn(root, r.job_id);
+      if (table_hash_ == RunsHash()) return;
+      h5::Group campaign = root.OpenGroup("campaign");
+      if (campaign.Has("table")) campaign.Remove("table");
+      WriteTableGroup(campaign);
+    });
+    waiting_.clear();
+    return "";
+  } catch (const h5::FileLocked&) {
+    std::vector<StoredRun> runs = waiting_;
+    for (const auto& [id, status] : status_) runs.push_back({id, status});
+    std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
+    Rebuild(runs);
+    waiting_.clear();
+    return "a reader held the archive open: written whole under a new name, the reader keeps the old file";
+  }
+}
+
+void Archive::Update(double wait_seconds, const std::function<void(h5::Group& root)>& change) {
   // Written in place, so a failure cannot be undone here: a half-written archive is found and
   // rebuilt from the run files at the next start (Matches).
   try {
-    h5::File file = h5::File::OpenReadWrite(path_);
+    h5::File file = h5::File::OpenReadWrite(path_, wait_seconds);
     h5::Group root = file.Root();
     change(root);
     file.Close();
+  } catch (const h5::FileLocked&) {
+    throw;
   } catch (const std::exception& e) {
     throw StorageError(path_, StorageProblem(DirectoryOf(path_), e.what()));
   }

@@ -7,6 +7,15 @@
 // every time (about 4 KB then; the pooled PDFs make it larger). Runs are copied in as they are
 // stored; the table is written when the archive is rebuilt, when a campaign session ends or
 // stops, and at start-up when it does not show the stored runs (after a kill).
+//
+// Readers while a campaign runs: HDF5 locks a file for as long as a process holds it open, a
+// writer against everyone, a reader against writers. The master holds the archive for writing
+// only while it copies one run in (milliseconds); a reader that meets it retries (status, the
+// Python readers). A reader that holds the archive for longer (figures drawing, an h5py session)
+// would have kept the master out and, before, ended the campaign: now the stored runs wait,
+// safe in their run files, and go in with the next run that gets through; at the end of the
+// session, if a reader still holds it, the archive is written whole under a new name and
+// renamed over the old one, which the reader goes on reading undisturbed.
 #pragma once
 
 #include <functional>
@@ -26,20 +35,28 @@ std::size_t ImportArchive(const std::string& archive_path, const RunStore& store
 
 class Archive {
  public:
-  Archive(std::string path, const RunStore& store, const SweepDef& sweep);
+  // A copy waits up to reader_wait_seconds for a reader to close the archive before its run is
+  // left waiting: a reader such as `stickslip status` holds it for a fraction of a second.
+  Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds = 2.0);
 
   // Makes the archive hold exactly `runs`, the store's (RunStore::StoredRuns, scanned once by
   // the caller), with a table that shows them. Returns what was done, for the log.
   std::string Synchronize(const std::vector<StoredRun>& runs);
-  // Copies one newly stored run in; the table waits for WriteTable.
-  void Add(const std::string& job_id);
-  // Rewrites /campaign/table unless it already shows the archive's runs.
-  void WriteTable();
+  // Copies one newly stored run in, with any still waiting; the table waits for Complete.
+  // Returns false when a reader holds the archive: the run waits (see above).
+  bool Add(const StoredRun& run);
+  std::size_t waiting() const { return waiting_.size(); }
+  // Copies in the runs still waiting and rewrites /campaign/table unless it shows the runs
+  // already. Returns what was done when a reader held the archive, for the log; else "".
+  std::string Complete();
 
  private:
   bool Matches(const std::vector<StoredRun>& runs) const;
-  // Opens the archive for writing and applies `change`; any failure throws StorageError.
-  void Update(const std::function<void(h5::Group& root)>& change);
+  // Opens the archive for writing (waiting up to wait_seconds for readers) and applies `change`.
+  // Throws h5::FileLocked, having changed nothing, while a reader holds the archive; any other
+  // failure throws StorageError.
+  void Update(double wait_seconds, const std::function<void(h5::Group& root)>& change);
+  void CopyIn(h5::Group& root, const std::string& job_id);
   void Rebuild(const std::vector<StoredRun>& runs);
   void RememberStatistics(const std::string& job_id, const h5::Group& run);
   std::string RunsHash() const;
@@ -47,12 +64,14 @@ class Archive {
   void WriteTableGroup(h5::Group& campaign);
 
   std::string path_;
+  double reader_wait_seconds_;
   const RunStore& store_;
   const SweepDef& sweep_;
   std::map<std::string, RunStatistics> stats_;  // per stored run, for the table
   std::map<std::string, RunStatus> status_;
   std::string table_hash_;  // RunsHash() of the runs the archive's table shows
-  std::string last_added_;  // the run Add copied in last
+  std::string last_added_;  // the run copied in last
+  std::vector<StoredRun> waiting_;  // stored, not yet in the archive: a reader held it
 };
 
 }  // namespace ss

@@ -1,5 +1,7 @@
 // One campaign per archive at a time: an flock on ARCHIVE.lock, held for the whole campaign.
 // The kernel drops it when the process dies, even by SIGKILL, so a crash never leaves it stuck.
+// `stickslip status` asks whether it is held by trying for a shared lock for an instant, so a
+// campaign starting at that instant tries again for a second before it refuses.
 #pragma once
 
 #include <string>
@@ -17,5 +19,8 @@ class CampaignLock {
  private:
   int fd_ = -1;
 };
+
+// Whether a campaign holds the lock at `path` now (false when there is no lock file).
+bool CampaignLockHeld(const std::string& path);
 
 }  // namespace ss

@@ -1,5 +1,8 @@
 #include "campaign/store/checkpoint_file.h"
 
+#include <sys/stat.h>
+
+#include <ctime>
 #include <stdexcept>
 
 #include "campaign/store/atomic_file.h"
@@ -102,6 +105,22 @@ JobDef ReadCheckpointJob(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is not a readable checkpoint");
   h5::File file = h5::File::OpenReadOnly(path);
   return JobFromJson(ParseJsonText(file.Root().GetAttrString("job_json")));
+}
+
+std::optional<CheckpointProgress> ReadCheckpointProgress(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  try {
+    h5::File file = h5::File::OpenReadOnly(path);
+    const h5::Group root = file.Root();
+    CheckpointProgress progress;
+    progress.step = root.GetAttrInt("step");
+    progress.steps = JobFromJson(ParseJsonText(root.GetAttrString("job_json"))).steps;
+    progress.age_seconds = std::difftime(std::time(nullptr), st.st_mtime);
+    return progress;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem) {

@@ -17,6 +17,14 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
 // The job a checkpoint belongs to (its stored canonical JSON); throws if unreadable.
 JobDef ReadCheckpointJob(const std::string& path);
 
+// How far a job had got at a checkpoint, for `stickslip status`: from the file's root attributes
+// alone, not checked whole (the run that resumes from it checks it). Nothing if unreadable.
+struct CheckpointProgress {
+  std::int64_t step = 0, steps = 0;
+  double age_seconds = 0.0;  // since the file was written
+};
+std::optional<CheckpointProgress> ReadCheckpointProgress(const std::string& path);
+
 // The state in `path` if it is whole and belongs to `job`; otherwise nothing, and `problem`
 // says why (empty when the file is simply absent).
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem);

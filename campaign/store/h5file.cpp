@@ -7,10 +7,12 @@
 #include "campaign/store/h5_detail.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 #include <utility>
 
@@ -862,28 +864,46 @@ File File::Create(const std::string& path)
 	return File(id, path);
 }
 
-File File::OpenReadOnly(const std::string& path)
+namespace {
+
+// H5Fopen, tried again while another process holds the file locked, for up to wait_seconds.
+hid_t OpenExisting(const std::string& path, unsigned flags, double wait_seconds)
 {
 	SilenceErrorPrinting();
 	Owned access(CreateAccessList(), H5Pclose);
-	hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.Get());
-	if (id < 0)
+	const char* purpose = flags == H5F_ACC_RDWR ? "writing" : "reading";
+	const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_seconds);
+	for (;;)
 	{
-		Fail("cannot open file '" + path + "' for reading");
+		hid_t id = H5Fopen(path.c_str(), flags, access.Get());
+		if (id >= 0)
+		{
+			return id;
+		}
+		std::string reason = TakeReason();
+		if (reason.find("unable to lock") == std::string::npos)
+		{
+			throw std::runtime_error("h5: cannot open file '" + path + "' for " + purpose + reason);
+		}
+		if (std::chrono::steady_clock::now() >= deadline)
+		{
+			throw FileLocked("h5: cannot open file '" + path + "' for " + purpose +
+				": another process has it open" + (flags == H5F_ACC_RDWR ? "" : " for writing") + reason);
+		}
+		std::this_thread::sleep_for(std::chrono::milliseconds(50));
 	}
-	return File(id, path);
 }
 
-File File::OpenReadWrite(const std::string& path)
+} // namespace
+
+File File::OpenReadOnly(const std::string& path, double wait_seconds)
 {
-	SilenceErrorPrinting();
-	Owned access(CreateAccessList(), H5Pclose);
-	hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, access.Get());
-	if (id < 0)
-	{
-		Fail("cannot open file '" + path + "' for writing");
-	}
-	return File(id, path);
+	return File(OpenExisting(path, H5F_ACC_RDONLY, wait_seconds), path);
+}
+
+File File::OpenReadWrite(const std::string& path, double wait_seconds)
+{
+	return File(OpenExisting(path, H5F_ACC_RDWR, wait_seconds), path);
 }
 
 void File::Flush()

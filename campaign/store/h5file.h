@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,14 @@ private:
 	Id m_id = -1;
 };
 
+// HDF5 locks the files it opens: a writer keeps everyone else out, readers keep writers out,
+// each for as long as it holds the file open. Opening a file so held throws this.
+class FileLocked : public std::runtime_error
+{
+public:
+	using std::runtime_error::runtime_error;
+};
+
 // An open HDF5 file. Closing it (explicitly or by the destructor) also closes every group still
 // open in it, so once Close() returns the file is complete on disk (not fsynced) and a group
 // handle left over only throws.
@@ -129,8 +138,10 @@ class File
 {
 public:
 	static File Create(const std::string& path); // truncates an existing file
-	static File OpenReadOnly(const std::string& path);
-	static File OpenReadWrite(const std::string& path);
+	// While another process holds the file locked, these try again for up to wait_seconds, then
+	// throw FileLocked.
+	static File OpenReadOnly(const std::string& path, double wait_seconds = 0);
+	static File OpenReadWrite(const std::string& path, double wait_seconds = 0);
 
 	File(File&& other) noexcept;
 	File& operator=(File&& other) noexcept;

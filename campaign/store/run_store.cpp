@@ -57,6 +57,22 @@ std::vector<StoredRun> RunStore::StoredRuns() const {
   return runs;
 }
 
+std::vector<std::string> RunStore::CheckpointedJobs() const {
+  std::vector<std::string> ids;
+  DIR* dir = ::opendir(directory_.c_str());
+  if (!dir) return ids;
+  const std::string suffix = ".checkpoint.h5";
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.size() != 16 + suffix.size() || name.compare(16, suffix.size(), suffix) != 0) continue;
+    const std::string id = name.substr(0, 16);
+    if (!FileExists(PathOf(id))) ids.push_back(id);
+  }
+  ::closedir(dir);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 void RunStore::Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
                      const AnalysisDef& analysis) const {
   WriteRunFile(PathOf(JobId(job)), job, output, meta, analysis);

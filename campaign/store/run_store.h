@@ -30,6 +30,8 @@ class RunStore {
   // The runs with a valid run file, sorted by job id. Opens each file once: the whole-file check
   // reads the status in the same open. A campaign scans once at start-up and keeps the list.
   std::vector<StoredRun> StoredRuns() const;
+  // Jobs with a checkpoint and no run file yet (running, or stopped before they finished), sorted.
+  std::vector<std::string> CheckpointedJobs() const;
   // Runs the job's analysis and writes its file atomically. Never leaves a partial file.
   void Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
              const AnalysisDef& analysis) const;

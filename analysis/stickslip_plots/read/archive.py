@@ -1,5 +1,7 @@
 """Opening a stickslip file, and refusing clearly one written before what a reader needs."""
 
+import time
+
 import h5py
 
 
@@ -14,12 +16,22 @@ REGENERATE = ("the file was written by a stickslip older than this reader. Regen
               "run the job or campaign again")
 
 
-def open_file(path):
+# A running campaign's master holds the archive for writing while it copies a run in (well under
+# a second); HDF5's file lock then refuses readers, who wait it out rather than fail.
+WAIT_FOR_WRITER_SECONDS = 30.0
+
+
+def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
     """The file opened read-only, or ArchiveError naming the path and HDF5's complaint."""
-    try:
-        return h5py.File(path, "r")
-    except (OSError, ValueError) as error:
-        raise ArchiveError(f"cannot open {path}: {error}") from None
+    deadline = time.monotonic() + wait_seconds
+    while True:
+        try:
+            return h5py.File(path, "r")
+        except (OSError, ValueError) as error:
+            if "unable to lock file" in str(error) and time.monotonic() < deadline:
+                time.sleep(0.05)
+                continue
+            raise ArchiveError(f"cannot open {path}: {error}") from None
 
 
 def require(h5, names, what="file"):
