@@ -4,12 +4,14 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
 #include "campaign/store/checkpoint_file.h"
+#include "campaign/store/h5file.h"
 #include "campaign/exec/resumable_run.h"
 #include "campaign/exec/stop_request.h"
 #include "test_scenes.h"
@@ -125,6 +127,27 @@ TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
   // It resumed from .prev's step, not from the start (which would give the same result).
   EXPECT_NE(log.find("resuming from the checkpoint at step 500\n"), std::string::npos) << log;
   EXPECT_EQ(out->series.theta_intruder, RunJob(job_).series.theta_intruder);
+}
+
+// The bug: HDF5's file format checksums nothing, so one changed grain coordinate read back
+// without complaint and the run resumed from a state it never had. The state digest refuses it.
+TEST_F(CheckpointTest, AChangedValueIsFoundByTheDigestAndNeverResumedFrom) {
+  const std::string path = dir_ / "v.checkpoint.h5";
+  SaveAt(2, path);
+  std::string problem;
+  ASSERT_TRUE(ReadCheckpoint(path, job_, &problem)) << problem;
+  {
+    h5::File file = h5::File::OpenReadWrite(path);
+    h5::Group root = file.Root();
+    std::vector<float> grains = root.ReadFloats("grains");
+    const auto dims = root.DatasetDims("grains");
+    grains[6 * 7] = std::nextafter(grains[6 * 7], 1e9f);  // grain 7's x, by one ulp
+    root.Remove("grains");
+    root.WriteDataset("grains", grains, "d, rad, d/sqrt(d/g), rad/sqrt(d/g)", dims);
+    file.Close();
+  }
+  EXPECT_FALSE(ReadCheckpoint(path, job_, &problem));
+  EXPECT_NE(problem.find("does not match its state digest"), std::string::npos) << problem;
 }
 
 TEST_F(CheckpointTest, GarbageAndForeignCheckpointsAreNeverUsed) {

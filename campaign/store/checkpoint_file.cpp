@@ -10,6 +10,7 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
+#include "campaign/store/state_digest.h"
 #include "campaign/store/storage_error.h"
 
 namespace ss {
@@ -86,6 +87,7 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     root.SetAttr("step", state.world.step);
     root.SetAttr("theta_intruder", state.world.theta_intruder);
     root.SetAttr("wall_seconds", state.wall_seconds);
+    root.SetAttr("state_digest", StateDigest(state));
     root.WriteDataset("intruder", Flatten({state.world.intruder}), "d, rad, d/sqrt(d/g), rad/sqrt(d/g)", {1, 6});
     root.WriteDataset("grains", Flatten(state.world.grains), "d, rad, d/sqrt(d/g), rad/sqrt(d/g)",
                       {state.world.grains.size(), 6});
@@ -164,6 +166,11 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
       return std::nullopt;
     }
     state.world.intruder = intruder[0];
+    // Checkpoints written before the digest have none; they are checked as before.
+    if (root.HasAttr("state_digest") && root.GetAttrString("state_digest") != StateDigest(state)) {
+      *problem = path + " does not match its state digest (damaged)";
+      return std::nullopt;
+    }
     return state;
   } catch (const std::exception& e) {
     *problem = path + ": " + e.what();

@@ -1,7 +1,8 @@
 // A run's saved state on disk, beside its future run file: <id>.checkpoint.h5, the one before
 // kept as <id>.checkpoint.h5.prev. Each is written under a temporary name, fsynced and renamed,
-// so a checkpoint is whole or absent; a damaged one is reported and the older one (or the start)
-// is used instead — never a crash, never wrong data.
+// so a checkpoint is whole or absent; a damaged one (unreadable, or its values changed: see
+// state_digest.h) is reported and the older one (or the start) is used instead — never a crash,
+// never wrong data.
 #pragma once
 
 #include <optional>
