@@ -154,6 +154,25 @@ TEST_F(ArchiveTest, AStaleTableIsRewrittenAtStartUp) {
   EXPECT_EQ(file.Root().OpenGroup("campaign/table").ReadDoubles("n_done"), (std::vector<double>{2, 1}));
 }
 
+// Found writing the mutation test: an archive whose run had a series of the wrong type passed the
+// start-up check (its runs and statuses matched) and the campaign then exited 1 analysing it.
+TEST_F(ArchiveTest, AnArchiveWhoseRunsCannotBeAnalysedIsRebuilt) {
+  for (int i : {0, 1}) Store(sweep_.jobs[i]);
+  Archive(ArchivePath(), store_, sweep_).Synchronize(store_.StoredRuns());
+  const std::string series = "runs/" + JobId(sweep_.jobs[1]) + "/series";
+  {
+    h5::File file = h5::File::OpenReadWrite(ArchivePath());
+    h5::Group group = file.Root().OpenGroup(series);
+    group.Remove("time");
+    group.WriteDataset("time", std::vector<std::string>{"not", "numbers"}, "sqrt(d/g)");
+    file.Close();
+  }
+  Archive archive(ArchivePath(), store_, sweep_);
+  EXPECT_NE(archive.Synchronize(store_.StoredRuns()).find("rebuilt from 2 stored runs"), std::string::npos);
+  h5::File file = h5::File::OpenReadOnly(ArchivePath());
+  EXPECT_EQ(file.Root().OpenGroup(series).ReadDoubles("time").size(), 41u);
+}
+
 // A reader's shared lock, as HDF5 takes it for a file opened read-only (flock on its own open
 // file, so it holds against this process's own opens too).
 class ReaderLock {

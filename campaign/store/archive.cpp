@@ -55,22 +55,30 @@ std::string Archive::RunsHash() const {
   return Fnv1a64Hex(text);
 }
 
-std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
-  if (!Matches(runs)) {
-    Rebuild(runs);
-    return "archive missing or out of step with the run files: rebuilt from " +
-           std::to_string(stats_.size()) + " stored runs";
-  }
+bool Archive::RememberArchivedRuns() {
   stats_.clear();
   status_.clear();
-  {
+  table_hash_.clear();
+  try {
     h5::File file = h5::File::OpenReadOnly(path_);
     const h5::Group root = file.Root();
     const h5::Group runs_group = root.OpenGroup("runs");
     for (const std::string& id : runs_group.Children()) RememberStatistics(id, runs_group.OpenGroup(id));
-    table_hash_.clear();
     if (root.Has("campaign/table") && root.OpenGroup("campaign/table").HasAttr("runs_hash"))
       table_hash_ = root.OpenGroup("campaign/table").GetAttrString("runs_hash");
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
+  // An archive whose runs cannot be analysed (a series of the wrong type, say) is as damaged as
+  // an unreadable one: it was a campaign's exit 1, and is now rebuilt too.
+  if (!Matches(runs) || !RememberArchivedRuns()) {
+    Rebuild(runs);
+    return "archive missing, damaged or out of step with the run files: rebuilt from " +
+           std::to_string(stats_.size()) + " stored runs";
   }
   const bool stale = table_hash_ != RunsHash();
   const std::string note = Complete();

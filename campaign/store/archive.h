@@ -52,6 +52,8 @@ class Archive {
 
  private:
   bool Matches(const std::vector<StoredRun>& runs) const;
+  // Reads every archived run's statistics and the table's hash; false if any cannot be read.
+  bool RememberArchivedRuns();
   // Opens the archive for writing (waiting up to wait_seconds for readers) and applies `change`.
   // Throws h5::FileLocked, having changed nothing, while a reader holds the archive; any other
   // failure throws StorageError.
