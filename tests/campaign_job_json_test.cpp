@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
 
 namespace ss {
@@ -104,6 +105,22 @@ TEST(JobJson, EveryBadFieldIsRejectedByName) {
   EXPECT_NE(ProblemsWith("max_overlap", 0).find("max_overlap:"), std::string::npos);
   EXPECT_NE(ProblemsWith("cell", json{{"inner", {{"radius", -1}}}}).find("cell.inner"), std::string::npos);
   EXPECT_NE(ProblemsWith("cell", json{{"middle", 1}}).find("cell.middle: unknown key"), std::string::npos);
+}
+
+// The bug: an integer out of its field's range was converted anyway: 4294967297 velocity
+// iterations became 1, and 1e308 steps whatever the float-to-int conversion made of it.
+TEST(JobJson, IntegersOutOfRangeAreRefusedNotWrapped) {
+  EXPECT_NE(ProblemsWith("velocity_iterations", 4294967297LL).find("velocity_iterations: expected an integer"),
+            std::string::npos);
+  EXPECT_NE(ProblemsWith("steps", 1e308).find("steps: expected an integer"), std::string::npos);
+  EXPECT_NE(ProblemsWith("steps", json::parse("18446744073709551615")).find("steps: expected an integer"),
+            std::string::npos);
+  EXPECT_EQ(ProblemsWith("steps", 2000.0), "");  // a whole number written as a float is fine
+  EXPECT_EQ(JobFromJson(ValidJob()).steps, 1000);
+  std::vector<std::string> problems;
+  AnalysisFromJson(json{{"velocity_bins", 4294967297LL}}, problems);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].rfind("analysis.velocity_bins: expected an integer", 0), 0u) << problems[0];
 }
 
 TEST(JobJson, AllProblemsAreReportedAtOnce) {

@@ -2,6 +2,8 @@
 
 #include <type_traits>
 
+#include "campaign/spec/json_text.h"
+
 namespace ss {
 
 namespace {
@@ -38,9 +40,15 @@ AnalysisDef AnalysisFromJson(const nlohmann::json& j, std::vector<std::string>& 
   ForEachField(def, [&](const char* key, auto& value) {
     if (!j.contains(key)) return;
     const nlohmann::json& v = j.at(key);
-    constexpr bool is_int = std::is_integral_v<std::decay_t<decltype(value)>>;
-    if (is_int ? v.is_number_integer() : v.is_number())
-      value = v.get<std::decay_t<decltype(value)>>();
+    using Value = std::decay_t<decltype(value)>;
+    constexpr bool is_int = std::is_integral_v<Value>;
+    std::optional<Value> read;
+    if constexpr (is_int) {
+      if (v.is_number_integer()) read = WholeNumber<Value>(v);  // in range, or not at all
+    } else if (v.is_number()) {
+      read = v.get<Value>();
+    }
+    if (read) value = *read;
     else
       problems.push_back(std::string("analysis.") + key + ": expected " + (is_int ? "an integer" : "a number") +
                          ", got " + v.dump());

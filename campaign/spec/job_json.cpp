@@ -34,10 +34,8 @@ class FieldReader {
   template <typename Int>
   void Integer(const char* key, Int& out) {
     if (const json* v = Find(key)) {
-      if (v->is_number_integer()) out = v->get<Int>();
-      else if (v->is_number_float() && v->get<double>() == static_cast<double>(static_cast<Int>(v->get<double>())))
-        out = static_cast<Int>(v->get<double>());
-      else Wrong(key, "an integer");
+      if (const std::optional<Int> whole = WholeNumber<Int>(*v)) out = *whole;
+      else Wrong(key, "an integer (of at most " + std::to_string(std::numeric_limits<Int>::digits10) + " digits)");
     }
   }
   void Bool(const char* key, bool& out) {
