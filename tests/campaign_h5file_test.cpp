@@ -472,6 +472,22 @@ TEST_F(H5FileTest, IsReadableHdf5RejectsMissingEmptyGarbageAndTruncatedFiles)
 	EXPECT_TRUE(IsReadableHdf5(intact)); // checking does not change the file
 }
 
+// The bug (found by tests/mutation_test.py): a run file with a few flipped bytes crashed HDF5
+// 1.10.8 itself (SIGSEGV in H5HG_read) inside the whole-file check, and so the campaign that
+// scanned it. The check now reads in a child process, whose death means "damaged". Where HDF5
+// does not crash on this file, it is found damaged all the same.
+TEST_F(H5FileTest, AFileOnWhichHdf5CrashesIsDamagedNotACrash)
+{
+	const std::string path = std::string(STICKSLIP_SOURCE_DIR) + "/tests/data/run_file_that_crashes_hdf5.h5";
+	ASSERT_TRUE(fs::exists(path));
+	EXPECT_FALSE(IsReadableHdf5(path));
+	EXPECT_FALSE(IsReadableHdf5(path, [](const Group&) {}));
+	// And the checker goes on with the next file, in a new child.
+	const std::string good = PathFor("good.h5");
+	File::Create(good).Close();
+	EXPECT_TRUE(IsReadableHdf5(good));
+}
+
 TEST_F(H5FileTest, IsReadableHdf5FindsDamagedGroupsThatStillOpen)
 {
 	// Opening checks little beyond the superblock and the file size; a damaged group index is

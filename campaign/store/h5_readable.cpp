@@ -1,4 +1,5 @@
-// IsReadableHdf5: the whole-file check, which reads every group, attribute and dataset back.
+// IsReadableHdf5: the whole-file check, which reads every group, attribute and dataset back, in
+// the checker process (h5_check_process.cpp), then calls `then` in this one.
 #include <hdf5.h>
 
 #include <algorithm>
@@ -181,7 +182,10 @@ void ReadGroupTree(hid_t group, int depth)
 
 } // namespace
 
-bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then) noexcept
+namespace detail
+{
+
+bool ReadsWholeFile(const std::string& path) noexcept
 {
 	try
 	{
@@ -194,15 +198,38 @@ bool IsReadableHdf5(const std::string& path, const std::function<void(const Grou
 			return false;
 		}
 		ReadGroupTree(root.Get(), 0);
-		if (then)
+		return true;
+	}
+	catch (...)
+	{
+		H5Eclear2(H5E_DEFAULT);
+		return false;
+	}
+}
+
+} // namespace detail
+
+bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then) noexcept
+{
+	if (!CheckerReadsWholeFile(path))
+	{
+		return false;
+	}
+	if (!then)
+	{
+		return true;
+	}
+	try
+	{
+		SilenceErrorPrinting();
+		Owned access(CreateAccessList(), H5Pclose);
+		Owned file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.Get()), H5Fclose);
+		Group group(file.Valid() ? H5Gopen2(file.Get(), "/", H5P_DEFAULT) : -1);
+		if (group.m_id < 0)
 		{
-			Group group(H5Gopen2(file.Get(), "/", H5P_DEFAULT));
-			if (group.m_id < 0)
-			{
-				return false;
-			}
-			then(group);
+			return false;
 		}
+		then(group);
 		return true;
 	}
 	catch (...)

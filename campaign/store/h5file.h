@@ -21,11 +21,12 @@ using Id = std::int64_t;
 std::string LibraryVersion();
 
 // True if path is an HDF5 file in which every group, attribute and dataset can be read back.
-// False for a missing, empty, truncated or garbage file. Never throws and never prints.
-// It reads every byte of every dataset, so it costs about one full read of the file.
-// Call it on a file this process does not hold open: HDF5 would answer from its own cache.
-// With `then`, it also calls then(root) while the file is still open, so that a caller reads
-// what it needs (a run file's status) in the same open; if then throws, the answer is false.
+// False for a missing, empty, truncated or garbage file. Never throws, never prints, never
+// crashes: the read is done by a child process of this executable (h5_check_process.cpp),
+// because HDF5 1.10.8 itself crashes on some damaged files. It reads every byte of every
+// dataset, so it costs about one full read of the file.
+// With `then`, it then opens the file here and calls then(root), so that a caller reads what it
+// needs (a run file's status); if then throws, the answer is false.
 class Group;
 bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then = {}) noexcept;
 

@@ -27,8 +27,8 @@ class RunStore {
   std::string CheckpointPathOf(const std::string& job_id) const;
 
   void CreateDirectory() const;
-  // The runs with a valid run file, sorted by job id. Opens each file once: the whole-file check
-  // reads the status in the same open. A campaign scans once at start-up and keeps the list.
+  // The runs with a valid run file, sorted by job id: each file checked whole (in the checker
+  // process, h5file.h), then its status read. A campaign scans once at start-up and keeps it.
   std::vector<StoredRun> StoredRuns() const;
   // Jobs with a checkpoint and no run file yet (running, or stopped before they finished), sorted.
   std::vector<std::string> CheckpointedJobs() const;

@@ -1,0 +1,169 @@
+// The checker process: whole-file checks of HDF5 files that may be damaged, done by a child.
+//
+// Why a child: HDF5 1.10.8 is not safe on damaged files. The mutation test found byte flips that
+// crash it (SIGSEGV in H5HG_read, reading a string attribute through a damaged global heap)
+// inside the very check meant to find the damage, so a damaged run file or archive crashed a
+// campaign at start-up. A crash cannot be caught in-process (HDF5 holds its lock and its caches
+// are left half-updated), so the reading is done by a child, which may die: its death is the
+// answer "damaged", and a new child takes the next file.
+//
+// The child is this same executable (/proc/self/exe), started with STICKSLIP_HDF5_CHECKER set,
+// with a socket as its stdin and stdout. It never reaches main: the static initializer below
+// sees the variable and serves checks until its parent closes the socket (or dies), a path a
+// line in, "1" or "0" a line out. It is exec'd (posix_spawn), not forked, so it shares nothing
+// with an MPI process, whose memory a fork would copy, and it keeps none of the parent's files
+// open (an inherited descriptor would keep the parent's HDF5 file locks held). One child serves
+// a process for its whole life.
+#include <signal.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "campaign/store/h5_detail.h"
+
+extern char** environ;
+
+namespace ss::h5::detail {
+
+namespace {
+
+constexpr const char* kCheckerVariable = "STICKSLIP_HDF5_CHECKER";
+
+// The child's life: answer checks until the parent goes.
+[[noreturn]] void ServeChecks()
+{
+	const rlimit noCore{0, 0};
+	::setrlimit(RLIMIT_CORE, &noCore); // a crash here is an answer, not a core dump
+	std::string path;
+	char c;
+	while (::read(STDIN_FILENO, &c, 1) == 1)
+	{
+		if (c != '\n')
+		{
+			path += c;
+			continue;
+		}
+		const char* answer = ReadsWholeFile(path) ? "1\n" : "0\n";
+		if (::write(STDOUT_FILENO, answer, 2) != 2)
+		{
+			break;
+		}
+		path.clear();
+	}
+	::_exit(0);
+}
+
+// Before main, in every executable that links this file: a checker child never gets further.
+[[maybe_unused]] const bool g_isChecker = [] {
+	if (std::getenv(kCheckerVariable) != nullptr)
+	{
+		ServeChecks();
+	}
+	return false;
+}();
+
+// The parent's end: one child, started on first use and again after it died.
+class Checker
+{
+public:
+	~Checker() { Stop(); }
+
+	// The child's answer: 1 readable, 0 not (or it died reading), -1 no child could be started.
+	int Check(const std::string& path)
+	{
+		std::lock_guard<std::mutex> lock(m_mutex);
+		if (m_pid >= 0 && ::waitpid(m_pid, nullptr, WNOHANG) == m_pid) // killed meanwhile: not by this file
+		{
+			::close(m_socket);
+			m_pid = -1;
+		}
+		if (m_pid < 0 && !Start())
+		{
+			return -1;
+		}
+		const std::string line = path + "\n";
+		char answer[2] = {0, 0};
+		bool answered = ::send(m_socket, line.data(), line.size(), MSG_NOSIGNAL) == ssize_t(line.size()) &&
+			::recv(m_socket, answer, 2, MSG_WAITALL) == 2;
+		if (!answered) // it died on this file
+		{
+			Stop();
+			return 0;
+		}
+		return answer[0] == '1' ? 1 : 0;
+	}
+
+private:
+	bool Start()
+	{
+		int ends[2];
+		if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
+		{
+			return false;
+		}
+		std::vector<std::string> variables{std::string(kCheckerVariable) + "=1"};
+		for (char** v = environ; *v != nullptr; ++v)
+		{
+			variables.emplace_back(*v);
+		}
+		std::vector<char*> envp;
+		for (std::string& v : variables)
+		{
+			envp.push_back(v.data());
+		}
+		envp.push_back(nullptr);
+		char name[] = "stickslip-hdf5-checker";
+		char* argv[] = {name, nullptr};
+		posix_spawn_file_actions_t actions;
+		posix_spawn_file_actions_init(&actions);
+		posix_spawn_file_actions_adddup2(&actions, ends[1], STDIN_FILENO);
+		posix_spawn_file_actions_adddup2(&actions, ends[1], STDOUT_FILENO);
+		posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
+		pid_t pid = -1;
+		const int spawned = ::posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv, envp.data());
+		posix_spawn_file_actions_destroy(&actions);
+		::close(ends[1]);
+		if (spawned != 0)
+		{
+			::close(ends[0]);
+			return false;
+		}
+		m_pid = pid;
+		m_socket = ends[0];
+		return true;
+	}
+
+	void Stop()
+	{
+		if (m_pid < 0)
+		{
+			return;
+		}
+		::close(m_socket); // the child ends at end of input
+		::waitpid(m_pid, nullptr, 0);
+		m_pid = -1;
+		m_socket = -1;
+	}
+
+	std::mutex m_mutex;
+	pid_t m_pid = -1;
+	int m_socket = -1;
+};
+
+} // namespace
+
+bool CheckerReadsWholeFile(const std::string& path) noexcept
+{
+	static Checker checker;
+	const int answer = path.find('\n') == std::string::npos ? checker.Check(path) : -1;
+	return answer < 0 ? ReadsWholeFile(path) : answer == 1; // no child: check here, as before
+}
+
+} // namespace ss::h5::detail
