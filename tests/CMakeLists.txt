@@ -57,6 +57,9 @@ set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
 add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(full_disk PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 SKIP_RETURN_CODE 77
                      LABELS "integration;mpi")
+# A rank SIGKILLed mid-job: Open MPI ends the job naming it; the resume equals the reference.
+add_test(NAME lost_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_rank_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(lost_rank PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
 # status, h5py and the figures on a running campaign's archive; readers holding it open.
 add_test(NAME live_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_readers_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(live_readers PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")

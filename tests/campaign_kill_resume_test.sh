@@ -33,25 +33,15 @@ root=$(mktemp -d /tmp/campaign_kill.XXXXXX)
 cp "$1" "$root/stickslip" || exit 1
 bin=$root/stickslip
 pid=""  # the campaign running now, if any
-# Every process left in a session this script started, killed by pid (a session's id is the pid
-# of its first process, here the setsid'd mpirun).
-session_pids() { ps -eo pid=,sid=,stat= | awk -v s="$1" '$2 == s && $1 != s && $3 !~ /^Z/ {print $1}'; }
-kill_session() {  # kill_session SID [PIDS listed beforehand, so that the kill goes out at once]
-  local sid=$1 left
-  shift
-  kill -KILL "$sid" "$@" $( (($#)) || session_pids "$sid") 2>/dev/null
-  wait "$sid" 2>/dev/null
-  [[ $sid == "$pid" ]] && pid=""
-  for _ in $(seq 100); do  # a rank forked while the kill went out is killed on the next round
-    left=$(session_pids "$sid")
-    [[ -z $left ]] && return 0
-    kill -KILL $left 2>/dev/null
-    sleep 0.05
-  done
-  echo "WARNING: processes of session $sid survived SIGKILL: $(session_pids "$sid")"
+source "$here/session_kill.sh"
+# kill_campaign SID [PIDS]: kill_session, and forget the campaign if it was the one running.
+kill_campaign() {
+  kill_session "$@"
+  [[ $1 == "$pid" ]] && pid=""
+  return 0
 }
 cleanup() {
-  [[ -n $pid ]] && kill_session "$pid" > /dev/null
+  [[ -n $pid ]] && kill_campaign "$pid" > /dev/null
   if [[ ${KEEP:-0} == 1 ]]; then echo "kept $root"; else rm -rf "$root"; fi
 }
 trap cleanup EXIT
@@ -178,7 +168,7 @@ for trial in $(seq 12); do
   start_campaign "round $round, trial $trial"
   slept=$(random_sleep 200 3000)
   if alive "$pid"; then
-    kill_session "$pid"
+    kill_campaign "$pid"
     check_archive
     kills=$((kills + 1))
     if (($(stored_count) < n_jobs)); then mid=$((mid + 1)) where="mid-campaign"; else where="after the last job"; fi
@@ -214,14 +204,14 @@ for trial in $(seq 6); do
     done
   fi
   if ((!appeared)); then
-    if alive "$pid"; then kill_session "$pid"; kills=$((kills + 1)); else ended_by_itself "archive kill $trial"; fi
+    if alive "$pid"; then kill_campaign "$pid"; kills=$((kills + 1)); else ended_by_itself "archive kill $trial"; fi
     problem "archive kill $trial: the run file or archive change it waits for never came"
     continue
   fi
   if ((trial <= 4)); then slept=$(random_sleep 50 500) trigger="a run file appeared"
   else slept=$(random_sleep 0 20) trigger="the archive changed"; fi
   if alive "$pid"; then
-    kill_session "$pid" "${ranks[@]}"
+    kill_campaign "$pid" "${ranks[@]}"
     check_archive
     kills=$((kills + 1)) archive_kills=$((archive_kills + 1))
     (($(stored_count) < n_jobs)) && mid=$((mid + 1))
@@ -279,12 +269,12 @@ for trial in $(seq 6); do
   done
   slept=$(random_sleep 0 1000)
   if ((changed)) && alive "$pid"; then
-    kill_session "$pid"
+    kill_campaign "$pid"
     kills=$((kills + 1)) checkpoint_kills=$((checkpoint_kills + 1)) mid=$((mid + 1))
     echo "checkpoint kill $trial: ${slept} s after a checkpoint changed; run files $before -> $(stored_count)," \
          "checkpoint files $(ls "$work/a.h5.runs" | grep -c checkpoint)"
   elif alive "$pid"; then
-    kill_session "$pid"
+    kill_campaign "$pid"
     problem "checkpoint kill $trial: no checkpoint was written"
   else
     ended_by_itself "checkpoint kill $trial"

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# A lost rank (README, "A lost rank"): one rank of an mpirun campaign is SIGKILLed mid-job, with
+# every rank running a job and saving checkpoints. Open MPI then ends the whole job: mpirun
+# must exit non-zero with a message naming the lost rank, leave no rank running, and every run
+# file stored before must be intact; the same command then resumes, and the archive equals an
+# uninterrupted campaign's bit for bit. Once for a worker (rank 2), once for the master (rank 0).
+#
+#   tests/lost_rank_test.sh BUILD/stickslip
+#
+# Prints how long Open MPI took from the kill to mpirun's exit (not asserted: a hang fails after
+# 120 s). KEEP=1 keeps the temporary folder.
+set -uo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+python=/usr/bin/python3
+compare=("$python" "$here/compare_archives.py")
+root=$(mktemp -d /tmp/lost_rank.XXXXXX)
+cp "$1" "$root/stickslip" || exit 1
+bin=$root/stickslip
+source "$here/session_kill.sh"
+sid=""
+cleanup() {
+  [[ -n $sid ]] && kill_session "$sid" > /dev/null
+  if [[ ${KEEP:-0} == 1 ]]; then echo "kept $root"; else rm -rf "$root"; fi
+}
+trap cleanup EXIT
+mpirun=(mpirun -np 3 --oversubscribe)
+[[ $(id -u) == 0 ]] && mpirun+=(--allow-run-as-root)
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+
+# 6 jobs of about 2.5 s with save points every 1000 steps.
+cat > "$root/sweep.json" <<'JSON'
+{"name": "lost-rank", "seeds": [1, 2, 3],
+ "defaults": {"phi": 0.7, "steps": 30000, "save_interval": 1000, "velocity_iterations": 10, "position_iterations": 5,
+   "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
+            "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
+ "grids": [{"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8}],
+ "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5}}
+JSON
+"${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 \
+  || { tail "$root/ref.log"; echo "FAIL: the reference campaign failed"; exit 1; }
+checkpoints() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.checkpoint\.h5$'; }
+stored() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
+
+for victim in 2 0; do
+  dir=$root/rank$victim
+  mkdir -p "$dir"
+  log=$dir/campaign.log
+  setsid "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$dir/a.h5" --checkpoint-seconds 0.2 > "$log" 2>&1 &
+  sid=$!
+  # Mid-job on every rank, with runs stored before: a run file, and three jobs with a checkpoint.
+  ready() { (($(checkpoints "$dir/a.h5.runs") >= 3 && $(stored "$dir/a.h5.runs") >= 1)); }
+  for _ in $(seq 1200); do
+    ready && break
+    kill -0 $sid 2>/dev/null || break
+    sleep 0.05
+  done
+  ready || { fail "rank $victim: never a stored run with every rank mid-job"; continue; }
+  target=$(rank_pid $sid $victim) || { fail "rank $victim: no process of that rank found"; continue; }
+  stored_before=$(stored "$dir/a.h5.runs")
+  t0=$(date +%s.%N)
+  kill -KILL "$target"
+  rc=0
+  timeout 120 tail --pid=$sid -s 0.05 -f /dev/null || fail "rank $victim: mpirun had not ended 120 s after the kill"
+  wait $sid || rc=$?
+  t1=$(date +%s.%N)
+  left=$(session_pids $sid)
+  [[ -z $left ]] || { fail "rank $victim: processes left running after mpirun exited: $left"; kill_session $sid > /dev/null; }
+  sid=""
+  printf -- "--- rank %s SIGKILLed (pid %s, %s run file(s) stored): mpirun exited %s after %.1f s\n" \
+    "$victim" "$target" "$stored_before" "$rc" "$(echo "$t1 - $t0" | bc)"
+  grep -vE ' progress \[|^ *$|^-+$' "$log" | tail -n +3 | sed 's/^/    /'
+  ((rc != 0)) || fail "rank $victim: mpirun exited 0 after a rank was lost"
+  grep -qE "process rank $victim with PID [0-9]+ on node .* exited on signal 9" "$log" \
+    || fail "rank $victim: no message naming the lost rank $victim"
+  for f in "$dir"/a.h5.runs/*.h5; do
+    [[ $f == *.checkpoint.h5 ]] && continue
+    "${compare[@]}" --single "$f" "$root/ref.h5" > /dev/null || fail "rank $victim: stored run $f damaged or different"
+  done
+  "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$dir/a.h5" > "$dir/resume.log" 2>&1 \
+    || fail "rank $victim: the resume failed: $(tail -3 "$dir/resume.log")"
+  echo "    resumed: $(grep -oE '[0-9]+ stored, [0-9]+ to run' "$dir/resume.log"), $(grep -c 'resuming from the checkpoint' "$dir/resume.log") job(s) from a checkpoint"
+  "${compare[@]}" --campaign "$root/ref.h5" "$dir/a.h5" || fail "rank $victim: the resumed archive differs from the reference"
+done
+
+if ((failures)); then
+  echo "FAIL: $failures problem(s)"
+  exit 1
+fi
+echo "PASS: a lost worker and a lost master each ended the mpirun job naming the rank; both resumed to the reference"
