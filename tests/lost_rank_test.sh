@@ -68,7 +68,11 @@ for victim in 2 0; do
   timeout 120 tail --pid=$sid -s 0.05 -f /dev/null || fail "rank $victim: mpirun had not ended 120 s after the kill"
   wait $sid || rc=$?
   t1=$(date +%s.%N)
-  left=$(session_pids $sid)
+  for _ in $(seq 40); do  # a rank's checker process ends as its socket closes
+    left=$(session_pids $sid)
+    [[ -z $left ]] && break
+    sleep 0.05
+  done
   [[ -z $left ]] || { fail "rank $victim: processes left running after mpirun exited: $left"; kill_session $sid > /dev/null; }
   sid=""
   printf -- "--- rank %s SIGKILLed (pid %s, %s run file(s) stored): mpirun exited %s after %.1f s\n" \
