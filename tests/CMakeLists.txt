@@ -60,6 +60,10 @@ set_tests_properties(full_disk PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS
 # A rank SIGKILLed mid-job: Open MPI ends the job naming it; the resume equals the reference.
 add_test(NAME lost_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_rank_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(lost_rank PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
+# The soak's short form (tests/soak.sh KILLS runs the long one by hand): one campaign killed,
+# every process at once, 8 times, then equal to one never killed.
+add_test(NAME soak_short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:stickslip> 8)
+set_tests_properties(soak_short PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 3 LABELS "slow;mpi")
 # status, h5py and the figures on a running campaign's archive; readers holding it open.
 add_test(NAME live_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_readers_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(live_readers PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
