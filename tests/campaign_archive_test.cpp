@@ -173,6 +173,31 @@ TEST_F(ArchiveTest, AnArchiveWhoseRunsCannotBeAnalysedIsRebuilt) {
   EXPECT_EQ(file.Root().OpenGroup(series).ReadDoubles("time").size(), 41u);
 }
 
+// The bug (found by tests/mutation_test.py): a run file whose values or types were changed still
+// read back whole, was counted stored, and went into the archive as it was. Its content digest
+// no longer matches: the job runs again, and an archive copy so changed is rebuilt.
+TEST_F(ArchiveTest, ARunWhoseContentChangedIsRerunAndItsArchiveCopyRebuilt) {
+  for (int i : {0, 1}) Store(sweep_.jobs[i]);
+  Archive(ArchivePath(), store_, sweep_).Synchronize(store_.StoredRuns());
+  const std::string id = JobId(sweep_.jobs[1]);
+  const auto change_a_value = [&](const std::string& path) {
+    h5::File file = h5::File::OpenReadWrite(path);
+    h5::Group series = file.Root().OpenGroup("runs/" + id + "/series");
+    std::vector<double> force = series.ReadDoubles("spring_force");
+    force[5] += 1.0;
+    series.Remove("spring_force");
+    series.WriteDataset("spring_force", force, "m g");
+    file.Close();
+  };
+  change_a_value(ArchivePath());
+  Archive archive(ArchivePath(), store_, sweep_);
+  EXPECT_NE(archive.Synchronize(store_.StoredRuns()).find("rebuilt from 2 stored runs"), std::string::npos);
+  change_a_value(store_.PathOf(id));
+  const std::vector<StoredRun> stored = store_.StoredRuns();
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored[0].job_id, JobId(sweep_.jobs[0]));
+}
+
 // A reader's shared lock, as HDF5 takes it for a file opened read-only (flock on its own open
 // file, so it holds against this process's own opens too).
 class ReaderLock {
@@ -245,6 +270,7 @@ TEST_F(ArchiveTest, RunsStoredBeforePointIdsGetThemInTheArchive) {
     h5::Group run = file.Root().OpenGroup("runs/" + JobId(sweep_.jobs[0]));
     run.RemoveAttr("point_id");
     run.RemoveAttr("reason_code");
+    run.RemoveAttr("content_digest");  // nor had runs of then a digest
   }
   Archive archive(ArchivePath(), store_, sweep_);
   archive.Synchronize(store_.StoredRuns());

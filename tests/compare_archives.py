@@ -12,7 +12,8 @@ Options:
 Two archives are equal when they hold exactly the same set of run ids and, for every run:
   - the same attributes with the same values (status, reason, job_json and every parameter),
     except the metadata that legitimately differs between two executions of the same job
-    (host, rank, start_time, end_time, wall_seconds, steps_per_second);
+    (host, rank, start_time, end_time, wall_seconds, steps_per_second) and the run's
+    content_digest, which covers them;
   - bit-for-bit equal datasets (dtype, shape and bytes) under series/, snapshots/ and analysis/,
     with equal dataset attributes (unit);
   - equal analysis/ attributes, NaN equal to NaN.
@@ -25,7 +26,8 @@ import sys
 import h5py
 import numpy as np
 
-VOLATILE_RUN_ATTRS = {"host", "rank", "start_time", "end_time", "wall_seconds", "steps_per_second"}
+VOLATILE_RUN_ATTRS = {"host", "rank", "start_time", "end_time", "wall_seconds", "steps_per_second",
+                      "content_digest"}  # the run's checksum, which covers the metadata above too
 RUN_SUBGROUPS = ("series", "snapshots", "analysis")
 MAX_REPORTED = 25
 

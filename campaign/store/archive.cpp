@@ -26,7 +26,8 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
     h5::File file = h5::File::OpenReadOnly(path_);
     h5::Group root = file.Root();
     if (!root.Has("campaign/jobs") || !root.Has("runs")) return false;  // no jobs: an older layout
-    if (root.OpenGroup("campaign").GetAttrString("sweep_hash") != sweep_.hash) return false;
+    const h5::Group campaign = root.OpenGroup("campaign");
+    if (campaign.GetAttrString("sweep_hash") != sweep_.hash || !ContentDigestMatches(campaign)) return false;
     h5::Group runs = root.OpenGroup("runs");
     std::set<std::string> in_archive;
     for (const std::string& id : runs.Children()) in_archive.insert(id);
@@ -35,7 +36,8 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
       in_store.insert(s.job_id);
       if (!in_archive.count(s.job_id)) return false;
       h5::Group run = runs.OpenGroup(s.job_id);
-      if (!run.HasAttr("status") || run.GetAttrString("status") != ToString(s.status) || !run.Has("analysis"))
+      if (!run.HasAttr("status") || run.GetAttrString("status") != ToString(s.status) || !run.Has("analysis") ||
+          !ContentDigestMatches(run))
         return false;
     }
     return in_archive == in_store;
@@ -321,6 +323,7 @@ void Archive::WriteTableGroup(h5::Group& campaign) {
   table.WriteDataset("force_pdf_edges", force.edges, "m g");
   table_hash_ = RunsHash();
   table.SetAttr("runs_hash", table_hash_);
+  WriteContentDigest(campaign);  // the table and the planned jobs, checked as the runs are
 }
 
 }  // namespace ss

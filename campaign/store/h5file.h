@@ -113,6 +113,11 @@ public:
 	std::vector<std::uint64_t> DatasetDims(const std::string& name) const;
 	std::string DatasetUnit(const std::string& name) const;
 
+	// FNV-1a 64 (16 hex digits) of everything below this group: the names, types, shapes and
+	// values of every attribute and dataset, except this group's attribute `except_attribute`.
+	// The same content gives the same digest however it is stored (h5_digest.cpp).
+	std::string ContentDigest(const std::string& except_attribute = "") const;
+
 	// This group's path in the file, e.g. "/runs/abc".
 	std::string Path() const;
 

@@ -181,7 +181,20 @@ RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
 RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
   const RunStatistics stats = AnalyzeSeries(run, def);
   WriteAnalysis(run, stats, def);
+  WriteContentDigest(run);
   return stats;
+}
+
+namespace {
+
+const char* const kContentDigest = "content_digest";
+
+}  // namespace
+
+void WriteContentDigest(h5::Group& run) { run.SetAttr(kContentDigest, run.ContentDigest(kContentDigest)); }
+
+bool ContentDigestMatches(const h5::Group& run) {
+  return !run.HasAttr(kContentDigest) || run.GetAttrString(kContentDigest) == run.ContentDigest(kContentDigest);
 }
 
 RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,

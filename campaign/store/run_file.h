@@ -39,9 +39,18 @@ Snapshots ReadSnapshotsGroup(const h5::Group& parent);
 // Replaces the run's analysis/ group with these statistics.
 void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef& def);
 
+// A run's own checksum, its attribute content_digest: the ContentDigest of its group (all but the
+// digest itself), written last. Why: HDF5's default file format checksums nothing, so a run file
+// whose values or types were changed (a flipped bit, a script writing into it) still read back
+// as whole, and it was counted stored and copied into the archive as it was. Checked when run
+// files and the archive are read at start-up; a run stored before the digest has none. The
+// archive's /campaign group (the planned jobs and the table) carries one the same way.
+void WriteContentDigest(h5::Group& run);
+bool ContentDigestMatches(const h5::Group& run);  // true also for a run without one
+
 // Analyses a stored run's series without writing anything.
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
-// Analyses a stored run's series and stores the result next to it.
+// Analyses a stored run's series and stores the result next to it, with a new content digest.
 RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
 
 // A whole single-run file, written to a temporary name, fsynced and renamed: whole or absent.

@@ -36,7 +36,7 @@ std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::str
     const std::string run_path = "runs/" + job_id;
     if (!root.Has(run_path)) return;
     const h5::Group run = root.OpenGroup(run_path);
-    if (run.HasAttr("status") && run.Has("series") && run.Has("analysis"))
+    if (run.HasAttr("status") && run.Has("series") && run.Has("analysis") && ContentDigestMatches(run))
       status = ParseRunStatus(run.GetAttrString("status"));
   });
   return readable ? status : std::nullopt;
