@@ -57,6 +57,10 @@ set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
 add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(full_disk PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 SKIP_RETURN_CODE 77
                      LABELS "integration;mpi")
+# Random mutations of job, sweep and analysis JSON and damage to run files, archives and
+# checkpoints: no crash, a message or a promised recovery. Seeded (printed), at most 75 s of cases.
+add_test(NAME mutation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.py $<TARGET_FILE:stickslip>)
+set_tests_properties(mutation PROPERTIES TIMEOUT 300 LABELS integration)
 # A rank SIGKILLed mid-job: Open MPI ends the job naming it; the resume equals the reference.
 add_test(NAME lost_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_rank_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(lost_rank PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
