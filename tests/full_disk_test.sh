@@ -13,18 +13,10 @@
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-python=/usr/bin/python3
-compare=("$python" "$here/compare_archives.py")
-root=$(mktemp -d /tmp/full_disk.XXXXXX)
-cp "$1" "$root/stickslip" || exit 1
-bin=$root/stickslip
+source "$here/fault_test_helpers.sh"
+fault_test_setup "$1" full_disk
 mounts=()  # innermost last
-cleanup() {
-  local i
-  for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do umount "${mounts[i]}" 2>/dev/null; done
-  if [[ ${KEEP:-0} == 1 ]]; then echo "kept $root"; else rm -rf "$root"; fi
-}
-trap cleanup EXIT
+at_exit() { local i; for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do umount "${mounts[i]}" 2>/dev/null; done; }
 
 # mount_tmpfs DIR SIZE: a tmpfs of SIZE (mount's units: 150k, 20m) on DIR, created if need be.
 mount_tmpfs() {
@@ -39,28 +31,10 @@ if ! mount_tmpfs "$root/probe" 1m 2> "$root/probe.err"; then
   exit 77
 fi
 
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-
-cell='"cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
-               "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}'
 # 8 jobs of about a second; the long ones have save points every 1000 steps for checkpoints.
-cat > "$root/short.json" <<JSON
-{"name": "full-disk", "seeds": [1, 2],
- "defaults": {"phi": 0.7, "steps": 10000, "velocity_iterations": 10, "position_iterations": 5, $cell},
- "grids": [{"mu_d_pb": [0.2, 0.3], "mu_s_pb": [0.5, 0.8]}],
- "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5}}
-JSON
-cat > "$root/long.json" <<JSON
-{"name": "full-disk-checkpoints", "seeds": [1, 2],
- "defaults": {"phi": 0.7, "steps": 30000, "save_interval": 1000, "velocity_iterations": 10, "position_iterations": 5, $cell},
- "grids": [{"mu_d_pb": 0.2, "mu_s_pb": [0.5, 0.8]}],
- "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5}}
-JSON
-mpirun=(mpirun -np 3 --oversubscribe --allow-run-as-root)
+small_cell_sweep "$root/short.json" full-disk '"steps": 10000' '"mu_d_pb": [0.2, 0.3], "mu_s_pb": [0.5, 0.8]'
+small_cell_sweep "$root/long.json" full-disk-checkpoints '"steps": 30000, "save_interval": 1000' \
+  '"mu_d_pb": 0.2, "mu_s_pb": [0.5, 0.8]'
 for sweep in short long; do
   "$bin" campaign "$root/$sweep.json" -o "$root/ref-$sweep.h5" > "$root/ref-$sweep.log" 2>&1 \
     || { tail "$root/ref-$sweep.log"; echo "FAIL: the reference campaign of $sweep.json failed"; exit 1; }
@@ -125,7 +99,8 @@ mount -o remount,size=20m "$d" && resume archive short "$d"
 d=$root/readonly
 mount_tmpfs "$d" 20m || exit 1
 cp -a "$root/ref-short.h5" "$d/a.h5" && cp -a "$root/ref-short.h5.runs" "$d/a.h5.runs" && mkdir "$d/empty"
-sed 's/"seeds": \[1, 2\]/"seeds": [1, 2, 3]/' "$root/short.json" > "$root/extended.json"  # 4 more jobs to run
+small_cell_sweep "$root/extended.json" full-disk '"steps": 10000' '"mu_d_pb": [0.2, 0.3], "mu_s_pb": [0.5, 0.8]' \
+  '[1, 2, 3]'  # 4 more jobs to run
 before=$(cd "$d" && find . -printf '%p %s %T@\n' | sort && find . -type f -exec md5sum {} + | sort -k2)
 mount -o remount,ro "$d"
 for target in a.h5 empty/a.h5; do
@@ -140,9 +115,4 @@ mount -o remount,rw "$d"
 after=$(cd "$d" && find . -printf '%p %s %T@\n' | sort && find . -type f -exec md5sum {} + | sort -k2)
 [[ $after == "$before" ]] || fail "read-only: files changed: $(diff <(echo "$before") <(echo "$after") | head -5)"
 
-if ((failures)); then
-  echo "FAIL: $failures problem(s)"
-  exit 1
-fi
-echo "PASS: a full disk while writing a run file, a checkpoint and the archive stopped each campaign with exit 4" \
-     "and resumed to the reference; a read-only folder was refused untouched"
+fault_test_end "PASS: a full disk while writing a run file, a checkpoint and the archive stopped each campaign with exit 4 and resumed to the reference; a read-only folder was refused untouched"

@@ -12,34 +12,15 @@
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-python=/usr/bin/python3
-compare=("$python" "$here/compare_archives.py")
-root=$(mktemp -d /tmp/live_readers.XXXXXX)
-cp "$1" "$root/stickslip" || exit 1
-bin=$root/stickslip
+source "$here/fault_test_helpers.sh"
+fault_test_setup "$1" live_readers
 pids=()  # background processes of this script, killed at the end if still there
-cleanup() {
-  local p
-  for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done
-  if [[ ${KEEP:-0} == 1 ]]; then echo "kept $root"; else rm -rf "$root"; fi
-}
-trap cleanup EXIT
+at_exit() { local p; for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; }
 export PYTHONPATH=$here/../analysis
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
 
 # 6 jobs of about 2 s, with save points every 1000 steps (checkpoints every 0.3 s below).
-cat > "$root/sweep.json" <<'JSON'
-{"name": "live-readers", "seeds": [1, 2, 3],
- "defaults": {"phi": 0.7, "steps": 30000, "save_interval": 1000, "velocity_iterations": 10, "position_iterations": 5,
-   "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
-            "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
- "grids": [{"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8}],
- "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5}}
-JSON
+small_cell_sweep "$root/sweep.json" live-readers '"steps": 30000, "save_interval": 1000' \
+  '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3]'
 "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 || { tail "$root/ref.log"; exit 1; }
 stored() { ls "$1.runs" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
 alive() { kill -0 "$1" 2>/dev/null; }
@@ -64,7 +45,7 @@ wait_for_file() { for _ in $(seq 600); do [[ -e $1 ]] && return 0; sleep 0.05; d
 
 # 1. An mpirun campaign, read all the while; one h5py reader holds it while two runs are stored.
 a=$root/a.h5
-mpirun -np 3 --oversubscribe --allow-run-as-root "$bin" campaign "$root/sweep.json" -o "$a" --checkpoint-seconds 0.3 \
+"${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$a" --checkpoint-seconds 0.3 \
   > "$root/a.log" 2>&1 &
 campaign=$!
 pids+=($campaign)
@@ -127,8 +108,4 @@ grep -v ' progress \[' "$root/b.log" | sed 's/^/    /'
 grep -q "written whole under a new name" "$root/b.log" || fail "the archive was not written anew for a reader holding on"
 "${compare[@]}" --campaign "$root/ref.h5" "$b" || fail "campaign 2 differs from the reference"
 
-if ((failures)); then
-  echo "FAIL: $failures problem(s)"
-  exit 1
-fi
-echo "PASS: status, h5py and figures read the running campaign; readers holding the archive never stopped it"
+fault_test_end "PASS: status, h5py and figures read the running campaign; readers holding the archive never stopped it"

@@ -12,35 +12,15 @@
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-python=/usr/bin/python3
-compare=("$python" "$here/compare_archives.py")
-root=$(mktemp -d /tmp/lost_rank.XXXXXX)
-cp "$1" "$root/stickslip" || exit 1
-bin=$root/stickslip
+source "$here/fault_test_helpers.sh"
 source "$here/session_kill.sh"
+fault_test_setup "$1" lost_rank
 sid=""
-cleanup() {
-  [[ -n $sid ]] && kill_session "$sid" > /dev/null
-  if [[ ${KEEP:-0} == 1 ]]; then echo "kept $root"; else rm -rf "$root"; fi
-}
-trap cleanup EXIT
-mpirun=(mpirun -np 3 --oversubscribe)
-[[ $(id -u) == 0 ]] && mpirun+=(--allow-run-as-root)
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+at_exit() { [[ -n $sid ]] && kill_session "$sid" > /dev/null; }
 
 # 6 jobs of about 2.5 s with save points every 1000 steps.
-cat > "$root/sweep.json" <<'JSON'
-{"name": "lost-rank", "seeds": [1, 2, 3],
- "defaults": {"phi": 0.7, "steps": 30000, "save_interval": 1000, "velocity_iterations": 10, "position_iterations": 5,
-   "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
-            "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
- "grids": [{"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8}],
- "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5}}
-JSON
+small_cell_sweep "$root/sweep.json" lost-rank '"steps": 30000, "save_interval": 1000' \
+  '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3]'
 "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 \
   || { tail "$root/ref.log"; echo "FAIL: the reference campaign failed"; exit 1; }
 checkpoints() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.checkpoint\.h5$'; }
@@ -91,8 +71,4 @@ for victim in 2 0; do
   "${compare[@]}" --campaign "$root/ref.h5" "$dir/a.h5" || fail "rank $victim: the resumed archive differs from the reference"
 done
 
-if ((failures)); then
-  echo "FAIL: $failures problem(s)"
-  exit 1
-fi
-echo "PASS: a lost worker and a lost master each ended the mpirun job naming the rank; both resumed to the reference"
+fault_test_end "PASS: a lost worker and a lost master each ended the mpirun job naming the rank; both resumed to the reference"

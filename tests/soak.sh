@@ -16,23 +16,15 @@
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-python=/usr/bin/python3
+source "$here/fault_test_helpers.sh"
+source "$here/session_kill.sh"
 kills_wanted=${2:-50}
 seed=${SOAK_SEED:-$(($(date +%s%N) / 1000 % 32768))}
 RANDOM=$seed
 echo "soak: $kills_wanted kills, random seed $seed (SOAK_SEED=$seed repeats the sleeps)"
-root=$(mktemp -d /tmp/soak.XXXXXX)
-cp "$1" "$root/stickslip" || exit 1
-bin=$root/stickslip
-source "$here/session_kill.sh"
+fault_test_setup "$1" soak
 sid=""
-cleanup() {
-  [[ -n $sid ]] && kill_session "$sid" > /dev/null
-  if [[ ${KEEP:-0} == 1 ]]; then echo "kept $root"; else rm -rf "$root"; fi
-}
-trap cleanup EXIT
-mpirun=(mpirun -np 3 --oversubscribe)
-[[ $(id -u) == 0 ]] && mpirun+=(--allow-run-as-root)
+at_exit() { [[ -n $sid ]] && kill_session "$sid" > /dev/null; }
 
 # Long enough that the kills come before the end (a kill and restart lets the ranks make about
 # 8000 steps of progress here), short enough that jobs finish and are stored between kills.
@@ -56,17 +48,13 @@ work=$root/work
 stored() { ls "$work/a.h5.runs" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
 # What changes on disk when the campaign writes something: names, sizes and times.
 disk_stamp() { ls -l --time-style=+%s.%N "$work" "$work/a.h5.runs" 2>/dev/null | md5sum; }
-failures=0 kills=0 rounds=0 ended=0 resumed=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+kills=0 rounds=0 ended=0 resumed=0
 finish_round() {
   rounds=$((rounds + 1))
   "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$work/a.h5" > "$root/final.log" 2>&1 \
     || fail "round $rounds: the campaign to completion failed: $(tail -3 "$root/final.log")"
   resumed=$((resumed + $(grep -c "resuming from the checkpoint" "$root/final.log")))
-  "$python" "$here/compare_archives.py" --campaign "$root/ref.h5" "$work/a.h5" \
+  "${compare[@]}" --campaign "$root/ref.h5" "$work/a.h5" \
     || fail "round $rounds: the archive differs from the uninterrupted campaign's"
   h5dump -H "$work/a.h5" > /dev/null 2>&1 || fail "round $rounds: h5dump cannot read the archive"
   leftover=$(find "$work" -name '*.tmp.*' -o -name '*.checkpoint.h5*')
@@ -107,8 +95,5 @@ unused=$(grep -c "checkpoint not used" "$root/trials.log")
 finish_round
 echo "soak: $kills kills in $((SECONDS - t0)) s over $rounds round(s) ($ended start(s) ended by themselves);" \
      "$resumed job start(s) resumed from a checkpoint, $unused checkpoint(s) found damaged and not used"
-if ((failures)); then
-  echo "FAIL: $failures problem(s) (SOAK_SEED=$seed)"
-  exit 1
-fi
-echo "PASS: every round equal, run by run and bit for bit, to the uninterrupted campaign"
+((failures)) && echo "(SOAK_SEED=$seed repeats this soak's sleeps)"
+fault_test_end "PASS: every round equal, run by run and bit for bit, to the uninterrupted campaign"
