@@ -191,10 +191,11 @@ const char* const kContentDigest = "content_digest";
 
 }  // namespace
 
-void WriteContentDigest(h5::Group& run) { run.SetAttr(kContentDigest, run.ContentDigest(kContentDigest)); }
+void WriteContentDigest(h5::Group& group) { group.SetAttr(kContentDigest, group.ContentDigest(kContentDigest)); }
 
-bool ContentDigestMatches(const h5::Group& run) {
-  return !run.HasAttr(kContentDigest) || run.GetAttrString(kContentDigest) == run.ContentDigest(kContentDigest);
+bool ContentDigestMatches(const h5::Group& group) {
+  return !group.HasAttr(kContentDigest) ||
+         group.GetAttrString(kContentDigest) == group.ContentDigest(kContentDigest);
 }
 
 RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,

@@ -45,8 +45,8 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef
 // as whole, and it was counted stored and copied into the archive as it was. Checked when run
 // files and the archive are read at start-up; a run stored before the digest has none. The
 // archive's /campaign group (the planned jobs and the table) carries one the same way.
-void WriteContentDigest(h5::Group& run);
-bool ContentDigestMatches(const h5::Group& run);  // true also for a run without one
+void WriteContentDigest(h5::Group& group);
+bool ContentDigestMatches(const h5::Group& group);  // true also for a group without one
 
 // Analyses a stored run's series without writing anything.
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);

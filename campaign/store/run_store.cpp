@@ -113,12 +113,10 @@ void RunStore::WriteSweepText(const std::string& text) const {
   const std::string path = directory_ + "/sweep.json";
   const std::string temporary = TemporaryPathFor(path);
   WriteOrRemove(path, temporary, [&] {
-    {
-      std::ofstream out(temporary);
-      out << text;
-      out.close();
-      if (!out) throw std::runtime_error(std::strerror(errno));
-    }
+    std::ofstream out(temporary);
+    out << text;
+    out.close();
+    if (!out) throw std::runtime_error(std::strerror(errno));
     CommitFile(temporary, path);
   });
 }
