@@ -7,7 +7,9 @@
 # to mpirun, which forwards it to every rank; each running job saves its state at its next save
 # point and the campaign exits with code 3. The script then requeues itself (--requeue), and the
 # next allocation runs the same command, which resumes: finished jobs are skipped, interrupted
-# ones go on from their checkpoints. Leave more lead time than one save interval takes
+# ones go on from their checkpoints. After a lost rank (exit 128 + signal) or a full disk (exit
+# 4) it does not requeue; submitting again resumes the same way (README, "When a campaign meets
+# a fault"). Leave more lead time than one save interval takes
 # (save_interval steps; 100000 at the paper's settings is a few minutes).
 #
 # Several nodes: the archive, its ARCHIVE.h5.runs/ folder and the executable must be on a
@@ -44,5 +46,11 @@ echo "stickslip: campaign exited with $rc"
 if [[ $rc -eq 3 && -n ${SLURM_JOB_ID:-} ]]; then
   echo "stickslip: requeueing job $SLURM_JOB_ID to resume"
   scontrol requeue "$SLURM_JOB_ID"
+elif [[ $rc -eq 4 ]]; then
+  echo "stickslip: a file could not be written (a full disk?); not requeued: make room, then submit again to resume"
+elif [[ $rc -gt 128 ]]; then
+  # Open MPI ended the job because a rank died. Not requeued, so that a rank that dies every
+  # time (out of memory, say) cannot loop; a failed node is Slurm's own to requeue.
+  echo "stickslip: a rank was lost (signal $((rc - 128))); not requeued: submit again to resume"
 fi
 exit $rc
