@@ -52,6 +52,26 @@ set_tests_properties(campaign PROPERTIES PROCESSORS 3 LABELS "integration;mpi")
 set_tests_properties(campaign_kill_resume PROPERTIES PROCESSORS 3 LABELS "slow;mpi")
 set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
 
+# Faults a long campaign meets (README, "When a campaign meets a fault"): a full disk on tiny tmpfs
+# mounts (as root; skipped, saying why, where mounting is not allowed) and a read-only folder.
+add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(full_disk PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 SKIP_RETURN_CODE 77
+                     LABELS "integration;mpi")
+# Random mutations of job, sweep and analysis JSON and damage to run files, archives and
+# checkpoints: no crash, a message or a promised recovery. Seeded (printed), at most 75 s of cases.
+add_test(NAME mutation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.py $<TARGET_FILE:stickslip>)
+set_tests_properties(mutation PROPERTIES TIMEOUT 300 LABELS integration)
+# A rank SIGKILLed mid-job: Open MPI ends the job naming it; the resume equals the reference.
+add_test(NAME lost_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_rank_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(lost_rank PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
+# The soak's short form (tests/soak.sh KILLS runs the long one by hand): one campaign killed,
+# every process at once, 8 times, then equal to one never killed.
+add_test(NAME soak_short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:stickslip> 8)
+set_tests_properties(soak_short PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 3 LABELS "slow;mpi")
+# status, h5py and the figures on a running campaign's archive; readers holding it open.
+add_test(NAME live_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_readers_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(live_readers PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
+
 # Fences: a file of a part that includes a dependency the part does not own fails to build.
 # Each probe is compiled as a file of that part would be (the part's own include directories,
 # transitive ones included) by building it from ctest; the test passes only when the compiler

@@ -12,10 +12,12 @@
 #include "campaign/exec/scheduler.h"
 #include "campaign/exec/stop_request.h"
 #include "campaign/spec/analysis_json.h"
+#include "campaign/spec/json_text.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/campaign_lock.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -31,6 +33,15 @@ bool IsCampaignArchive(const std::string& path) {
     return root.Has("runs") && root.Has("campaign") && root.OpenGroup("campaign").HasAttr("sweep_json");
   } catch (const std::exception&) {
     return false;
+  }
+}
+
+// The sweep the stored runs belong to (ARCHIVE.runs/sweep.json), its file named if damaged.
+SweepDef StoredSweep(const RunStore& store, const std::string& text) {
+  try {
+    return ParseSweep(ParseJsonText(text));
+  } catch (const std::exception& e) {
+    throw std::runtime_error(store.directory() + "/sweep.json (the sweep of the stored runs) is damaged: " + e.what());
   }
 }
 
@@ -90,7 +101,20 @@ JobRunner StoringRunner(const RunStore& store) {
   };
 }
 
-int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
+// Said after every storage fault: what is safe and what to do.
+const char* const kAfterStorageFault =
+    "stickslip campaign: stopped; every stored run is intact; once the file system takes writes again (space "
+    "freed, made writable), run the same command to resume";
+
+// Ends the campaign on every rank at once: a rank, or the master itself, could not store a file.
+// The running jobs lose what they did since their last checkpoint; nothing stored is touched.
+[[noreturn]] void StopOnStorageFault(MpiTransport& transport, const std::string& what) {
+  Log("stickslip campaign: " + what);
+  Log(kAfterStorageFault);
+  transport.Abort(kStorageFaultExitCode);
+}
+
+int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   const std::string& sweep_path = o.sweep_path;
   const std::string& archive_path = o.archive_path;
   SweepDef sweep;
@@ -105,8 +129,12 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
     PrintDryRun(sweep, store.StoredRuns());
     return 0;
   }
+  // A read-only folder is refused here, before the lock file or anything else is written.
+  RequireWritableFolder(DirectoryOf(archive_path));
+  if (FileExists(store.directory())) RequireWritableFolder(store.directory());
   CampaignLock lock(archive_path + ".lock");
   store.RemoveLeftovers();
+  RemoveTemporariesOf(archive_path);
   std::vector<StoredRun> runs = store.StoredRuns();  // the one scan of the run files
   if (!store.ReadSweepText() && runs.empty() && FileExists(archive_path)) {
     // An archive without its run folder: recover the folder from it rather than replace it.
@@ -119,7 +147,7 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
     runs = store.StoredRuns();
   }
   if (const auto stored_text = store.ReadSweepText()) {
-    const std::string why = Incompatibility(ParseSweep(json::parse(*stored_text)), sweep, runs);
+    const std::string why = Incompatibility(StoredSweep(store, *stored_text), sweep, runs);
     if (!why.empty()) {
       Log("stickslip campaign: " + why);
       return 1;
@@ -152,16 +180,25 @@ int Master(const CampaignOptions& o, Transport& transport, bool& scheduled) {
   std::size_t failed = 0;
   SchedulerEvents events;
   events.stored = [&](const std::string& id, RunStatus status) {
-    archive.Add(id);
+    try {
+      if (!archive.Add({id, status}) && archive.waiting() == 1)
+        Log("the archive is held open by another program (a reader): stored runs wait in " + store.directory() +
+            " and go in once it is free");
+    } catch (const std::exception& e) {
+      StopOnStorageFault(transport, e.what());
+    }
     if (status == RunStatus::kDone) return;
     ++failed;
     Log("job " + id + " " + ToString(status) + " (see status)");
   };
   events.progress = [](const CampaignProgress& p) { Log(CampaignProgressLine(p)); };
+  events.fault = [&](int rank, const std::string& id, const std::string& why) {
+    StopOnStorageFault(transport, "rank " + std::to_string(rank) + ", job " + id + ": " + why);
+  };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
       RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
-  archive.WriteTable();
+  if (const std::string note = archive.Complete(); !note.empty()) Log(note);
   if (unfinished > 0) {
     Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +
         " job(s) unfinished, running ones saved at checkpoints; run the same command to resume");
@@ -187,6 +224,10 @@ int CampaignCommand(const CampaignOptions& options) {
   bool scheduled = false;
   try {
     rc = Master(options, transport, scheduled);
+  } catch (const StorageError& e) {
+    Log(std::string("stickslip campaign: ") + e.what());
+    Log(kAfterStorageFault);
+    rc = kStorageFaultExitCode;
   } catch (const std::exception& e) {
     Log(std::string("stickslip campaign: ") + e.what());
     rc = 1;

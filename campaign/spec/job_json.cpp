@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 
+#include "campaign/spec/json_text.h"
 #include "core/run.h"
 
 namespace ss {
@@ -35,10 +34,8 @@ class FieldReader {
   template <typename Int>
   void Integer(const char* key, Int& out) {
     if (const json* v = Find(key)) {
-      if (v->is_number_integer()) out = v->get<Int>();
-      else if (v->is_number_float() && v->get<double>() == static_cast<double>(static_cast<Int>(v->get<double>())))
-        out = static_cast<Int>(v->get<double>());
-      else Wrong(key, "an integer");
+      if (const std::optional<Int> whole = WholeNumber<Int>(*v)) out = *whole;
+      else Wrong(key, "an integer (of at most " + std::to_string(std::numeric_limits<Int>::digits10) + " digits)");
     }
   }
   // One of a few names, each standing for a value of an enum; the error lists them all.
@@ -198,13 +195,11 @@ JobDef JobFromJson(const json& j) {
 }
 
 JobDef ReadJobFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw JobError({path + ": cannot open"});
   json j;
   try {
-    in >> j;
-  } catch (const json::parse_error& e) {
-    throw JobError({path + ": not valid JSON: " + e.what()});
+    j = ParseJsonText(ReadTextFile(path));
+  } catch (const JsonTextError& e) {
+    throw JobError({path + ": " + e.what()});
   }
   return JobFromJson(j);
 }

@@ -1,5 +1,6 @@
 #include "campaign/store/archive.h"
 
+#include <algorithm>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -7,15 +8,17 @@
 #include "analysis/histogram.h"
 #include "analysis/seed_aggregate.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_text.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/run_file.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
-Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep)
-    : path_(std::move(path)), store_(store), sweep_(sweep) {}
+Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds)
+    : path_(std::move(path)), reader_wait_seconds_(reader_wait_seconds), store_(store), sweep_(sweep) {}
 
 bool Archive::Matches(const std::vector<StoredRun>& stored) const {
   if (!h5::IsReadableHdf5(path_)) return false;
@@ -23,7 +26,8 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
     h5::File file = h5::File::OpenReadOnly(path_);
     h5::Group root = file.Root();
     if (!root.Has("campaign/jobs") || !root.Has("runs")) return false;  // no jobs: an older layout
-    if (root.OpenGroup("campaign").GetAttrString("sweep_hash") != sweep_.hash) return false;
+    const h5::Group campaign = root.OpenGroup("campaign");
+    if (campaign.GetAttrString("sweep_hash") != sweep_.hash || !ContentDigestMatches(campaign)) return false;
     h5::Group runs = root.OpenGroup("runs");
     std::set<std::string> in_archive;
     for (const std::string& id : runs.Children()) in_archive.insert(id);
@@ -32,7 +36,8 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
       in_store.insert(s.job_id);
       if (!in_archive.count(s.job_id)) return false;
       h5::Group run = runs.OpenGroup(s.job_id);
-      if (!run.HasAttr("status") || run.GetAttrString("status") != ToString(s.status) || !run.Has("analysis"))
+      if (!run.HasAttr("status") || run.GetAttrString("status") != ToString(s.status) || !run.Has("analysis") ||
+          !ContentDigestMatches(run))
         return false;
     }
     return in_archive == in_store;
@@ -52,26 +57,35 @@ std::string Archive::RunsHash() const {
   return Fnv1a64Hex(text);
 }
 
-std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
-  if (!Matches(runs)) {
-    Rebuild(runs);
-    return "archive missing or out of step with the run files: rebuilt from " +
-           std::to_string(stats_.size()) + " stored runs";
-  }
+bool Archive::RememberArchivedRuns() {
   stats_.clear();
   status_.clear();
-  {
+  table_hash_.clear();
+  try {
     h5::File file = h5::File::OpenReadOnly(path_);
     const h5::Group root = file.Root();
     const h5::Group runs_group = root.OpenGroup("runs");
     for (const std::string& id : runs_group.Children()) RememberStatistics(id, runs_group.OpenGroup(id));
-    table_hash_.clear();
     if (root.Has("campaign/table") && root.OpenGroup("campaign/table").HasAttr("runs_hash"))
       table_hash_ = root.OpenGroup("campaign/table").GetAttrString("runs_hash");
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
+  // An archive whose runs cannot be analysed (a series of the wrong type, say) is as damaged as
+  // an unreadable one: it was a campaign's exit 1, and is now rebuilt too.
+  if (!Matches(runs) || !RememberArchivedRuns()) {
+    Rebuild(runs);
+    return "archive missing, damaged or out of step with the run files: rebuilt from " +
+           std::to_string(stats_.size()) + " stored runs";
   }
   const bool stale = table_hash_ != RunsHash();
-  WriteTable();
-  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)" + (stale ? ", table rewritten" : "");
+  const std::string note = Complete();
+  return "archive checked (" + std::to_string(stats_.size()) + " stored runs)" + (stale ? ", table rewritten" : "") +
+         (note.empty() ? "" : "; " + note);
 }
 
 namespace {
@@ -80,7 +94,7 @@ namespace {
 // archive, from what it does carry, so readers of the archive need no second path for it.
 void AddWhatOlderRunsLack(h5::Group run) {
   if (!run.HasAttr("point_id"))
-    run.SetAttr("point_id", PointId(JobFromJson(nlohmann::json::parse(run.GetAttrString("job_json")))));
+    run.SetAttr("point_id", PointId(JobFromJson(ParseJsonText(run.GetAttrString("job_json")))));
   if (!run.HasAttr("reason_code")) {
     const auto status = ParseRunStatus(run.GetAttrString("status"));
     run.SetAttr("reason_code", status ? LegacyReasonCode(*status) : "unstable");
@@ -91,7 +105,7 @@ void AddWhatOlderRunsLack(h5::Group run) {
 
 void Archive::Rebuild(const std::vector<StoredRun>& stored) {
   const std::string temporary = TemporaryPathFor(path_);
-  {
+  WriteOrRemove(path_, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     WriteFileHeader(root);
@@ -107,13 +121,11 @@ void Archive::Rebuild(const std::vector<StoredRun>& stored) {
     }
     WriteCampaignGroup(root);
     file.Close();
-  }
-  CommitFile(temporary, path_);
+    CommitFile(temporary, path_);
+  });
 }
 
-void Archive::Add(const std::string& job_id) {
-  h5::File file = h5::File::OpenReadWrite(path_);
-  h5::Group root = file.Root();
+void Archive::CopyIn(h5::Group& root, const std::string& job_id) {
   // HDF5 keeps variable-length strings in global heap collections of 4 KiB or more, and starts
   // a new one in every session that writes a string unless one with room is already loaded.
   // Reading the string written last loads the newest collection, so this run's strings fill it:
@@ -128,17 +140,59 @@ void Archive::Add(const std::string& job_id) {
   }
   AddWhatOlderRunsLack(runs.OpenGroup(job_id));
   RememberStatistics(job_id, runs.OpenGroup(job_id));
-  file.Close();
   last_added_ = job_id;
 }
 
-void Archive::WriteTable() {
-  if (table_hash_ == RunsHash()) return;
-  h5::File file = h5::File::OpenReadWrite(path_);
-  h5::Group campaign = file.Root().OpenGroup("campaign");
-  if (campaign.Has("table")) campaign.Remove("table");
-  WriteTableGroup(campaign);
-  file.Close();
+bool Archive::Add(const StoredRun& run) {
+  // Once a reader is known to hold the archive, the master does not stop to wait for it again.
+  const double wait = waiting_.empty() ? reader_wait_seconds_ : 0.0;
+  waiting_.push_back(run);
+  try {
+    Update(wait, [&](h5::Group& root) {
+      for (const StoredRun& r : waiting_) CopyIn(root, r.job_id);
+    });
+  } catch (const h5::FileLocked&) {
+    return false;
+  }
+  waiting_.clear();
+  return true;
+}
+
+std::string Archive::Complete() {
+  if (waiting_.empty() && table_hash_ == RunsHash()) return "";
+  try {
+    Update(reader_wait_seconds_, [&](h5::Group& root) {
+      for (const StoredRun& r : waiting_) CopyIn(root, r.job_id);
+      if (table_hash_ == RunsHash()) return;
+      h5::Group campaign = root.OpenGroup("campaign");
+      if (campaign.Has("table")) campaign.Remove("table");
+      WriteTableGroup(campaign);
+    });
+    waiting_.clear();
+    return "";
+  } catch (const h5::FileLocked&) {
+    std::vector<StoredRun> runs = waiting_;
+    for (const auto& [id, status] : status_) runs.push_back({id, status});
+    std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
+    Rebuild(runs);
+    waiting_.clear();
+    return "a reader held the archive open: written whole under a new name, the reader keeps the old file";
+  }
+}
+
+void Archive::Update(double wait_seconds, const std::function<void(h5::Group& root)>& change) {
+  // Written in place, so a failure cannot be undone here: a half-written archive is found and
+  // rebuilt from the run files at the next start (Matches).
+  try {
+    h5::File file = h5::File::OpenReadWrite(path_, wait_seconds);
+    h5::Group root = file.Root();
+    change(root);
+    file.Close();
+  } catch (const h5::FileLocked&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw StorageError(path_, StorageProblem(DirectoryOf(path_), e.what()));
+  }
 }
 
 std::size_t ImportArchive(const std::string& archive_path, const RunStore& store) {
@@ -150,14 +204,14 @@ std::size_t ImportArchive(const std::string& archive_path, const RunStore& store
   for (const std::string& id : runs.Children()) {
     const std::string path = store.PathOf(id);
     const std::string temporary = TemporaryPathFor(path);
-    {
+    WriteOrRemove(path, temporary, [&] {
       h5::File run_file = h5::File::Create(temporary);
       h5::Group run_root = run_file.Root();
       WriteFileHeader(run_root);
       run_root.CreateGroup("runs").CopyFrom(runs, id);
       run_file.Close();
-    }
-    CommitFile(temporary, path);
+      CommitFile(temporary, path);
+    });
     ++imported;
   }
   store.WriteSweepText(root.OpenGroup("campaign").GetAttrString("sweep_json"));
@@ -269,6 +323,7 @@ void Archive::WriteTableGroup(h5::Group& campaign) {
   table.WriteDataset("force_pdf_edges", force.edges, "m g");
   table_hash_ = RunsHash();
   table.SetAttr("runs_hash", table_hash_);
+  WriteContentDigest(campaign);  // the table and the planned jobs, checked as the runs are
 }
 
 }  // namespace ss

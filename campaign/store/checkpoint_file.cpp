@@ -1,11 +1,17 @@
 #include "campaign/store/checkpoint_file.h"
 
+#include <sys/stat.h>
+
+#include <ctime>
 #include <stdexcept>
 
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/h5file.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
+#include "campaign/store/state_digest.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -73,7 +79,7 @@ std::vector<ContactImpulse> ReadContacts(const h5::Group& root) {
 
 void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state) {
   const std::string temporary = TemporaryPathFor(path);
-  {
+  WriteOrRemove(path, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     root.SetAttr("checkpoint_format", kCheckpointFormat);
@@ -81,6 +87,7 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     root.SetAttr("step", state.world.step);
     root.SetAttr("theta_intruder", state.world.theta_intruder);
     root.SetAttr("wall_seconds", state.wall_seconds);
+    root.SetAttr("state_digest", StateDigest(state));
     root.WriteDataset("intruder", Flatten({state.world.intruder}), "d, rad, d/sqrt(d/g), rad/sqrt(d/g)", {1, 6});
     root.WriteDataset("grains", Flatten(state.world.grains), "d, rad, d/sqrt(d/g), rad/sqrt(d/g)",
                       {state.world.grains.size(), 6});
@@ -90,16 +97,32 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     WriteSeriesGroup(root, state.series);
     WriteSnapshotsGroup(root, state.snapshots);
     file.Close();
-  }
-  // Keep the last good checkpoint until the new one is whole.
-  if (FileExists(path)) std::rename(path.c_str(), (path + ".prev").c_str());
-  CommitFile(temporary, path);
+    // Keep the last good checkpoint until the new one is whole.
+    if (FileExists(path)) std::rename(path.c_str(), (path + ".prev").c_str());
+    CommitFile(temporary, path);
+  });
 }
 
 JobDef ReadCheckpointJob(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is not a readable checkpoint");
   h5::File file = h5::File::OpenReadOnly(path);
-  return JobFromJson(nlohmann::json::parse(file.Root().GetAttrString("job_json")));
+  return JobFromJson(ParseJsonText(file.Root().GetAttrString("job_json")));
+}
+
+std::optional<CheckpointProgress> ReadCheckpointProgress(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return std::nullopt;
+  try {
+    h5::File file = h5::File::OpenReadOnly(path);
+    const h5::Group root = file.Root();
+    CheckpointProgress progress;
+    progress.step = root.GetAttrInt("step");
+    progress.steps = JobFromJson(ParseJsonText(root.GetAttrString("job_json"))).steps;
+    progress.age_seconds = std::difftime(std::time(nullptr), st.st_mtime);
+    return progress;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& job, std::string* problem) {
@@ -143,6 +166,11 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
       return std::nullopt;
     }
     state.world.intruder = intruder[0];
+    // Checkpoints written before the digest have none; they are checked as before.
+    if (root.HasAttr("state_digest") && root.GetAttrString("state_digest") != StateDigest(state)) {
+      *problem = path + " does not match its state digest (damaged)";
+      return std::nullopt;
+    }
     return state;
   } catch (const std::exception& e) {
     *problem = path + ": " + e.what();

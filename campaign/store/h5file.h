@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,11 +21,12 @@ using Id = std::int64_t;
 std::string LibraryVersion();
 
 // True if path is an HDF5 file in which every group, attribute and dataset can be read back.
-// False for a missing, empty, truncated or garbage file. Never throws and never prints.
-// It reads every byte of every dataset, so it costs about one full read of the file.
-// Call it on a file this process does not hold open: HDF5 would answer from its own cache.
-// With `then`, it also calls then(root) while the file is still open, so that a caller reads
-// what it needs (a run file's status) in the same open; if then throws, the answer is false.
+// False for a missing, empty, truncated or garbage file. Never throws, never prints, never
+// crashes: the read is done by a child process of this executable (h5_check_process.cpp),
+// because HDF5 1.10.8 itself crashes on some damaged files. It reads every byte of every
+// dataset, so it costs about one full read of the file.
+// With `then`, it then opens the file here and calls then(root), so that a caller reads what it
+// needs (a run file's status); if then throws, the answer is false.
 class Group;
 bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then = {}) noexcept;
 
@@ -56,6 +58,9 @@ public:
 	void Remove(const std::string& name);
 
 	// Copies the object `name` of source (a group with all below it) to the same name here.
+	// Fails as a full disk would ("No space left on device") before it starts when the file's
+	// file system has less than twice the object's size free (see h5file.cpp: HDF5 1.10.8 crashes
+	// when the disk fills during a copy).
 	void CopyFrom(const Group& source, const std::string& name);
 
 	// Scalar attributes; setting one that exists replaces it (whatever its old type).
@@ -108,6 +113,11 @@ public:
 	std::vector<std::uint64_t> DatasetDims(const std::string& name) const;
 	std::string DatasetUnit(const std::string& name) const;
 
+	// FNV-1a 64 (16 hex digits) of everything below this group: the names, types, shapes and
+	// values of every attribute and dataset, except this group's attribute `except_attribute`.
+	// The same content gives the same digest however it is stored (h5_digest.cpp).
+	std::string ContentDigest(const std::string& except_attribute = "") const;
+
 	// This group's path in the file, e.g. "/runs/abc".
 	std::string Path() const;
 
@@ -119,6 +129,14 @@ private:
 	Id m_id = -1;
 };
 
+// HDF5 locks the files it opens: a writer keeps everyone else out, readers keep writers out,
+// each for as long as it holds the file open. Opening a file so held throws this.
+class FileLocked : public std::runtime_error
+{
+public:
+	using std::runtime_error::runtime_error;
+};
+
 // An open HDF5 file. Closing it (explicitly or by the destructor) also closes every group still
 // open in it, so once Close() returns the file is complete on disk (not fsynced) and a group
 // handle left over only throws.
@@ -126,8 +144,10 @@ class File
 {
 public:
 	static File Create(const std::string& path); // truncates an existing file
-	static File OpenReadOnly(const std::string& path);
-	static File OpenReadWrite(const std::string& path);
+	// While another process holds the file locked, these try again for up to wait_seconds, then
+	// throw FileLocked.
+	static File OpenReadOnly(const std::string& path, double wait_seconds = 0);
+	static File OpenReadWrite(const std::string& path, double wait_seconds = 0);
 
 	File(File&& other) noexcept;
 	File& operator=(File&& other) noexcept;

@@ -10,6 +10,7 @@
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/build_info.h"
+#include "campaign/store/storage_error.h"
 #include "core/units.h"
 
 namespace ss {
@@ -180,22 +181,36 @@ RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
 RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
   const RunStatistics stats = AnalyzeSeries(run, def);
   WriteAnalysis(run, stats, def);
+  WriteContentDigest(run);
   return stats;
+}
+
+namespace {
+
+const char* const kContentDigest = "content_digest";
+
+}  // namespace
+
+void WriteContentDigest(h5::Group& group) { group.SetAttr(kContentDigest, group.ContentDigest(kContentDigest)); }
+
+bool ContentDigestMatches(const h5::Group& group) {
+  return !group.HasAttr(kContentDigest) ||
+         group.GetAttrString(kContentDigest) == group.ContentDigest(kContentDigest);
 }
 
 RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
                            const RunMeta& meta, const AnalysisDef& def) {
   const std::string temporary = TemporaryPathFor(path);
   RunStatistics stats;
-  {
+  WriteOrRemove(path, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     WriteFileHeader(root);
     h5::Group run = WriteRun(root, job, output, meta);
     stats = AnalyzeStoredRun(run, def);
     file.Close();
-  }
-  CommitFile(temporary, path);
+    CommitFile(temporary, path);
+  });
   return stats;
 }
 

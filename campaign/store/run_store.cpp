@@ -13,6 +13,7 @@
 
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
@@ -35,7 +36,7 @@ std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::str
     const std::string run_path = "runs/" + job_id;
     if (!root.Has(run_path)) return;
     const h5::Group run = root.OpenGroup(run_path);
-    if (run.HasAttr("status") && run.Has("series") && run.Has("analysis"))
+    if (run.HasAttr("status") && run.Has("series") && run.Has("analysis") && ContentDigestMatches(run))
       status = ParseRunStatus(run.GetAttrString("status"));
   });
   return readable ? status : std::nullopt;
@@ -54,6 +55,22 @@ std::vector<StoredRun> RunStore::StoredRuns() const {
   ::closedir(dir);
   std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
   return runs;
+}
+
+std::vector<std::string> RunStore::CheckpointedJobs() const {
+  std::vector<std::string> ids;
+  DIR* dir = ::opendir(directory_.c_str());
+  if (!dir) return ids;
+  const std::string suffix = ".checkpoint.h5";
+  while (const dirent* entry = ::readdir(dir)) {
+    const std::string name = entry->d_name;
+    if (name.size() != 16 + suffix.size() || name.compare(16, suffix.size(), suffix) != 0) continue;
+    const std::string id = name.substr(0, 16);
+    if (!FileExists(PathOf(id))) ids.push_back(id);
+  }
+  ::closedir(dir);
+  std::sort(ids.begin(), ids.end());
+  return ids;
 }
 
 void RunStore::Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
@@ -95,12 +112,13 @@ std::optional<std::string> RunStore::ReadSweepText() const {
 void RunStore::WriteSweepText(const std::string& text) const {
   const std::string path = directory_ + "/sweep.json";
   const std::string temporary = TemporaryPathFor(path);
-  {
+  WriteOrRemove(path, temporary, [&] {
     std::ofstream out(temporary);
     out << text;
-    if (!out) throw std::runtime_error(temporary + ": cannot write");
-  }
-  CommitFile(temporary, path);
+    out.close();
+    if (!out) throw std::runtime_error(std::strerror(errno));
+    CommitFile(temporary, path);
+  });
 }
 
 }  // namespace ss
