@@ -183,7 +183,8 @@ done
 # itself changes on disk, i.e. while the master is writing it.
 archive_stamp() { stat -c '%.9Y %s' "$work/a.h5" 2>/dev/null; }
 for trial in $(seq 6); do
-  (($(stored_count) >= n_jobs - 1)) && finish_round
+  # Kills 5-6 wait for a run file and then for the archive to change again: keep 3 jobs to go.
+  (($(stored_count) >= n_jobs - 3)) && finish_round
   before=$(stored_count)
   # The campaign rewrites the archive as it starts (check or rebuild): watch only after that.
   start_campaign "round $round, archive kill $trial"
@@ -204,8 +205,14 @@ for trial in $(seq 6); do
     done
   fi
   if ((!appeared)); then
-    if alive "$pid"; then kill_campaign "$pid"; kills=$((kills + 1)); else ended_by_itself "archive kill $trial"; fi
-    problem "archive kill $trial: the run file or archive change it waits for never came"
+    if alive "$pid"; then
+      kill_campaign "$pid"
+      kills=$((kills + 1))
+      problem "archive kill $trial: the run file or archive change it waits for never came"
+    else  # the jobs ran out first (a fast machine, or the runs of this round nearly done)
+      ended_by_itself "archive kill $trial"
+      echo "archive kill $trial: the campaign ended before the write it waits for"
+    fi
     continue
   fi
   if ((trial <= 4)); then slept=$(random_sleep 50 500) trigger="a run file appeared"

@@ -22,7 +22,6 @@ export PYTHONPATH=$here/../analysis
 small_cell_sweep "$root/sweep.json" live-readers '"steps": 30000, "save_interval": 1000' \
   '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3]'
 "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 || { tail "$root/ref.log"; exit 1; }
-stored() { ls "$1.runs" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
 alive() { kill -0 "$1" 2>/dev/null; }
 
 # A reader that holds the archive open until FILE exists: h5py as a user's session would.
@@ -43,7 +42,8 @@ PY
 }
 wait_for_file() { for _ in $(seq 600); do [[ -e $1 ]] && return 0; sleep 0.05; done; return 1; }
 
-# 1. An mpirun campaign, read all the while; one h5py reader holds it while two runs are stored.
+# 1. An mpirun campaign, read all the while; one h5py reader holds it until the master sets a
+#    stored run aside for it.
 a=$root/a.h5
 "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$a" --checkpoint-seconds 0.3 \
   > "$root/a.log" 2>&1 &
@@ -52,10 +52,12 @@ pids+=($campaign)
 until grep -q " to run on " "$root/a.log" 2>/dev/null || ! alive $campaign; do sleep 0.05; done
 hold_archive "$a" "$root/release-1" "$root/held-1"
 wait_for_file "$root/held-1" || fail "the holding reader could not open the archive"
-held_at=$(stored "$a")
 statuses=0 running_seen=0 progress_seen=0 reads=0 figures=0 released=0
 while alive $campaign; do
-  if ((!released)) && (($(stored "$a") >= held_at + 2)); then touch "$root/release-1"; released=1; fi
+  # Let go once the master has given up waiting for the reader (2 s) and set a stored run aside.
+  if ((!released)) && grep -q "held open by another program" "$root/a.log"; then
+    touch "$root/release-1"; released=1
+  fi
   if "$bin" status "$a" > "$root/status.out" 2> "$root/status.err"; then
     statuses=$((statuses + 1))
     grep -q "^running" "$root/status.out" && running_seen=$((running_seen + 1))

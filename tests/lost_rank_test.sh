@@ -23,7 +23,12 @@ small_cell_sweep "$root/sweep.json" lost-rank '"steps": 30000, "save_interval": 
   '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3]'
 "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 \
   || { tail "$root/ref.log"; echo "FAIL: the reference campaign failed"; exit 1; }
-checkpoints() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.checkpoint\.h5$'; }
+# Jobs mid-way: a checkpoint and no run file yet. A checkpoint write moves the last one to .prev
+# before it renames the new one in, so for a moment a job has only its .prev: count either.
+jobs_mid_way() {
+  ls "$1" 2>/dev/null | sed -nE 's/^([0-9a-f]{16})\.checkpoint\.h5(\.prev)?$/\1/p' | sort -u |
+    while read -r id; do [[ -e $1/$id.h5 ]] || echo "$id"; done | wc -l
+}
 stored() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
 
 for victim in 2 0; do
@@ -33,7 +38,7 @@ for victim in 2 0; do
   setsid "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$dir/a.h5" --checkpoint-seconds 0.2 > "$log" 2>&1 &
   sid=$!
   # Mid-job on every rank, with runs stored before: a run file, and three jobs with a checkpoint.
-  ready() { (($(checkpoints "$dir/a.h5.runs") >= 3 && $(stored "$dir/a.h5.runs") >= 1)); }
+  ready() { (($(jobs_mid_way "$dir/a.h5.runs") >= 3 && $(stored "$dir/a.h5.runs") >= 1)); }
   for _ in $(seq 1200); do
     ready && break
     kill -0 $sid 2>/dev/null || break
