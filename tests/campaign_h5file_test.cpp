@@ -1,5 +1,6 @@
 // Tests for the HDF5 wrapper (campaign/h5file.h): round trips, errors, damaged files, and that
 // the files are what h5py and h5dump expect.
+#include "campaign/store/h5_check_process.h"
 #include "campaign/store/h5file.h"
 
 #include <gtest/gtest.h>
@@ -22,6 +23,7 @@
 #include <vector>
 
 namespace fs = std::filesystem;
+namespace detail = ss::h5::detail;
 using ss::h5::File;
 using ss::h5::FileLocked;
 using ss::h5::Group;
@@ -486,6 +488,20 @@ TEST_F(H5FileTest, AFileOnWhichHdf5CrashesIsDamagedNotACrash)
 	const std::string good = PathFor("good.h5");
 	File::Create(good).Close();
 	EXPECT_TRUE(IsReadableHdf5(good));
+}
+
+// Found by tests/mutation_test.py: flipped bytes gave a dataset's float type 15424 bits of
+// precision, and HDF5 read that 30 KB run file for 27 s (h5dump alike), so a campaign over it
+// took a minute to start. A check that has not answered in time finds the file damaged.
+TEST_F(H5FileTest, AFileThatKeepsHdf5BusyIsDamagedOnceTheCheckRunsOutOfTime)
+{
+	const std::string busy = std::string(STICKSLIP_SOURCE_DIR) + "/tests/data/run_file_that_keeps_hdf5_busy.h5";
+	ASSERT_TRUE(fs::exists(busy));
+	EXPECT_FALSE(detail::CheckerReadsWholeFile(busy, 1.0));
+	// The checker goes on with the next file, in a new child.
+	const std::string good = PathFor("good.h5");
+	File::Create(good).Close();
+	EXPECT_TRUE(detail::CheckerReadsWholeFile(good, 1.0));
 }
 
 TEST_F(H5FileTest, IsReadableHdf5FindsDamagedGroupsThatStillOpen)

@@ -14,6 +14,14 @@
 // with an MPI process, whose memory a fork would copy, and it keeps none of the parent's files
 // open (an inherited descriptor would keep the parent's HDF5 file locks held). One child serves
 // a process for its whole life.
+//
+// A damaged file can also keep HDF5 busy without crashing it: in a 30 KB run file whose flipped
+// bytes gave a float type 15424 bits of precision, HDF5's soft conversion read one dataset for
+// 27 s (h5dump alike), so a campaign took a minute to start. A healthy file is read at many MB/s,
+// so a child that has not answered within CheckSecondsFor(path) is killed: the file is damaged.
+#include "campaign/store/h5_check_process.h"
+
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -21,7 +29,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -75,8 +87,9 @@ class Checker
 public:
 	~Checker() { Stop(); }
 
-	// The child's answer: 1 readable, 0 not (or it died reading), -1 no child could be started.
-	int Check(const std::string& path)
+	// The child's answer: 1 readable, 0 not (or it died reading, or took longer than
+	// max_seconds), -1 no child could be started.
+	int Check(const std::string& path, double max_seconds)
 	{
 		std::lock_guard<std::mutex> lock(m_mutex);
 		if (m_pid >= 0 && ::waitpid(m_pid, nullptr, WNOHANG) == m_pid) // killed meanwhile: not by this file
@@ -91,9 +104,10 @@ public:
 		const std::string line = path + "\n";
 		char answer[2] = {0, 0};
 		bool answered = ::send(m_socket, line.data(), line.size(), MSG_NOSIGNAL) == ssize_t(line.size()) &&
-			::recv(m_socket, answer, 2, MSG_WAITALL) == 2;
-		if (!answered) // it died on this file
+			AnswerCame(max_seconds) && ::recv(m_socket, answer, 2, MSG_WAITALL) == 2;
+		if (!answered) // it died on this file, or is still reading it
 		{
+			::kill(m_pid, SIGKILL);
 			Stop();
 			return 0;
 		}
@@ -101,6 +115,27 @@ public:
 	}
 
 private:
+	// Whether the child's socket has something to read (an answer, or its end) within seconds.
+	bool AnswerCame(double seconds) const
+	{
+		using Clock = std::chrono::steady_clock;
+		const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+		pollfd socket{m_socket, POLLIN, 0};
+		for (;;)
+		{
+			const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+			const int ready = ::poll(&socket, 1, int(std::max<long long>(left.count(), 0)));
+			if (ready > 0)
+			{
+				return true;
+			}
+			if (ready == 0 || errno != EINTR)
+			{
+				return false;
+			}
+		}
+	}
+
 	bool Start()
 	{
 		int ends[2];
@@ -159,10 +194,19 @@ private:
 
 } // namespace
 
-bool CheckerReadsWholeFile(const std::string& path) noexcept
+double CheckSecondsFor(const std::string& path) noexcept
+{
+	// 20 s, and 1 s per 5 MB: generous for a loaded shared file system, and a file wrongly called
+	// damaged costs a rerun or an archive rebuild, never data.
+	std::error_code error;
+	const auto bytes = std::filesystem::file_size(path, error);
+	return 20.0 + (error ? 0.0 : double(bytes) / 5e6);
+}
+
+bool CheckerReadsWholeFile(const std::string& path, double max_seconds) noexcept
 {
 	static Checker checker;
-	const int answer = path.find('\n') == std::string::npos ? checker.Check(path) : -1;
+	const int answer = path.find('\n') == std::string::npos ? checker.Check(path, max_seconds) : -1;
 	return answer < 0 ? ReadsWholeFile(path) : answer == 1; // no child: check here, as before
 }
 

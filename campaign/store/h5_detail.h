@@ -49,8 +49,6 @@ hid_t CreateAccessList();
 // The whole-file check itself (h5_readable.cpp): every group, attribute and dataset read back.
 // Never throws. HDF5 may crash inside it on a damaged file: call it in the checker process.
 bool ReadsWholeFile(const std::string& path) noexcept;
-// ReadsWholeFile(path) in the checker process (h5_check_process.cpp); false if it crashed there.
-bool CheckerReadsWholeFile(const std::string& path) noexcept;
 
 // Sorted names of a group's links and of an object's attributes.
 std::vector<std::string> LinkNames(hid_t group);

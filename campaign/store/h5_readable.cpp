@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "campaign/store/h5_check_process.h"
 #include "campaign/store/h5_detail.h"
 #include "campaign/store/h5file.h"
 
@@ -211,7 +212,7 @@ bool ReadsWholeFile(const std::string& path) noexcept
 
 bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then) noexcept
 {
-	if (!CheckerReadsWholeFile(path))
+	if (!CheckerReadsWholeFile(path, CheckSecondsFor(path)))
 	{
 		return false;
 	}
