@@ -78,6 +78,7 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
   if (t.size() < 2) {
     r.mean_force = r.force_se = r.force_p10 = r.force_p90 = kNaN;
     r.creep_velocity = r.waiting_time = r.stuck_fraction = kNaN;
+    r.creep_velocity_se = r.waiting_time_se = kNaN;
     r.analysed_time = 0.0;
     r.few_sticks = 0 < def.min_sticks_for_statistics;
     return r;
@@ -94,15 +95,22 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
   const std::vector<Stick> local = DetectSticks(t, w, def.omega_threshold, def.min_stick_duration);
   double stuck_time = 0.0;
   double creep_sum = 0.0;
+  std::vector<double> creeps, waits;  // one per stick, one per pair of consecutive sticks
   for (const Stick& s : local) {
     stuck_time += s.Duration();
     double sum = 0.0;
     for (std::size_t i = s.first; i <= s.last; ++i) sum += w[i];
-    creep_sum += sum / static_cast<double>(s.last - s.first + 1);
+    creeps.push_back(sum / static_cast<double>(s.last - s.first + 1));
+    creep_sum += creeps.back();
     r.sticks.push_back(Stick{s.first + begin, s.last + begin, s.t_begin, s.t_end});
   }
   double wait_sum = 0.0;
-  for (std::size_t k = 1; k < local.size(); ++k) wait_sum += local[k].t_begin - local[k - 1].t_end;
+  for (std::size_t k = 1; k < local.size(); ++k) {
+    waits.push_back(local[k].t_begin - local[k - 1].t_end);
+    wait_sum += waits.back();
+  }
+  r.creep_velocity_se = Aggregate(creeps).se;
+  r.waiting_time_se = Aggregate(waits).se;
 
   r.n_sticks = static_cast<int>(local.size());
   r.creep_velocity = local.empty() ? kNaN : creep_sum / static_cast<double>(local.size());

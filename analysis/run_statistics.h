@@ -24,6 +24,9 @@ namespace ss {
 //   force_se_converged says whether the run was long enough for it to be reliable.
 // - creep_velocity: mean over sticks of each stick's mean omega (samples first..last inclusive).
 // - waiting_time: mean over consecutive sticks of next.t_begin - this.t_end.
+// - creep_velocity_se, waiting_time_se: their standard errors from the spread over the sticks
+//   (over the waits), taken as independent events: the error bar of a point with one seed, and
+//   what decides how many sticks a verdict needs. NaN with fewer than 2 sticks (waits).
 // - velocity_pdf, force_pdf: NormalizedHistogram of the kept omega and force with def's bins.
 // With fewer than 2 kept samples nothing can be measured: n_sticks = 0, the statistics are NaN,
 // analysed_time = 0, the PDFs have their edges, zero density and NaN outside_fraction (if
@@ -37,6 +40,8 @@ struct RunStatistics {
   double force_p90 = 0.0;         // m g
   double creep_velocity = 0.0;    // rad per time unit; NaN when there are no sticks
   double waiting_time = 0.0;      // time units; NaN with fewer than 2 sticks
+  double creep_velocity_se = 0.0; // rad per time unit
+  double waiting_time_se = 0.0;   // time units
   double stuck_fraction = 0.0;    // 1
   bool few_sticks = true;         // n_sticks < def.min_sticks_for_statistics
   double analysed_time = 0.0;     // time units

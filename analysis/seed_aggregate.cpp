@@ -51,31 +51,6 @@ Pdf Pool(const std::vector<RunStatistics>& runs, const Pdf RunStatistics::*membe
 
 }  // namespace
 
-AggregateValue Aggregate(const std::vector<double>& values) {
-  AggregateValue a;
-  double sum = 0.0;
-  for (double v : values) {
-    if (std::isnan(v)) continue;
-    sum += v;
-    ++a.n;
-  }
-  if (a.n == 0) {
-    a.mean = a.se = kNaN;
-    return a;
-  }
-  a.mean = sum / a.n;
-  if (a.n < 2) {
-    a.se = kNaN;
-    return a;
-  }
-  double ss = 0.0;
-  for (double v : values) {
-    if (!std::isnan(v)) ss += (v - a.mean) * (v - a.mean);
-  }
-  a.se = std::sqrt(ss / (a.n - 1)) / std::sqrt(static_cast<double>(a.n));
-  return a;
-}
-
 PointAggregate AggregateSeeds(const std::vector<RunStatistics>& runs) {
   PointAggregate p;
   p.n_runs = static_cast<int>(runs.size());

@@ -6,17 +6,9 @@
 
 #include "analysis/histogram.h"
 #include "analysis/run_statistics.h"
+#include "analysis/statistics.h"
 
 namespace ss {
-
-struct AggregateValue {
-  double mean = 0.0;  // mean of the per-run values, NaN ones left out; NaN when none is left
-  double se = 0.0;    // sample standard deviation (n - 1) / sqrt(n); NaN when n < 2
-  int n = 0;          // runs that contributed (non-NaN values)
-};
-
-// Mean and standard error of values, ignoring NaN.
-AggregateValue Aggregate(const std::vector<double>& values);
 
 struct PointAggregate {
   int n_runs = 0;

@@ -35,6 +35,31 @@ struct Level {
 
 }  // namespace
 
+AggregateValue Aggregate(const std::vector<double>& values) {
+  AggregateValue a;
+  double sum = 0.0;
+  for (double v : values) {
+    if (std::isnan(v)) continue;
+    sum += v;
+    ++a.n;
+  }
+  if (a.n == 0) {
+    a.mean = a.se = kNaN;
+    return a;
+  }
+  a.mean = sum / a.n;
+  if (a.n < 2) {
+    a.se = kNaN;
+    return a;
+  }
+  double ss = 0.0;
+  for (double v : values) {
+    if (!std::isnan(v)) ss += (v - a.mean) * (v - a.mean);
+  }
+  a.se = std::sqrt(ss / (a.n - 1)) / std::sqrt(static_cast<double>(a.n));
+  return a;
+}
+
 double Mean(const std::vector<double>& x) {
   if (x.empty()) return kNaN;
   double sum = 0.0;

@@ -7,6 +7,16 @@
 
 namespace ss {
 
+// Mean and standard error of independent values (runs of one point, sticks of one run).
+struct AggregateValue {
+  double mean = 0.0;  // mean of the values, NaN ones left out; NaN when none is left
+  double se = 0.0;    // sample standard deviation (n - 1) / sqrt(n); NaN when n < 2
+  int n = 0;          // values that contributed (non-NaN)
+};
+
+// Mean and standard error of values, ignoring NaN.
+AggregateValue Aggregate(const std::vector<double>& values);
+
 // Arithmetic mean; NaN for an empty x (and whenever x holds a NaN).
 double Mean(const std::vector<double>& x);
 

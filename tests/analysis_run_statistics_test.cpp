@@ -70,6 +70,9 @@ TEST(AnalyzeRun, ClosedFormsOnConstructedSticks) {
   EXPECT_DOUBLE_EQ(r.creep_velocity, (0.0001 + 0.0003 + 0.0008) / 3.0);
   // Gaps: t[60] - t[29] = 15.5, t[150] - t[79] = 35.5.
   EXPECT_DOUBLE_EQ(r.waiting_time, (15.5 + 35.5) / 2.0);
+  // Standard errors over the sticks and the waits: sqrt(sum of squared deviations / (n - 1) / n).
+  EXPECT_NEAR(r.creep_velocity_se, std::sqrt((9e-8 + 1e-8 + 16e-8) / 2.0 / 3.0), 1e-15);
+  EXPECT_NEAR(r.waiting_time_se, 10.0, 1e-12);  // waits 25.5 -+ 10
   EXPECT_DOUBLE_EQ(r.stuck_fraction, (9.5 + 9.5 + 20.0) / 99.5);
   // force_i = i: mean 99.5, and numpy's linear percentiles of 0..199 are 19.9 and 179.1.
   EXPECT_DOUBLE_EQ(r.mean_force, 99.5);
@@ -97,6 +100,8 @@ TEST(AnalyzeRun, StuckThroughoutGivesExactlyOne) {
   EXPECT_EQ(r.stuck_fraction, 1.0);
   EXPECT_NEAR(r.creep_velocity, 0.0002, 1e-15);
   EXPECT_TRUE(std::isnan(r.waiting_time));
+  EXPECT_TRUE(std::isnan(r.creep_velocity_se));  // one stick: no spread to measure
+  EXPECT_TRUE(std::isnan(r.waiting_time_se));
 }
 
 TEST(AnalyzeRun, NoSticks) {
@@ -106,6 +111,8 @@ TEST(AnalyzeRun, NoSticks) {
   EXPECT_TRUE(r.sticks.empty());
   EXPECT_TRUE(std::isnan(r.creep_velocity));
   EXPECT_TRUE(std::isnan(r.waiting_time));
+  EXPECT_TRUE(std::isnan(r.creep_velocity_se));
+  EXPECT_TRUE(std::isnan(r.waiting_time_se));
   EXPECT_EQ(r.stuck_fraction, 0.0);
   EXPECT_TRUE(r.few_sticks);
 }

@@ -316,3 +316,22 @@ def test_a_campaign_from_before_the_job_list_is_refused(files, tmp_path):
     proc = run([FIGURES, str(path), "-o", str(tmp_path / "out")])
     assert proc.returncode == 2 and "has no /campaign/jobs:" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+def test_a_one_seed_points_error_bars_are_its_runs_own():
+    # One seed has no seed-to-seed spread: the block-averaged force error and the spread over
+    # the run's sticks (creep) and waits stand in; with two seeds, the archive's seed errors.
+    from types import SimpleNamespace
+
+    from stickslip_plots.figures.summaries import summary_of
+    table = dict(mean_force=10.0, mean_force_se=math.nan, force_p10=5.0, force_p90=15.0,
+                 creep_velocity=1e-4, creep_velocity_se=math.nan, waiting_time=30.0,
+                 waiting_time_se=math.nan, total_sticks=25)
+    run = SimpleNamespace(stats=dict(force_se=0.5, creep_velocity_se=2e-5, waiting_time_se=4.0))
+    one = summary_of(SimpleNamespace(table=table, done_runs=[run]))
+    assert (one.force_err, one.creep_err, one.waiting_err) == (0.5, 2e-5, 4.0)
+    old = summary_of(SimpleNamespace(table=table, done_runs=[SimpleNamespace(stats={})]))
+    assert all(math.isnan(e) for e in (old.force_err, old.creep_err, old.waiting_err))
+    seeds = dict(table, mean_force_se=0.7, creep_velocity_se=3e-5, waiting_time_se=6.0)
+    two = summary_of(SimpleNamespace(table=seeds, done_runs=[run, run]))
+    assert (two.force_err, two.creep_err, two.waiting_err) == (0.7, 3e-5, 6.0)

@@ -155,6 +155,8 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   a.SetAttr("force_p90", st.force_p90);
   a.SetAttr("creep_velocity", st.creep_velocity);
   a.SetAttr("waiting_time", st.waiting_time);
+  a.SetAttr("creep_velocity_se", st.creep_velocity_se);
+  a.SetAttr("waiting_time_se", st.waiting_time_se);
   a.SetAttr("stuck_fraction", st.stuck_fraction);
   a.SetAttr("few_sticks", st.few_sticks ? 1 : 0);
   a.SetAttr("analysed_time", st.analysed_time);

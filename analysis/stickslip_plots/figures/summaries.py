@@ -45,14 +45,15 @@ class Summary:
 def summary_of(point):
     t = point.table
     done = point.done_runs
-    # With one seed there is no seed-to-seed error: that run's own (block-averaged) one.
-    force_err = (t["mean_force_se"] if len(done) >= 2 or not done
-                 else done[0].stats.get("force_se", math.nan))
+    # With one seed there is no seed-to-seed error: that run's own, the block-averaged one of
+    # its force and the spread over its sticks (its waits); NaN from files written before it.
+    def error(table_key, run_key):
+        return t[table_key] if len(done) != 1 else done[0].stats.get(run_key, math.nan)
     thresholds = [r.stats.get("min_sticks_for_statistics", math.nan) for r in done]
     thresholds = [n for n in thresholds if np.isfinite(n)]
-    return Summary(t["mean_force"], force_err, t["force_p10"], t["force_p90"],
-                   t["creep_velocity"], t["creep_velocity_se"], t["waiting_time"],
-                   t["waiting_time_se"], t["total_sticks"],
+    return Summary(t["mean_force"], error("mean_force_se", "force_se"), t["force_p10"], t["force_p90"],
+                   t["creep_velocity"], error("creep_velocity_se", "creep_velocity_se"),
+                   t["waiting_time"], error("waiting_time_se", "waiting_time_se"), t["total_sticks"],
                    max(thresholds) if thresholds else math.nan)
 
 
