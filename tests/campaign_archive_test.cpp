@@ -140,6 +140,27 @@ TEST_F(ArchiveTest, StoringRunsLeavesTheTableUntilComplete) {
   EXPECT_EQ(fs::last_write_time(ArchivePath()), mtime);
 }
 
+// A running campaign's readers (the figures) see its points at most table_interval late: a
+// stored run rewrites the table once the interval has passed (here at once).
+TEST_F(ArchiveTest, AStoredRunRewritesTheTableOnceItsIntervalHasPassed) {
+  Store(sweep_.jobs[0]);
+  Archive archive(ArchivePath(), store_, sweep_, 2.0, 0.0);
+  archive.Synchronize(store_.StoredRuns());
+  const auto n_done = [&] {
+    h5::File file = h5::File::OpenReadOnly(ArchivePath());
+    return file.Root().OpenGroup("campaign/table").ReadDoubles("n_done");
+  };
+  Store(sweep_.jobs[2]);
+  archive.Add({JobId(sweep_.jobs[2]), RunStatus::kDone});
+  EXPECT_EQ(n_done(), (std::vector<double>{1, 1}));
+  Store(sweep_.jobs[1]);
+  archive.Add({JobId(sweep_.jobs[1]), RunStatus::kDone});
+  EXPECT_EQ(n_done(), (std::vector<double>{2, 1}));
+  EXPECT_EQ(archive.Complete(), "");
+  Archive again(ArchivePath(), store_, sweep_);
+  EXPECT_EQ(again.Synchronize(store_.StoredRuns()), "archive checked (3 stored runs)");
+}
+
 TEST_F(ArchiveTest, AStaleTableIsRewrittenAtStartUp) {
   for (int i : {0, 1}) Store(sweep_.jobs[i]);
   {

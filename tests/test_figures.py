@@ -335,3 +335,15 @@ def test_a_one_seed_points_error_bars_are_its_runs_own():
     seeds = dict(table, mean_force_se=0.7, creep_velocity_se=3e-5, waiting_time_se=6.0)
     two = summary_of(SimpleNamespace(table=seeds, done_runs=[run, run]))
     assert (two.force_err, two.creep_err, two.waiting_err) == (0.7, 3e-5, 6.0)
+
+
+def test_a_table_older_than_the_runs_is_said(tmp_path):
+    # A running campaign's table lags its runs (C++ rewrites it every 10 minutes and at the end).
+    path = tmp_path / "running.h5"
+    with new_file(path) as h5:
+        jobs = [write_toy_run(h5, 0.7724, 0.36, 1.0, seed, revolutions=1.6, dt=1.0)[0] for seed in (1, 2)]
+        write_campaign(h5, jobs + [toy_job(0.7724, 0.36, 1.0, 3, 1.6, 1.0)])
+        write_toy_run(h5, 0.7724, 0.36, 1.0, 3, revolutions=1.6, dt=1.0)
+    proc = run([FIGURES, str(path), "-o", str(tmp_path / "out")])
+    assert proc.returncode == 0, proc.stderr
+    assert "the archive's point table shows 2 of its 3 done runs" in proc.stderr

@@ -17,8 +17,13 @@
 
 namespace ss {
 
-Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds)
-    : path_(std::move(path)), reader_wait_seconds_(reader_wait_seconds), store_(store), sweep_(sweep) {}
+Archive::Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds,
+                 double table_interval_seconds)
+    : path_(std::move(path)),
+      reader_wait_seconds_(reader_wait_seconds),
+      table_interval_(table_interval_seconds),
+      store_(store),
+      sweep_(sweep) {}
 
 bool Archive::Matches(const std::vector<StoredRun>& stored) const {
   if (!h5::IsReadableHdf5(path_)) return false;
@@ -146,10 +151,12 @@ void Archive::CopyIn(h5::Group& root, const std::string& job_id) {
 bool Archive::Add(const StoredRun& run) {
   // Once a reader is known to hold the archive, the master does not stop to wait for it again.
   const double wait = waiting_.empty() ? reader_wait_seconds_ : 0.0;
+  const bool table_due = std::chrono::steady_clock::now() - table_written_ >= table_interval_;
   waiting_.push_back(run);
   try {
     Update(wait, [&](h5::Group& root) {
       for (const StoredRun& r : waiting_) CopyIn(root, r.job_id);
+      if (table_due) RewriteTable(root);
     });
   } catch (const h5::FileLocked&) {
     return false;
@@ -163,10 +170,7 @@ std::string Archive::Complete() {
   try {
     Update(reader_wait_seconds_, [&](h5::Group& root) {
       for (const StoredRun& r : waiting_) CopyIn(root, r.job_id);
-      if (table_hash_ == RunsHash()) return;
-      h5::Group campaign = root.OpenGroup("campaign");
-      if (campaign.Has("table")) campaign.Remove("table");
-      WriteTableGroup(campaign);
+      if (table_hash_ != RunsHash()) RewriteTable(root);
     });
     waiting_.clear();
     return "";
@@ -263,6 +267,12 @@ struct PdfColumn {
 
 }  // namespace
 
+void Archive::RewriteTable(h5::Group& root) {
+  h5::Group campaign = root.OpenGroup("campaign");
+  if (campaign.Has("table")) campaign.Remove("table");
+  WriteTableGroup(campaign);
+}
+
 void Archive::WriteTableGroup(h5::Group& campaign) {
   // One row per parameter point with at least one finished run, in sweep order.
   std::vector<std::string> order;
@@ -322,6 +332,7 @@ void Archive::WriteTableGroup(h5::Group& campaign) {
   table.WriteDataset("force_pdf", force.rows, "1/(m g)", {rows, force.edges.size() - 1});
   table.WriteDataset("force_pdf_edges", force.edges, "m g");
   table_hash_ = RunsHash();
+  table_written_ = std::chrono::steady_clock::now();
   table.SetAttr("runs_hash", table_hash_);
   WriteContentDigest(campaign);  // the table and the planned jobs, checked as the runs are
 }

@@ -6,7 +6,10 @@
 // object, so replacing /campaign/table at each stored run grew the archive by the table's size
 // every time (about 4 KB then; the pooled PDFs make it larger). Runs are copied in as they are
 // stored; the table is written when the archive is rebuilt, when a campaign session ends or
-// stops, and at start-up when it does not show the stored runs (after a kill).
+// stops, at start-up when it does not show the stored runs (after a kill), and with a stored
+// run once table_interval_seconds have passed since it was last written, so that readers of a
+// running campaign (the figures) see its points at most that late. The archive then grows with
+// the session's length (a table per interval), not with the number of runs.
 //
 // Readers while a campaign runs: HDF5 locks a file for as long as a process holds it open, a
 // writer against everyone, a reader against writers. The master holds the archive for writing
@@ -18,6 +21,7 @@
 // renamed over the old one, which the reader goes on reading undisturbed.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <map>
 #include <string>
@@ -37,12 +41,14 @@ class Archive {
  public:
   // A copy waits up to reader_wait_seconds for a reader to close the archive before its run is
   // left waiting: a reader such as `stickslip status` holds it for a fraction of a second.
-  Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds = 2.0);
+  Archive(std::string path, const RunStore& store, const SweepDef& sweep, double reader_wait_seconds = 2.0,
+          double table_interval_seconds = 600.0);
 
   // Makes the archive hold exactly `runs`, the store's (RunStore::StoredRuns, scanned once by
   // the caller), with a table that shows them. Returns what was done, for the log.
   std::string Synchronize(const std::vector<StoredRun>& runs);
-  // Copies one newly stored run in, with any still waiting; the table waits for Complete.
+  // Copies one newly stored run in, with any still waiting; the table waits for Complete, or
+  // is rewritten too once table_interval_seconds have passed (see above).
   // Returns false when a reader holds the archive: the run waits (see above).
   bool Add(const StoredRun& run);
   std::size_t waiting() const { return waiting_.size(); }
@@ -64,9 +70,12 @@ class Archive {
   std::string RunsHash() const;
   void WriteCampaignGroup(h5::Group& root);
   void WriteTableGroup(h5::Group& campaign);
+  void RewriteTable(h5::Group& root);
 
   std::string path_;
   double reader_wait_seconds_;
+  std::chrono::duration<double> table_interval_;
+  std::chrono::steady_clock::time_point table_written_ = std::chrono::steady_clock::now();
   const RunStore& store_;
   const SweepDef& sweep_;
   std::map<std::string, RunStatistics> stats_;  // per stored run, for the table

@@ -85,13 +85,17 @@ def draw(h5, args, written):
 
     # Seed aggregates live in a campaign's table; a run file is one point without one.
     pooled = [p for p in points if p.table.get("n_done", 0) >= 1] if is_campaign(h5) else []
+    in_table = sum(p.table.get("n_done", 0) for p in pooled)
+    if is_campaign(h5) and in_table < n_done:
+        note(f"the archive's point table shows {in_table:g} of its {n_done} done runs: a running "
+             "campaign rewrites it every 10 minutes and when its session ends")
     if pooled:
         write_point_table(pooled, units, units.revolution_time, args.outdir, written)
     if not is_campaign(h5):
         note("a run file is one parameter point only: no PDF or summary figure (each needs a "
              "campaign sweeping phi, mu_d_pb or mu_s_pb)")
     elif len(pooled) == 0:
-        note("no point with a done run: no PDF or summary figures")
+        note("no point in the archive's table has a done run: no PDF or summary figures")
     elif len(pooled) == 1:
         note("one parameter point only: no PDF or summary figure (each needs a sweep of "
              "phi, mu_d_pb or mu_s_pb)")
