@@ -94,28 +94,23 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
 
   const std::vector<Stick> local = DetectSticks(t, w, def.omega_threshold, def.min_stick_duration);
   double stuck_time = 0.0;
-  double creep_sum = 0.0;
   std::vector<double> creeps, waits;  // one per stick, one per pair of consecutive sticks
   for (const Stick& s : local) {
     stuck_time += s.Duration();
     double sum = 0.0;
     for (std::size_t i = s.first; i <= s.last; ++i) sum += w[i];
     creeps.push_back(sum / static_cast<double>(s.last - s.first + 1));
-    creep_sum += creeps.back();
     r.sticks.push_back(Stick{s.first + begin, s.last + begin, s.t_begin, s.t_end});
   }
-  double wait_sum = 0.0;
-  for (std::size_t k = 1; k < local.size(); ++k) {
-    waits.push_back(local[k].t_begin - local[k - 1].t_end);
-    wait_sum += waits.back();
-  }
-  r.creep_velocity_se = Aggregate(creeps).se;
-  r.waiting_time_se = Aggregate(waits).se;
+  for (std::size_t k = 1; k < local.size(); ++k) waits.push_back(local[k].t_begin - local[k - 1].t_end);
+  // NaN means (no sticks, fewer than 2) and standard errors (fewer than 2 values) come with it.
+  const AggregateValue creep = Aggregate(creeps), wait = Aggregate(waits);
 
   r.n_sticks = static_cast<int>(local.size());
-  r.creep_velocity = local.empty() ? kNaN : creep_sum / static_cast<double>(local.size());
-  r.waiting_time =
-      local.size() < 2 ? kNaN : wait_sum / static_cast<double>(local.size() - 1);
+  r.creep_velocity = creep.mean;
+  r.creep_velocity_se = creep.se;
+  r.waiting_time = wait.mean;
+  r.waiting_time_se = wait.se;
   r.stuck_fraction = stuck_time / r.analysed_time;
   r.few_sticks = r.n_sticks < def.min_sticks_for_statistics;
   return r;

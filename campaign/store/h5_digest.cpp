@@ -1,4 +1,5 @@
-// Group::ContentDigest: FNV-1a 64 over everything below a group, for run files' content_digest.
+// Group::ContentDigest: FNV-1a 64 over everything below a group, for the content_digest of a run
+// file's run and of an archive's /campaign group.
 //
 // Everything that makes a group what it is goes in, in sorted order: each member's name and
 // kind, each attribute's and dataset's type class, size and shape, and its values as read back

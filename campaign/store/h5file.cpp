@@ -4,6 +4,7 @@
 #include <hdf5.h>
 #include <sys/statvfs.h>
 
+#include "campaign/store/atomic_file.h"
 #include "campaign/store/h5_detail.h"
 
 #include <algorithm>
@@ -480,8 +481,7 @@ void RequireSpaceToCopy(hid_t source, const std::string& name, hid_t destination
 		Fail("cannot name the file of", destination);
 	}
 	file.resize(std::size_t(size));
-	const std::size_t slash = file.find_last_of('/');
-	const std::string folder = slash == std::string::npos ? "." : file.substr(0, std::max<std::size_t>(slash, 1));
+	const std::string folder = DirectoryOf(file);
 	struct statvfs fs{};
 	if (::statvfs(folder.c_str(), &fs) != 0)
 	{

@@ -24,7 +24,8 @@ std::string LibraryVersion();
 // False for a missing, empty, truncated or garbage file. Never throws, never prints, never
 // crashes: the read is done by a child process of this executable (h5_check_process.cpp),
 // because HDF5 1.10.8 itself crashes on some damaged files. It reads every byte of every
-// dataset, so it costs about one full read of the file.
+// dataset, so it costs about one full read of the file (and `then` may read it again: a run
+// file's content digest does).
 // With `then`, it then opens the file here and calls then(root), so that a caller reads what it
 // needs (a run file's status); if then throws, the answer is false.
 class Group;

@@ -22,7 +22,7 @@ class Run:
     job: dict                 # the resolved job (job_json): every job key with its value
     status: str               # "done" | "failed" | "unstable"
     reason: str               # the message, for people
-    reason_code: str          # machine-readable ("nan", "radius", "overlap", ...); "" if done
+    reason_code: str          # machine-readable ("nan", "radius", "overlap", ...); "none" if done
     wall_seconds: float
     steps_done: float
     stats: dict = field(default_factory=dict)    # analysis attributes; empty without analysis
