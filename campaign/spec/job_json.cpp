@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "campaign/spec/fnv1a64.h"
 #include "campaign/spec/json_text.h"
 #include "core/run.h"
 
@@ -223,14 +223,9 @@ json CanonicalJson(const JobDef& job) {
 }
 
 std::string Fnv1a64Hex(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
-  return hex;
+  Fnv1a64 hash;
+  hash.AddBytes(text.data(), text.size());
+  return hash.Hex();
 }
 
 std::string JobId(const JobDef& job) { return Fnv1a64Hex(CanonicalJson(job).dump()); }

@@ -9,10 +9,10 @@
 #include <hdf5.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
+#include "campaign/spec/fnv1a64.h"
 #include "campaign/store/h5_detail.h"
 #include "campaign/store/h5file.h"
 
@@ -24,37 +24,25 @@ namespace {
 
 const int kMaxDigestDepth = 64; // as the whole-file check: deeper is damage (or a link loop)
 
-class Fnv1a64
+class ContentHash
 {
 public:
-	void Add(const void* data, std::size_t size)
-	{
-		const auto* bytes = static_cast<const unsigned char*>(data);
-		for (std::size_t i = 0; i < size; ++i)
-		{
-			m_hash = (m_hash ^ bytes[i]) * 1099511628211ull;
-		}
-	}
+	void Add(const void* data, std::size_t size) { m_hash.AddBytes(data, size); }
 	void Add(const std::string& text)
 	{
 		Add(std::uint64_t(text.size()));
 		Add(text.data(), text.size());
 	}
 	void Add(std::uint64_t value) { Add(&value, sizeof value); }
-	std::string Hex() const
-	{
-		char hex[17];
-		std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(m_hash));
-		return hex;
-	}
+	std::string Hex() const { return m_hash.Hex(); }
 
 private:
-	std::uint64_t m_hash = 14695981039346656037ull;
+	Fnv1a64 m_hash;
 };
 
 // The type and the values of one attribute or dataset, read through `read(memType, buffer)`.
 template <typename Read>
-void AddValues(Fnv1a64& h, hid_t fileType, hid_t space, const Read& read)
+void AddValues(ContentHash& h, hid_t fileType, hid_t space, const Read& read)
 {
 	const int rank = H5Sget_simple_extent_ndims(space);
 	const hssize_t count = H5Sget_simple_extent_npoints(space);
@@ -112,7 +100,7 @@ void AddValues(Fnv1a64& h, hid_t fileType, hid_t space, const Read& read)
 	h.Add(buffer.data(), buffer.size());
 }
 
-void AddAttributes(Fnv1a64& h, hid_t obj, const std::string& except)
+void AddAttributes(ContentHash& h, hid_t obj, const std::string& except)
 {
 	for (const std::string& name : AttributeNames(obj))
 	{
@@ -134,7 +122,7 @@ void AddAttributes(Fnv1a64& h, hid_t obj, const std::string& except)
 	}
 }
 
-void AddGroup(Fnv1a64& h, hid_t group, const std::string& except, int depth)
+void AddGroup(ContentHash& h, hid_t group, const std::string& except, int depth)
 {
 	if (depth > kMaxDigestDepth)
 	{
@@ -175,7 +163,7 @@ void AddGroup(Fnv1a64& h, hid_t group, const std::string& except, int depth)
 
 std::string Group::ContentDigest(const std::string& except_attribute) const
 {
-	Fnv1a64 h;
+	ContentHash h;
 	AddGroup(h, m_id, except_attribute, 0);
 	return h.Hex();
 }

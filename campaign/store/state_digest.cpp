@@ -1,8 +1,8 @@
 #include "campaign/store/state_digest.h"
 
+#include "campaign/spec/fnv1a64.h"
+
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <vector>
 
 namespace ss {
@@ -10,13 +10,11 @@ namespace ss {
 namespace {
 
 // FNV-1a 64, fed value by value (never a struct's bytes, which may hold padding).
-class Fnv1a64 {
+class StateHash {
  public:
   template <typename T>
   void Add(const T& value) {
-    unsigned char bytes[sizeof(T)];
-    std::memcpy(bytes, &value, sizeof(T));
-    for (unsigned char b : bytes) hash_ = (hash_ ^ b) * 1099511628211ull;
+    hash_.AddBytes(&value, sizeof(T));
   }
   template <typename T>
   void Add(const std::vector<T>& values) {
@@ -30,20 +28,16 @@ class Fnv1a64 {
     Add(c.fixture_a), Add(c.fixture_b), Add(c.points), Add(c.id[0]), Add(c.id[1]);
     Add(c.normal[0]), Add(c.tangent[0]), Add(c.normal[1]), Add(c.tangent[1]);
   }
-  std::string Hex() const {
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash_));
-    return hex;
-  }
+  std::string Hex() const { return hash_.Hex(); }
 
  private:
-  std::uint64_t hash_ = 14695981039346656037ull;
+  Fnv1a64 hash_;
 };
 
 }  // namespace
 
 std::string StateDigest(const RunState& state) {
-  Fnv1a64 h;
+  StateHash h;
   const WorldState& w = state.world;
   h.Add(w.step), h.Add(w.theta_intruder), h.Add(w.intruder), h.Add(w.grains), h.Add(w.grain_radius);
   h.Add(w.contacts), h.Add(w.joint_impulses), h.Add(state.wall_seconds);
