@@ -44,6 +44,11 @@ std::size_t JointStateSize(const Scene& scene) {
   return (scene.hold_joint ? kHoldFloats : 0) + kBasalFloats * scene.basal_joints.size();
 }
 
+std::size_t JointStateSize(const MethodDef& method, std::size_t grains) {
+  return (method.intruder_hold == IntruderHold::kJoint ? kHoldFloats : 0) +
+         (method.basal_friction == BasalFrictionModel::kImplicit ? kBasalFloats * grains : 0);
+}
+
 std::vector<ContactImpulse> CaptureContactImpulses(const b2World& world) {
   std::vector<ContactImpulse> out;
   for (const b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {

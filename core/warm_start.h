@@ -28,6 +28,7 @@
 
 namespace ss {
 
+struct MethodDef;
 struct Scene;
 
 // The impulses of one touching contact. Every contact here has one manifold point (circle-circle
@@ -45,6 +46,8 @@ std::vector<ContactImpulse> CaptureContactImpulses(const b2World& world);
 // joint (3 impulses), then each grain's basal friction joint (2 + 1 impulses and its limit).
 std::vector<float> CaptureJointImpulses(const Scene& scene);
 std::size_t JointStateSize(const Scene& scene);
+// The same for a job's method and grain count, before any scene is built (a checkpoint's check).
+std::size_t JointStateSize(const MethodDef& method, std::size_t grains);
 void RestoreJointImpulses(const Scene& scene, const std::vector<float>& impulses);
 
 // Gives a world without bodies the previous time step dt, so that its first step warm-starts

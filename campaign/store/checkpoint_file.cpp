@@ -11,6 +11,7 @@
 #include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
 #include "campaign/store/state_digest.h"
+#include "core/warm_start.h"
 #include "campaign/store/storage_error.h"
 
 namespace ss {
@@ -155,11 +156,8 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
     state.series = ReadSeriesGroup(root);
     state.snapshots = ReadSnapshotsGroup(root);
     const std::size_t n = static_cast<std::size_t>(job.counts.total());
-    // core/warm_start.h: 3 floats for the hold's joint, 4 per basal friction joint.
-    const std::size_t joint_floats = (job.method.intruder_hold == IntruderHold::kJoint ? 3 : 0) +
-                                     (job.method.basal_friction == BasalFrictionModel::kImplicit ? 4 * n : 0);
     if (intruder.size() != 1 || state.world.grains.size() != n || state.world.grain_radius.size() != n ||
-        state.world.joint_impulses.size() != joint_floats ||
+        state.world.joint_impulses.size() != JointStateSize(job.method, n) ||
         state.series.step.empty() || state.series.step.back() > state.world.step ||
         state.world.step <= 0 || state.world.step >= job.steps) {
       *problem = path + " is inconsistent with its job";
