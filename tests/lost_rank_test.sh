@@ -18,9 +18,10 @@ fault_test_setup "$1" lost_rank
 sid=""
 at_exit() { [[ -n $sid ]] && kill_session "$sid" > /dev/null; }
 
-# 6 jobs of about 2.5 s with save points every 1000 steps.
+# 12 jobs of about 2.5 s with save points every 1000 steps. Their lengths differ, so a moment
+# with a run stored and every rank mid-job can be short; with four waves there are several.
 small_cell_sweep "$root/sweep.json" lost-rank '"steps": 30000, "save_interval": 1000' \
-  '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3]'
+  '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3, 4, 5, 6]'
 "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 \
   || { tail "$root/ref.log"; echo "FAIL: the reference campaign failed"; exit 1; }
 # Jobs mid-way: a checkpoint and no run file yet. A checkpoint write moves the last one to .prev
