@@ -4,6 +4,7 @@ statistic, from the runs' own analysis (what C++ computed and stored)."""
 import math
 from dataclasses import dataclass, field
 
+from ..stats.paired import noise_floor
 from .equivalence import paired_scalar, pooled_pdf_distance, Deviation
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity",
@@ -27,15 +28,6 @@ def by_seed(point, name, revolution_time):
     return {r.seed: run_value(r, name, revolution_time) for r in runs}
 
 
-def floor_of(values):
-    """The reference's seed-to-seed standard deviation (ddof 1) of a scalar; NaN below 2."""
-    finite = [v for v in values.values() if math.isfinite(v)]
-    if len(finite) < 2:
-        return math.nan
-    mean = sum(finite) / len(finite)
-    return math.sqrt(sum((v - mean) ** 2 for v in finite) / (len(finite) - 1))
-
-
 @dataclass
 class Comparison:
     setting: object                  # method.settings.Setting
@@ -47,7 +39,7 @@ class Comparison:
 
     @property
     def done(self):
-        return [r for r in self.point.runs if r.done]
+        return self.point.done_runs
 
     @property
     def unstable(self):
@@ -70,11 +62,6 @@ class Comparison:
         return "equivalent"
 
 
-def mean(values):
-    finite = [v for v in values.values() if not hasattr(v, "density") and math.isfinite(v)]
-    return sum(finite) / len(finite) if finite else math.nan
-
-
 def compare(setting, reference, key, revolution_time):
     point, ref_point = setting.points[key], reference.points[key]
     c = Comparison(setting, point, ref_point)
@@ -83,8 +70,8 @@ def compare(setting, reference, key, revolution_time):
         if name in PDFS:
             c.deviations[name] = pooled_pdf_distance(values, ref)
         else:
-            c.floors[name] = floor_of(ref)
-            c.means[name] = (mean(values), mean(ref))
+            ref_mean, c.floors[name], _ = noise_floor(ref)  # the floor: the reference's seed spread
+            c.means[name] = (noise_floor(values)[0], ref_mean)
             c.deviations[name] = paired_scalar(values, ref, c.floors[name])
     return c
 

@@ -4,6 +4,7 @@ import csv
 import math
 import statistics
 
+from ..method.accuracy import cost_ms as run_cost_ms
 from ..method.formatting import fmt
 from .compare import PDFS, STATISTICS
 
@@ -14,8 +15,7 @@ SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
 
 def cost_ms(runs):
     """Median ms of one core per simulated time unit over the done runs (campaign wall time)."""
-    costs = [1000.0 * r.wall_seconds / (r.steps_done * r.job["dt"]) for r in runs
-             if r.done and r.steps_done > 0 and r.wall_seconds > 0]
+    costs = [c for c in (run_cost_ms(r) for r in runs if r.done) if math.isfinite(c)]
     return statistics.median(costs) if costs else math.nan
 
 
