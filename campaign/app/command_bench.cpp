@@ -28,20 +28,21 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// --steps and --chunk count steps of the default dt; a method at another dt runs the same time.
+const double kDefaultDt = MethodDef{}.dt;
+
 struct LoopTimes {
-  double product = 0.0, bare = 0.0;
-  int contacts = 0;
+  double product = 0.0, bare = 0.0;  // seconds
 };
 
-LoopTimes TimeLoops(JobDef job, long long steps, long long chunk) {
-  job.steps = steps;
-  RunLoop product(job);
-  Simulation bare(ResolveCounts(job));
+// Advances both loops by `steps` from step `from`, alternating every `chunk` steps so that machine
+// noise falls on both alike.
+LoopTimes Alternate(RunLoop& product, Simulation& bare, long long from, long long steps, long long chunk) {
   RunHooks hooks;
   hooks.progress = [](const RunProgress&) {};
   LoopTimes t;
   for (long long done = 0; done < steps; done += chunk) {
-    const long long until = std::min(steps, done + chunk);
+    const long long until = from + std::min(steps, done + chunk);
     auto start = std::chrono::steady_clock::now();
     product.Advance(until, hooks);
     t.product += Seconds(start);
@@ -49,7 +50,6 @@ LoopTimes TimeLoops(JobDef job, long long steps, long long chunk) {
     while (bare.step() < until) bare.Step();
     t.bare += Seconds(start);
   }
-  t.contacts = product.output().series.contacts.back();
   return t;
 }
 
@@ -78,19 +78,8 @@ StateTiming TimeFromState(const JobDef& saved_job, const RunState& saved, const 
   job.steps = state.world.step + steps;
   RunLoop product(job, state);
   Simulation bare(job, state.world);
-  RunHooks hooks;
-  hooks.progress = [](const RunProgress&) {};
-  double t_product = 0.0, t_bare = 0.0;
-  for (long long done = 0; done < steps; done += chunk) {
-    const long long until = state.world.step + std::min(steps, done + chunk);
-    auto start = std::chrono::steady_clock::now();
-    product.Advance(until, hooks);
-    t_product += Seconds(start);
-    start = std::chrono::steady_clock::now();
-    while (bare.step() < until) bare.Step();
-    t_bare += Seconds(start);
-  }
-  return {1e3 * t_product / steps, 1e3 * t_product / time, 1e3 * t_bare / steps, t_product / t_bare,
+  const LoopTimes t = Alternate(product, bare, state.world.step, steps, chunk);
+  return {1e3 * t.product / steps, 1e3 * t.product / time, 1e3 * t.bare / steps, t.product / t.bare,
           bare.Measure().contacts, product.output().status == RunStatus::kDone};
 }
 
@@ -101,7 +90,7 @@ StateTiming TimeFromState(const JobDef& saved_job, const RunState& saved, const 
 constexpr double kScalingWarmUp = 50.0;  // time units
 
 int ScalingTable(long long steps_at_reference_dt) {
-  const double time = steps_at_reference_dt * 0.001;
+  const double time = steps_at_reference_dt * kDefaultDt;
   const double dts[] = {0.001, 0.002, 0.005, 0.01};
   std::printf("ms per simulated time unit, the default method at each dt, %.1f time units each, from a pack "
               "driven for %.0f:\n", time, kScalingWarmUp);
@@ -225,13 +214,13 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
   std::string problem;
   const auto saved = ReadCheckpoint(path, saved_job, &problem);
   if (!saved) throw std::runtime_error(problem);
-  const double time = steps_at_reference_dt * 0.001;
+  const double time = steps_at_reference_dt * kDefaultDt;
   std::printf("from %s: phi %.4f, t = %.1f, %zu touching contacts; %.1f time units per method\n", path.c_str(),
               saved_job.phi, saved->world.step * saved_job.method.dt, saved->world.contacts.size(), time);
   std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio", "contacts");
   for (const BenchMethod& bm : BenchMethods()) {
     if (std::string(bm.name).find(only) == std::string::npos) continue;
-    const StateTiming t = TimeFromState(saved_job, *saved, bm.method, time, chunk * 0.001);
+    const StateTiming t = TimeFromState(saved_job, *saved, bm.method, time, chunk * kDefaultDt);
     std::printf("%-26s %12.3f %12.1f %12.3f %8.4f %9d%s\n", bm.name, t.ms_per_step, t.ms_per_time_unit,
                 t.bare_ms_per_step, t.ratio, t.contacts, t.stable ? "" : "  (went unstable)");
     std::fflush(stdout);
@@ -251,9 +240,12 @@ int BenchCommand(const BenchOptions& o) {
   std::printf("%10s %14s %14s %8s %9s\n", "vel. iter", "product ms/st", "bare ms/st", "ratio", "contacts");
   for (int iterations : {100, 10}) {
     job.method.velocity_iterations = iterations;
-    const LoopTimes t = TimeLoops(job, steps, chunk);
+    job.steps = steps;
+    RunLoop product(job);
+    Simulation bare(ResolveCounts(job));
+    const LoopTimes t = Alternate(product, bare, 0, steps, chunk);
     std::printf("%10d %14.3f %14.3f %8.4f %9d\n", iterations, 1e3 * t.product / steps,
-                1e3 * t.bare / steps, t.product / t.bare, t.contacts);
+                1e3 * t.bare / steps, t.product / t.bare, product.output().series.contacts.back());
   }
   return 0;
 }
