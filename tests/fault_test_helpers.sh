@@ -4,6 +4,8 @@
 #   fault_test_setup BIN NAME    # $root: a new /tmp/NAME.XXXXXX; $bin: a copy of BIN in it
 #   at_exit() { ... }            # optional: more to undo at exit, before $root goes
 #   small_cell_sweep FILE NAME '"steps": 30000, ...' '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' [SEEDS]
+#   stored DIR                   # how many run files a campaign's .runs folder DIR holds
+#   check_stored_runs DIR REF WHO  # each run file in DIR equals REF's run; sets $checked_runs
 #   fail "what went wrong"       # counted; the test goes on
 #   fault_test_end "PASS: ..."   # exit 1 if anything failed
 
@@ -25,6 +27,18 @@ fault_test_setup() {
 fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
+}
+
+stored() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
+
+check_stored_runs() {
+  local f
+  checked_runs=0
+  for f in "$1"/*.h5; do
+    [[ $f == *.checkpoint.h5 || ! -e $f ]] && continue
+    checked_runs=$((checked_runs + 1))
+    "${compare[@]}" --single "$f" "$2" > /dev/null || fail "$3: stored run $f damaged or not the reference's"
+  done
 }
 
 fault_test_end() {

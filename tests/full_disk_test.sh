@@ -54,13 +54,8 @@ full_disk() {
     || fail "$name: no message naming $pattern and saying 'no space left'"
   grep -qiE "core dumped|Segmentation|terminate called|Signal: " "$root/$name.log" && fail "$name: a crash in the log"
   [[ -z $(find "$dir" -name '*.tmp.*') ]] || fail "$name: temporary files left: $(find "$dir" -name '*.tmp.*')"
-  local f stored=0
-  for f in "$dir"/a.h5.runs/*.h5; do
-    [[ $f == *.checkpoint.h5 || ! -e $f ]] && continue
-    stored=$((stored + 1))
-    "${compare[@]}" --single "$f" "$root/ref-$sweep.h5" > /dev/null || fail "$name: stored run $f is not the reference's"
-  done
-  echo "    $stored run file(s) stored before the disk was full, each equal to the reference's"
+  check_stored_runs "$dir/a.h5.runs" "$root/ref-$sweep.h5" "$name"
+  echo "    $checked_runs run file(s) stored before the disk was full, each equal to the reference's"
 }
 # resume CASE SWEEP DIR: after space was freed, the same command completes the same archive.
 resume() {

@@ -30,7 +30,6 @@ jobs_mid_way() {
   ls "$1" 2>/dev/null | sed -nE 's/^([0-9a-f]{16})\.checkpoint\.h5(\.prev)?$/\1/p' | sort -u |
     while read -r id; do [[ -e $1/$id.h5 ]] || echo "$id"; done | wc -l
 }
-stored() { ls "$1" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
 
 for victim in 2 0; do
   dir=$root/rank$victim
@@ -67,10 +66,7 @@ for victim in 2 0; do
   ((rc != 0)) || fail "rank $victim: mpirun exited 0 after a rank was lost"
   grep -qE "process rank $victim with PID [0-9]+ on node .* exited on signal 9" "$log" \
     || fail "rank $victim: no message naming the lost rank $victim"
-  for f in "$dir"/a.h5.runs/*.h5; do
-    [[ $f == *.checkpoint.h5 ]] && continue
-    "${compare[@]}" --single "$f" "$root/ref.h5" > /dev/null || fail "rank $victim: stored run $f damaged or different"
-  done
+  check_stored_runs "$dir/a.h5.runs" "$root/ref.h5" "rank $victim"
   "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$dir/a.h5" > "$dir/resume.log" 2>&1 \
     || fail "rank $victim: the resume failed: $(tail -3 "$dir/resume.log")"
   echo "    resumed: $(grep -oE '[0-9]+ stored, [0-9]+ to run' "$dir/resume.log"), $(grep -c 'resuming from the checkpoint' "$dir/resume.log") job(s) from a checkpoint"

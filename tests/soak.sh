@@ -45,7 +45,6 @@ echo "uninterrupted campaign: $((SECONDS - t0)) s"
 n_jobs=$(grep -oE '[0-9]+ jobs, ' "$root/ref.log" | head -1 | grep -oE '^[0-9]+')
 
 work=$root/work
-stored() { ls "$work/a.h5.runs" 2>/dev/null | grep -cE '^[0-9a-f]{16}\.h5$'; }
 # What changes on disk when the campaign writes something: names, sizes and times.
 disk_stamp() { ls -l --time-style=+%s.%N "$work" "$work/a.h5.runs" 2>/dev/null | md5sum; }
 kills=0 rounds=0 ended=0 resumed=0
@@ -67,7 +66,7 @@ t0=$SECONDS
 round_kills=0
 mkdir -p "$work"
 while ((kills < kills_wanted)); do
-  if (($(stored) >= n_jobs)); then finish_round; mkdir -p "$work"; round_kills=0; fi
+  if (($(stored "$work/a.h5.runs") >= n_jobs)); then finish_round; mkdir -p "$work"; round_kills=0; fi
   echo "=== kill $((kills + 1))" >> "$root/trials.log"
   setsid "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$work/a.h5" --checkpoint-seconds 0.5 \
     >> "$root/trials.log" 2>&1 &
@@ -83,7 +82,7 @@ while ((kills < kills_wanted)); do
   if kill -0 $sid 2>/dev/null; then
     kill_session $sid || fail "processes survived a kill"
     kills=$((kills + 1)) round_kills=$((round_kills + 1))
-    printf 'kill %d: %d ms %s, %d of %d runs stored\n' $kills $ms "$trigger" "$(stored)" "$n_jobs"
+    printf 'kill %d: %d ms %s, %d of %d runs stored\n' $kills $ms "$trigger" "$(stored "$work/a.h5.runs")" "$n_jobs"
   else
     wait $sid || fail "a campaign ended by itself with exit $?: $(grep -v progress "$root/trials.log" | tail -5)"
     ended=$((ended + 1))
