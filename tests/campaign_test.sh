@@ -6,8 +6,9 @@
 # deleted archive is rebuilt from the run files; a second campaign on a busy archive is refused;
 # --dry-run runs nothing; unstable jobs are recorded and --retry-failed reruns them; a stop
 # signal saves checkpoints and the rerun resumes from them bit for bit; an archive without its
-# run folder (or any other file at -o) is not silently replaced; compare_archives.py itself
-# notices a one-bit change.
+# run folder (or any other file at -o) is not silently replaced; an archive re-analysed into a
+# new file equals a campaign run under those settings, and the archive is left as it was;
+# compare_archives.py itself notices a one-bit change.
 #
 #   tests/campaign_test.sh BUILD/stickslip [TEST_NAME...]
 #
@@ -582,6 +583,38 @@ wait_for_line() {
 # SIGTERM (one process) or SIGUSR1 (to mpirun, which forwards it) stops a campaign at its jobs'
 # next save points, with exit code 3; the same command then resumes the jobs from their
 # checkpoints, and the archive equals one made without any stop.
+test_reanalysed_archive_equals_a_campaign_under_those_settings() {
+  mkdir c && (cd c && copy_reference)
+  local run_file
+  run_file=c/a.h5.runs/$(stored_ids c/a.h5.runs | head -1).h5
+  fingerprint c > before.txt
+  # An archive and a campaign's run file follow their sweep: never re-analysed in place.
+  if "$bin" analyze c/a.h5 --skip-revolutions 0.2 > in_place.log 2>&1; then fail "analyze rewrote an archive in place"; fi
+  grep -q "with -o OUT.h5" in_place.log || fail "no reason given: $(cat in_place.log)"
+  if "$bin" analyze "$run_file" --skip-revolutions 0.2 > run_file.log 2>&1; then fail "analyze rewrote a campaign's run file"; fi
+  "$bin" analyze c/a.h5 -o re.h5 --skip-revolutions 0.2 --min-stick-duration 1 --force-bins 9 > re.log 2>&1 \
+    || fail "analyze -o: $(cat re.log)"
+  if "$bin" analyze c/a.h5 -o re.h5 > again.log 2>&1; then fail "analyze -o replaced an existing file"; fi
+  fingerprint c > after.txt
+  diff before.txt after.txt || fail "analyze changed the campaign's files"
+  # Not while a campaign holds the archive's lock.
+  "$python" -c 'import fcntl, time; f = open("c/a.h5.lock", "a"); fcntl.flock(f, fcntl.LOCK_EX)
+open("held", "w"); time.sleep(30)' &
+  local holder=$!
+  for _ in $(seq 100); do [[ -e held ]] && break; sleep 0.05; done
+  if "$bin" analyze c/a.h5 -o busy.h5 > busy.log 2>&1; then fail "analyze ran on a running campaign's archive"; fi
+  kill $holder
+  grep -q "a campaign is running" busy.log && [[ ! -e busy.h5 ]] || fail "busy archive: $(cat busy.log)"
+  # The sweep with re.h5's analysis block, run as a campaign, gives re.h5: runs, sweep text, table.
+  "$python" - re.h5 > re.json <<'PY'
+import json, sys, h5py
+print(h5py.File(sys.argv[1], "r")["campaign"].attrs["sweep_json"])
+PY
+  grep -q '"force_bins":9' re.json || fail "re.h5's sweep text does not carry the new settings: $(cat re.json)"
+  campaign fresh.log re.json -o fresh.h5 || fail "the campaign under the new settings failed: $(tail -5 fresh.log)"
+  assert_equal_archives fresh.h5 re.h5
+}
+
 test_stop_signal_saves_and_resumes() {
   tiny_sweep long.json "0.5" "1, 2, 3" 30000 "0.2"
   sed -i 's/"snapshot_interval": 5000,/"snapshot_interval": 5000, "save_interval": 2000,/' long.json
@@ -654,6 +687,7 @@ tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences
+       test_reanalysed_archive_equals_a_campaign_under_those_settings
        test_stop_signal_saves_and_resumes test_second_signal_quits_at_once)
 (($#)) && tests=("$@")
 

@@ -1,31 +1,64 @@
-// stickslip analyze FILE.h5: recompute every stored run's analysis, without rerunning anything.
+// stickslip analyze FILE.h5 [-o OUT.h5]: recompute every stored run's analysis, without rerunning
+// anything. A run file of `stickslip run` is rewritten in place unless -o is given. A campaign's
+// archive or run file is never:
+// it is derived from the campaign's run files under its sweep's analysis settings, and the next
+// session would add runs analysed the old way beside the new ones. Its re-analysis goes to a new
+// file, with the sweep text and the point table to match, ready for the figures.
 #include <cstdio>
+#include <filesystem>
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
-#include "campaign/store/run_file.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/campaign_lock.h"
+#include "campaign/store/reanalysis.h"
+#include "campaign/store/storage_error.h"
 
 namespace ss {
 
-int AnalyzeCommand(const std::string& path, const AnalysisDef& def) {
+namespace {
+
+void PrintStatistics(const std::map<std::string, RunStatistics>& stats) {
+  std::printf("%-16s %8s %10s %9s %11s %12s\n", "job_id", "n_sticks", "mean_force", "stuck", "creep", "waiting");
+  for (const auto& [id, s] : stats)
+    std::printf("%-16s %8d %10.3f %9.3f %11.3e %12.2f\n", id.c_str(), s.n_sticks, s.mean_force, s.stuck_fraction,
+                s.creep_velocity, s.waiting_time);
+}
+
+}  // namespace
+
+int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisDef& def) {
   ValidateAnalysisDef(def);
-  h5::File file = h5::File::OpenReadWrite(path);
-  h5::Group root = file.Root();
-  if (!root.Has("runs")) {
-    Log("stickslip analyze: " + path + " holds no runs");
+  const bool archive = IsArchiveFile(path);
+  if (archive && out_path.empty()) {
+    Log("stickslip analyze: " + path + " is a campaign's archive, which follows its sweep's analysis "
+        "settings; write the re-analysis to a new file with -o OUT.h5");
     return 1;
   }
-  h5::Group runs = root.OpenGroup("runs");
-  std::printf("%-16s %6s %6s %8s %10s %9s %11s %12s\n", "job_id", "phi", "mu_d", "n_sticks",
-              "mean_force", "stuck", "creep", "waiting");
-  for (const std::string& id : runs.Children()) {
-    h5::Group run = runs.OpenGroup(id);
-    const RunStatistics s = AnalyzeStoredRun(run, def);
-    std::printf("%-16s %6.4f %6.3f %8d %10.3f %9.3f %11.3e %12.2f\n", id.c_str(),
-                run.GetAttrDouble("phi"), run.GetAttrDouble("mu_d_pb"), s.n_sticks, s.mean_force,
-                s.stuck_fraction, s.creep_velocity, s.waiting_time);
+  if (archive && CampaignLockHeld(path + ".lock")) {
+    Log("stickslip analyze: a campaign is running on " + path + "; analyse it once the session has ended");
+    return 1;
   }
-  file.Close();
+  if (!archive && out_path.empty() && std::filesystem::path(path).parent_path().extension() == ".runs") {
+    Log("stickslip analyze: " + path + " is one of a campaign's run files, which follow its sweep; "
+        "write the re-analysis to a new file with -o OUT.h5");
+    return 1;
+  }
+  if (!out_path.empty() && FileExists(out_path)) {
+    Log("stickslip analyze: " + out_path + " exists; name a new file");
+    return 1;
+  }
+  // Into a copy, renamed into place once whole: a failure midway leaves the file as it was.
+  const std::string target = out_path.empty() ? path : out_path;
+  const std::string temporary = TemporaryPathFor(target);
+  std::map<std::string, RunStatistics> stats;
+  WriteOrRemove(target, temporary, [&] {
+    std::filesystem::copy_file(path, temporary);
+    stats = ReanalyzeFile(temporary, def);
+    CommitFile(temporary, target);
+  });
+  PrintStatistics(stats);
+  if (!out_path.empty()) Log("stickslip analyze: " + out_path + " written");
   return 0;
 }
 

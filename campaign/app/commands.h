@@ -8,7 +8,7 @@
 namespace ss {
 
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
-int AnalyzeCommand(const std::string& path, const AnalysisDef& def);
+int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisDef& def);
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;

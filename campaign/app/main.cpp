@@ -23,10 +23,11 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", out_path, "result HDF5 file")->required();
   run->add_flag("--overwrite", overwrite, "replace an existing output file");
 
-  std::string analyze_path;
+  std::string analyze_path, analyze_out;
   ss::AnalysisDef def;
   CLI::App* analyze = app.add_subcommand("analyze", "Recompute every run's analysis in a file");
   analyze->add_option("file", analyze_path, "run file or archive")->required()->check(CLI::ExistingFile);
+  analyze->add_option("-o,--output", analyze_out, "write the re-analysed file here (required for an archive)");
   analyze->add_option("--omega-threshold", def.omega_threshold, "stick threshold, rad per time unit")->capture_default_str();
   analyze->add_option("--min-stick-duration", def.min_stick_duration, "time units")->capture_default_str();
   analyze->add_option("--skip-revolutions", def.skip_revolutions, "transient excluded, drive revolutions")->capture_default_str();
@@ -66,7 +67,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite);
-    if (*analyze) return ss::AnalyzeCommand(analyze_path, def);
+    if (*analyze) return ss::AnalyzeCommand(analyze_path, analyze_out, def);
     if (*bench) return ss::BenchCommand(b);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);

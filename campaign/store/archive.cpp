@@ -1,17 +1,15 @@
 #include "campaign/store/archive.h"
 
 #include <algorithm>
-#include <limits>
 #include <set>
 #include <stdexcept>
 
-#include "analysis/histogram.h"
-#include "analysis/seed_aggregate.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/json_text.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/point_table.h"
 #include "campaign/store/run_file.h"
 #include "campaign/store/storage_error.h"
 
@@ -56,11 +54,7 @@ void Archive::RememberStatistics(const std::string& job_id, const h5::Group& run
   stats_[job_id] = AnalyzeSeries(run, sweep_.analysis);
 }
 
-std::string Archive::RunsHash() const {
-  std::string text;
-  for (const auto& [id, status] : status_) text += id + " " + ToString(status) + "\n";
-  return Fnv1a64Hex(text);
-}
+std::string Archive::RunsHash() const { return PointTableRunsHash(status_); }
 
 bool Archive::RememberArchivedRuns() {
   stats_.clear();
@@ -243,30 +237,6 @@ void Archive::WriteCampaignGroup(h5::Group& root) {
   WriteTableGroup(campaign);
 }
 
-namespace {
-
-struct Column {
-  std::string name, unit;
-  std::vector<double> values;
-};
-
-// A pooled PDF's rows, [points, bins]: NaN for a point without a done run.
-struct PdfColumn {
-  std::vector<double> edges, rows;
-  void Add(const Pdf& pooled) {
-    const std::size_t bins = edges.size() - 1;
-    if (pooled.density.empty()) {
-      rows.insert(rows.end(), bins, std::numeric_limits<double>::quiet_NaN());
-    } else if (pooled.density.size() == bins && pooled.edges == edges) {
-      rows.insert(rows.end(), pooled.density.begin(), pooled.density.end());
-    } else {
-      throw std::runtime_error("archive table: a run's PDF bins differ from the campaign's analysis settings");
-    }
-  }
-};
-
-}  // namespace
-
 void Archive::RewriteTable(h5::Group& root) {
   h5::Group campaign = root.OpenGroup("campaign");
   if (campaign.Has("table")) campaign.Remove("table");
@@ -274,67 +244,9 @@ void Archive::RewriteTable(h5::Group& root) {
 }
 
 void Archive::WriteTableGroup(h5::Group& campaign) {
-  // One row per parameter point with at least one finished run, in sweep order.
-  std::vector<std::string> order;
-  std::map<std::string, std::vector<const JobDef*>> jobs_of;
-  for (const JobDef& job : sweep_.jobs) {
-    const std::string point = PointId(job);
-    if (!jobs_of.count(point)) order.push_back(point);
-    jobs_of[point].push_back(&job);
-  }
-  std::vector<Column> cols = {
-      {"phi", "1", {}}, {"mu_d_pb", "1", {}}, {"mu_s_pb", "1", {}}, {"dt", "sqrt(d/g)", {}},
-      {"velocity_iterations", "1", {}}, {"position_iterations", "1", {}}, {"steps", "step", {}},
-      {"n_seeds", "1", {}}, {"n_done", "1", {}}, {"n_unstable", "1", {}}, {"n_failed", "1", {}},
-      {"mean_force", "m g", {}}, {"mean_force_se", "m g", {}}, {"force_p10", "m g", {}},
-      {"force_p90", "m g", {}}, {"creep_velocity", "rad/sqrt(d/g)", {}},
-      {"creep_velocity_se", "rad/sqrt(d/g)", {}}, {"waiting_time", "sqrt(d/g)", {}},
-      {"waiting_time_se", "sqrt(d/g)", {}}, {"stuck_fraction", "1", {}}, {"stuck_fraction_se", "1", {}},
-      {"total_sticks", "1", {}}, {"few_stick_runs", "1", {}}};
-  const AnalysisDef& def = sweep_.analysis;
-  PdfColumn velocity{NormalizedHistogram({}, def.velocity_bins, def.velocity_min, def.velocity_max).edges, {}};
-  PdfColumn force{NormalizedHistogram({}, def.force_bins, def.force_min, def.force_max).edges, {}};
-  std::vector<std::string> point_ids, point_texts;
-  for (const std::string& point : order) {
-    std::vector<RunStatistics> done;
-    int unstable = 0, failed = 0;
-    for (const JobDef* job : jobs_of[point]) {
-      const std::string id = JobId(*job);
-      auto status = status_.find(id);
-      if (status == status_.end()) continue;
-      if (status->second == RunStatus::kDone) done.push_back(stats_.at(id));
-      else if (status->second == RunStatus::kUnstable) ++unstable;
-      else ++failed;
-    }
-    if (done.empty() && unstable + failed == 0) continue;
-    const JobDef& job = *jobs_of[point].front();
-    const PointAggregate a = AggregateSeeds(done);
-    const double row[] = {job.phi, job.mu_d_pb, job.mu_s_pb, job.method.dt,
-                          double(job.method.velocity_iterations), double(job.method.position_iterations),
-                          double(job.steps), double(jobs_of[point].size()), double(done.size()),
-                          double(unstable), double(failed), a.mean_force.mean, a.mean_force.se,
-                          a.force_p10.mean, a.force_p90.mean, a.creep_velocity.mean, a.creep_velocity.se,
-                          a.waiting_time.mean, a.waiting_time.se, a.stuck_fraction.mean,
-                          a.stuck_fraction.se, double(a.total_sticks), double(a.few_stick_runs)};
-    for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
-    point_ids.push_back(point);
-    point_texts.push_back(PointJson(job).dump());
-    velocity.Add(a.velocity_pdf);
-    force.Add(a.force_pdf);
-  }
-  h5::Group table = campaign.CreateGroup("table");
-  for (const Column& c : cols) table.WriteDataset(c.name, c.values, c.unit);
-  table.WriteDataset("point_id", point_ids, "1");
-  table.WriteDataset("point_json", point_texts, "1");
-  const std::uint64_t rows = point_ids.size();
-  table.WriteDataset("velocity_pdf", velocity.rows, "sqrt(d/g)/rad", {rows, velocity.edges.size() - 1});
-  table.WriteDataset("velocity_pdf_edges", velocity.edges, "rad/sqrt(d/g)");
-  table.WriteDataset("force_pdf", force.rows, "1/(m g)", {rows, force.edges.size() - 1});
-  table.WriteDataset("force_pdf_edges", force.edges, "m g");
+  WritePointTable(campaign, sweep_, status_, stats_);
   table_hash_ = RunsHash();
   table_written_ = std::chrono::steady_clock::now();
-  table.SetAttr("runs_hash", table_hash_);
-  WriteContentDigest(campaign);  // the table and the planned jobs, checked as the runs are
 }
 
 }  // namespace ss

@@ -1,0 +1,44 @@
+#include "campaign/store/reanalysis.h"
+
+#include <nlohmann/json.hpp>
+
+#include "campaign/spec/analysis_json.h"
+#include "campaign/spec/run_outcome.h"
+#include "campaign/spec/sweep.h"
+#include "campaign/store/h5file.h"
+#include "campaign/store/point_table.h"
+#include "campaign/store/run_file.h"
+
+namespace ss {
+
+bool IsArchiveFile(const std::string& path) {
+  h5::File file = h5::File::OpenReadOnly(path);
+  return file.Root().Has("campaign");
+}
+
+std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def) {
+  h5::File file = h5::File::OpenReadWrite(path);
+  h5::Group root = file.Root();
+  std::map<std::string, RunStatistics> stats;
+  std::map<std::string, RunStatus> status;
+  h5::Group runs = root.OpenGroup("runs");
+  for (const std::string& id : runs.Children()) {
+    h5::Group run = runs.OpenGroup(id);
+    stats[id] = AnalyzeStoredRun(run, def);
+    status[id] = ParseRunStatus(run.GetAttrString("status")).value_or(RunStatus::kFailed);
+  }
+  if (root.Has("campaign")) {
+    h5::Group campaign = root.OpenGroup("campaign");
+    nlohmann::json sweep_json = nlohmann::json::parse(campaign.GetAttrString("sweep_json"));
+    sweep_json["analysis"] = AnalysisToJson(def);
+    const SweepDef sweep = ParseSweep(sweep_json);
+    campaign.SetAttr("sweep_json", sweep.canonical_text);
+    campaign.SetAttr("sweep_hash", sweep.hash);
+    campaign.Remove("table");
+    WritePointTable(campaign, sweep, status, stats);
+  }
+  file.Close();
+  return stats;
+}
+
+}  // namespace ss

@@ -1,0 +1,20 @@
+// Recomputing the analysis of stored runs under other settings, without rerunning anything.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "analysis/analysis_settings.h"
+#include "analysis/run_statistics.h"
+
+namespace ss {
+
+// Whether the file is a campaign's archive (it has /campaign) rather than one run's file.
+bool IsArchiveFile(const std::string& path);
+
+// Every run in the file at `path` analysed again under `def`, in place. In an archive, the sweep
+// text's analysis block and the point table follow, so the file says what it holds. Returns the
+// statistics by job id.
+std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def);
+
+}  // namespace ss
