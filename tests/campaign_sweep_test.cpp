@@ -431,7 +431,7 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
       {"mu_d", 14 * 3},           {"mu_d_reduced", 8},
       {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
       {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420},
-      {"validation", 9 * 3 * 4}, {"implicit_screen", 32}};
+      {"validation", 10 * 3 * 4}, {"implicit_screen", 32}};
   for (const auto& [name, count] : jobs) {
     SCOPED_TRACE(name);
     const SweepDef def = ReadSweepFile(kSweepsDir + "/" + name + ".json");
@@ -493,7 +493,7 @@ TEST(SweepFiles, ValidationPairsEverySettingWithTheReference) {
   EXPECT_EQ(references, 3 * 4);
   ASSERT_EQ(seeds.size(), 3u);
   for (const auto& [point, settings] : seeds) {
-    EXPECT_EQ(settings.size(), 9u);
+    EXPECT_EQ(settings.size(), 10u);
     for (const auto& [method, s] : settings) EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3, 4})) << method;
   }
 }
