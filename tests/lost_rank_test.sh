@@ -39,12 +39,14 @@ for victim in 2 0; do
   sid=$!
   # Mid-job on every rank, with runs stored before: a run file, and three jobs with a checkpoint.
   ready() { (($(jobs_mid_way "$dir/a.h5.runs") >= 3 && $(stored "$dir/a.h5.runs") >= 1)); }
+  # Judged once: asked again after the loop, a job ending in between made it say "never".
+  seen=0
   for _ in $(seq 1200); do
-    ready && break
+    ready && { seen=1; break; }
     kill -0 $sid 2>/dev/null || break
     sleep 0.05
   done
-  ready || { fail "rank $victim: never a stored run with every rank mid-job"; continue; }
+  ((seen)) || { fail "rank $victim: never a stored run with every rank mid-job"; continue; }
   target=$(rank_pid $sid $victim) || { fail "rank $victim: no process of that rank found"; continue; }
   stored_before=$(stored "$dir/a.h5.runs")
   t0=$(date +%s.%N)
