@@ -39,16 +39,20 @@ std::string TemporaryPathFor(const std::string& path) {
   return path + ".tmp." + std::to_string(::getpid());
 }
 
+std::vector<std::string> NamesIn(const std::string& folder) {
+  std::vector<std::string> names;
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) return names;
+  while (const dirent* entry = ::readdir(dir)) names.emplace_back(entry->d_name);
+  ::closedir(dir);
+  return names;
+}
+
 void RemoveTemporariesOf(const std::string& path) {
   const std::string folder = DirectoryOf(path);
   const std::string prefix = path.substr(path.find_last_of('/') + 1) + ".tmp.";
-  DIR* dir = ::opendir(folder.c_str());
-  if (!dir) return;
-  std::vector<std::string> leftovers;
-  while (const dirent* entry = ::readdir(dir))
-    if (std::string(entry->d_name).rfind(prefix, 0) == 0) leftovers.push_back(folder + "/" + entry->d_name);
-  ::closedir(dir);
-  for (const std::string& leftover : leftovers) std::remove(leftover.c_str());
+  for (const std::string& name : NamesIn(folder))
+    if (name.rfind(prefix, 0) == 0) std::remove((folder + "/" + name).c_str());
 }
 
 void CommitFile(const std::string& temporary, const std::string& path) {

@@ -1,6 +1,5 @@
 #include "campaign/store/run_store.h"
 
-#include <dirent.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -44,31 +43,23 @@ std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::str
 
 std::vector<StoredRun> RunStore::StoredRuns() const {
   std::vector<StoredRun> runs;
-  DIR* dir = ::opendir(directory_.c_str());
-  if (!dir) return runs;
-  while (const dirent* entry = ::readdir(dir)) {
-    const std::string name = entry->d_name;
+  for (const std::string& name : NamesIn(directory_)) {
     if (name.size() != 19 || name.compare(16, 3, ".h5") != 0) continue;  // <16 hex>.h5 only
     const std::string id = name.substr(0, 16);
     if (auto status = StoredRunStatus(PathOf(id), id)) runs.push_back({id, *status});
   }
-  ::closedir(dir);
   std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
   return runs;
 }
 
 std::vector<std::string> RunStore::CheckpointedJobs() const {
   std::vector<std::string> ids;
-  DIR* dir = ::opendir(directory_.c_str());
-  if (!dir) return ids;
   const std::string suffix = ".checkpoint.h5";
-  while (const dirent* entry = ::readdir(dir)) {
-    const std::string name = entry->d_name;
+  for (const std::string& name : NamesIn(directory_)) {
     if (name.size() != 16 + suffix.size() || name.compare(16, suffix.size(), suffix) != 0) continue;
     const std::string id = name.substr(0, 16);
     if (!FileExists(PathOf(id))) ids.push_back(id);
   }
-  ::closedir(dir);
   std::sort(ids.begin(), ids.end());
   return ids;
 }
@@ -79,15 +70,8 @@ void RunStore::Write(const JobDef& job, const RunOutput& output, const RunMeta& 
 }
 
 void RunStore::RemoveLeftovers() const {
-  DIR* dir = ::opendir(directory_.c_str());
-  if (!dir) return;
-  std::vector<std::string> leftovers;
-  while (const dirent* entry = ::readdir(dir)) {
-    const std::string name = entry->d_name;
-    if (name.find(".tmp.") != std::string::npos) leftovers.push_back(directory_ + "/" + name);
-  }
-  ::closedir(dir);
-  for (const std::string& path : leftovers) std::remove(path.c_str());
+  for (const std::string& name : NamesIn(directory_))
+    if (name.find(".tmp.") != std::string::npos) std::remove((directory_ + "/" + name).c_str());
 }
 
 void RunStore::SetAside(const std::string& job_id) const {
