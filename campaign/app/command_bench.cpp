@@ -200,6 +200,7 @@ std::vector<BenchMethod> BenchMethods() {
   add("paper vi 100 (reference)", 0.001, 100, BasalFrictionModel::kPaper);
   add("paper vi 5 (default)", 0.001, 5, BasalFrictionModel::kPaper);
   add("paper vi 10", 0.001, 10, BasalFrictionModel::kPaper);
+  add("paper dt 0.005 vi 5", 0.005, 5, BasalFrictionModel::kPaper);
   add("implicit dt 0.001 vi 5", 0.001, 5, BasalFrictionModel::kImplicit);
   add("implicit dt 0.005 vi 5", 0.005, 5, BasalFrictionModel::kImplicit);
   add("implicit dt 0.01 vi 5", 0.01, 5, BasalFrictionModel::kImplicit);
