@@ -194,6 +194,24 @@ TEST_F(ArchiveTest, AnArchiveWhoseRunsCannotBeAnalysedIsRebuilt) {
   EXPECT_EQ(file.Root().OpenGroup(series).ReadDoubles("time").size(), 41u);
 }
 
+// The constants are what the figures convert to lab units with: one changed in the archive is
+// found at the next start, and the archive rebuilt with this build's.
+TEST_F(ArchiveTest, AnArchiveWhoseConstantsChangedIsRebuilt) {
+  Store(sweep_.jobs[0]);
+  Archive(ArchivePath(), store_, sweep_).Synchronize(store_.StoredRuns());
+  {
+    h5::File file = h5::File::OpenReadWrite(ArchivePath());
+    h5::Group constants = file.Root().OpenGroup("constants");
+    constants.Remove("lab_force_unit");
+    constants.WriteScalar("lab_force_unit", 2 * kLabForceUnit, "N");
+    file.Close();
+  }
+  Archive archive(ArchivePath(), store_, sweep_);
+  EXPECT_NE(archive.Synchronize(store_.StoredRuns()).find("rebuilt from 1 stored runs"), std::string::npos);
+  h5::File file = h5::File::OpenReadOnly(ArchivePath());
+  EXPECT_EQ(file.Root().OpenGroup("constants").ReadDoubles("lab_force_unit"), std::vector<double>{kLabForceUnit});
+}
+
 // The bug (found by tests/mutation_test.py): a run file whose values or types were changed still
 // read back whole, was counted stored, and went into the archive as it was. Its content digest
 // no longer matches: the job runs again, and an archive copy so changed is rebuilt.

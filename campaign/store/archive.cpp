@@ -29,6 +29,7 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
     h5::File file = h5::File::OpenReadOnly(path_);
     h5::Group root = file.Root();
     if (!root.Has("campaign/jobs") || !root.Has("runs")) return false;  // no jobs: an older layout
+    if (root.Has("constants") && !ContentDigestMatches(root.OpenGroup("constants"))) return false;
     const h5::Group campaign = root.OpenGroup("campaign");
     if (campaign.GetAttrString("sweep_hash") != sweep_.hash || !ContentDigestMatches(campaign)) return false;
     h5::Group runs = root.OpenGroup("runs");

@@ -52,6 +52,7 @@ void WriteFileHeader(h5::Group& root) {
   c.WriteScalar("lab_time_unit", kLabTimeUnit, "s");
   c.WriteScalar("lab_force_unit", kLabForceUnit, "N");
   c.WriteScalar("lab_drive_omega", kLabDriveOmega, "rad/s");
+  WriteContentDigest(c);  // the figures' lab units come from here: a changed value must show
 }
 
 namespace {
