@@ -38,13 +38,13 @@ TEST(BasalFriction, SlidingDiskStopsAfterVSquaredOverTwoMuG) {
   }
 }
 
-// Pushes the disk with a constant force F for `time` and returns its displacement.
-double PushedDisplacement(double force, double mu_d, double mu_s, double time, float* max_speed) {
-  Simulation sim(LoneDiskJob(mu_d, mu_s), kLoneDisk);
+// Pushes the disk with a constant force for `time`; the displacement and the largest speed.
+double PushedDisplacement(const JobDef& job, double force, double time, float* max_speed) {
+  Simulation sim(job, kLoneDisk);
   b2Body* disk = sim.scene().grains[0];
   const b2Vec2 start = disk->GetPosition();
   *max_speed = 0.0f;
-  const int steps = static_cast<int>(std::lround(time / sim.job().method.dt));
+  const int steps = static_cast<int>(std::lround(time / job.method.dt));
   for (int i = 0; i < steps; ++i) {
     disk->ApplyForceToCenter(b2Vec2(static_cast<float>(force), 0.0f), true);
     sim.Step();
@@ -56,7 +56,7 @@ double PushedDisplacement(double force, double mu_d, double mu_s, double time, f
 TEST(BasalFriction, DiskPushedBelowStaticThresholdStays) {
   const double mu_s = 1.0, mu_d = 0.36, time = 5.0, dt = 0.001;
   float max_speed;
-  const double moved = PushedDisplacement(0.9 * mu_s * kGravity, mu_d, mu_s, time, &max_speed);
+  const double moved = PushedDisplacement(LoneDiskJob(mu_d, mu_s), 0.9 * mu_s * kGravity, time, &max_speed);
   // In the model a pushed grain is stopped at the start of every step, so it can only creep by
   // at most v' per unit time: v' = mu_s g dt, i.e. 0.005 d in 5 time units, versus ~4 d moving.
   EXPECT_LE(max_speed, mu_s * kGravity * dt * 1.0001);
@@ -66,9 +66,24 @@ TEST(BasalFriction, DiskPushedBelowStaticThresholdStays) {
 TEST(BasalFriction, DiskPushedAboveStaticThresholdAcceleratesAgainstDynamicFriction) {
   const double mu_s = 1.0, mu_d = 0.36, time = 5.0, force = 1.1;
   float max_speed;
-  const double moved = PushedDisplacement(force, mu_d, mu_s, time, &max_speed);
+  const double moved = PushedDisplacement(LoneDiskJob(mu_d, mu_s), force, time, &max_speed);
   const double expected = 0.5 * (force - mu_d * kGravity) * time * time;  // m = 1
   EXPECT_NEAR(moved / expected, 1.0, 0.01);
+}
+
+// The creep is exactly F dt / m: stopped before each step, the disk gains F dt / m in the step
+// and moves F dt^2 / m (semi-implicit Euler). So the paper's model creeps in proportion to dt,
+// the time step being part of the physics of a stick (the implicit model holds at zero).
+TEST(BasalFriction, DiskPushedBelowStaticThresholdCreepsAtFDtOverM) {
+  const double mu_s = 1.0, mu_d = 0.36, time = 5.0, force = 0.9;  // m = 1
+  for (double dt : {0.001, 0.005, 0.01}) {
+    JobDef job = LoneDiskJob(mu_d, mu_s);
+    job.method.dt = dt;
+    float max_speed;
+    const double moved = PushedDisplacement(job, force, time, &max_speed);
+    EXPECT_NEAR(moved / (force * dt * time), 1.0, 0.01) << "dt " << dt;
+    EXPECT_NEAR(max_speed / (force * dt), 1.0, 0.01) << "dt " << dt;
+  }
 }
 
 TEST(BasalFriction, FrictionlessBaseLetsTheDiskSlideForever) {
@@ -109,25 +124,11 @@ TEST(ImplicitBasalFriction, SlidingDiskStopsAfterVSquaredOverTwoMuG) {
   }
 }
 
-// Pushes the disk with a constant force for `time`; the displacement and the largest speed.
-double ImplicitPushedDisplacement(double force, double mu_d, double mu_s, double dt, double time, float* max_speed) {
-  Simulation sim(ImplicitLoneDiskJob(mu_d, mu_s, dt), kLoneDisk);
-  b2Body* disk = sim.scene().grains[0];
-  const b2Vec2 start = disk->GetPosition();
-  *max_speed = 0.0f;
-  for (int i = 0; i < static_cast<int>(std::lround(time / dt)); ++i) {
-    disk->ApplyForceToCenter(b2Vec2(static_cast<float>(force), 0.0f), true);
-    sim.Step();
-    *max_speed = std::max(*max_speed, disk->GetLinearVelocity().Length());
-  }
-  return (disk->GetPosition() - start).Length();
-}
-
 TEST(ImplicitBasalFriction, DiskPushedBelowStaticThresholdHoldsWithoutCreep) {
   for (double dt : {0.001, 0.01}) {
     float max_speed;
     // Above mu_d m g, so a model without static friction would slide; below mu_s m g, so it holds.
-    const double moved = ImplicitPushedDisplacement(0.9, 0.36, 1.0, dt, 5.0, &max_speed);
+    const double moved = PushedDisplacement(ImplicitLoneDiskJob(0.36, 1.0, dt), 0.9, 5.0, &max_speed);
     EXPECT_EQ(max_speed, 0.0f) << "dt " << dt;
     EXPECT_EQ(moved, 0.0) << "dt " << dt;
   }
@@ -137,7 +138,7 @@ TEST(ImplicitBasalFriction, DiskPushedAboveStaticThresholdAcceleratesAgainstDyna
   for (double dt : {0.001, 0.01}) {
     const double mu_s = 1.0, mu_d = 0.36, time = 5.0, force = 1.1;
     float max_speed;
-    const double moved = ImplicitPushedDisplacement(force, mu_d, mu_s, dt, time, &max_speed);
+    const double moved = PushedDisplacement(ImplicitLoneDiskJob(mu_d, mu_s, dt), force, time, &max_speed);
     const double expected = 0.5 * (force - mu_d * kGravity) * time * time;  // m = 1
     EXPECT_NEAR(moved / expected, 1.0, 0.01) << "dt " << dt;
   }
