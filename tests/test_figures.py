@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from conftest import launcher, run
-from stickslip_fixtures import CONSTANTS, job, new_file, png_ok, write_campaign, write_run
+from stickslip_fixtures import CONSTANTS, SMALL_CELL, job, new_file, png_ok, write_campaign, write_run
 
 FIGURES = launcher("figures")
 OMEGA = CONSTANTS["drive_omega"]
@@ -86,7 +86,7 @@ def toy_analysis(t, theta_d, omega, force):
 
 
 def toy_job(phi, mu_d, mu_s, seed, revolutions, dt):
-    return job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=seed,
+    return job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=seed, cell={**SMALL_CELL, "intruder_orbit_radius": ORBIT},
                steps=int(revolutions * REVOLUTION / 0.001), record_interval=int(round(dt / 0.001)))
 
 
@@ -222,6 +222,12 @@ def test_campaign_writes_each_points_numbers_and_what_stands_behind_them(files, 
         key = (round(float(r["phi"]), 4), round(float(r["mu_d_pb"]), 4), round(float(r["mu_s_pb"]), 4))
         assert int(r["sticks"]) == sticks[key]
         assert r["rule_met"] == ("yes" if int(r["sticks"]) >= 20 else "no")
+        # The toy's intruder creeps at 1.5e-4 (frictional) or 6e-4 during a stick: the force rises
+        # at K (omega - creep) / r, along a line.
+        if int(r["sticks"]):
+            creep = 1.5e-4 if float(r["mu_d_pb"]) > 0 else 6e-4
+            assert float(r["stick_rise"]) == pytest.approx(1 - creep / OMEGA, abs=0.01), r
+            assert float(r["stick_rise_r2_median"]) > 0.99
     assert analysed > 0
     assert sum(float(r["analysed_revolutions"]) for r in rows) == pytest.approx(analysed / REVOLUTION, rel=1e-5)  # 6 digits in the CSV
     md = (tmp_path / "points.md").read_text()

@@ -30,7 +30,8 @@ from . import note
 from .pdfs import pdf_friction_figure, pdf_phi_figure
 from .point_table import write_point_table
 from .summaries import summary_figure
-from .timeseries import CAP, choose_runs, timeseries_figure
+from ..stats.stick_rise import stick_rises
+from .timeseries import CAP, choose_runs, read_series, timeseries_figure
 from .units import Units
 
 
@@ -64,8 +65,23 @@ def note_undrawn(runs):
         note(f"{len(ids)} run(s) with status {status!r} not drawn ({shown})")
 
 
+def point_rises(h5, point, constants):
+    """(slope ratios, R^2) over the sticks of the point's done runs."""
+    ratios, r2 = [], []
+    for run in point.done_runs:
+        data = read_series(h5["runs"][run.job_id])
+        if data is None or run.sticks is None:
+            continue
+        stuck_rate = constants.spring_constant * constants.drive_omega / run.job["cell"]["intruder_orbit_radius"]
+        a, b = stick_rises(data["time"][0], data["spring_force"][0], run.sticks, stuck_rate)
+        ratios.extend(a)
+        r2.extend(b)
+    return ratios, r2
+
+
 def draw(h5, args, written):
-    units = Units(read_constants(h5), args.lab_units)
+    constants = read_constants(h5)
+    units = Units(constants, args.lab_units)
     runs = read_runs(h5)
     points = read_points(h5, runs)
     unknown = [job for job in args.run if job not in {r.job_id for r in runs}]
@@ -90,7 +106,8 @@ def draw(h5, args, written):
         note(f"the archive's point table shows {in_table:g} of its {n_done} done runs: a running "
              "campaign rewrites it every 10 minutes and when its session ends")
     if pooled:
-        write_point_table(pooled, units, units.revolution_time, args.outdir, written)
+        rises = {p.point_id: point_rises(h5, p, constants) for p in pooled}
+        write_point_table(pooled, units, units.revolution_time, rises, args.outdir, written)
     if not is_campaign(h5):
         note("a run file is one parameter point only: no PDF or summary figure (each needs a "
              "campaign sweeping phi, mu_d_pb or mu_s_pb)")

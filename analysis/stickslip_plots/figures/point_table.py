@@ -10,15 +10,29 @@ import csv
 import math
 import os
 
+import numpy as np
+
 from ..plotting import announce
 from .summaries import summary_of
 
 COLUMNS = ("phi", "mu_d_pb", "mu_s_pb", "seeds_done", "analysed_revolutions", "sticks", "rule_met",
            "mean_force", "mean_force_se", "force_p10", "force_p90", "stuck_fraction", "stuck_fraction_se",
-           "creep_velocity", "creep_velocity_se", "waiting_time", "waiting_time_se")
+           "creep_velocity", "creep_velocity_se", "waiting_time", "waiting_time_se",
+           "stick_rise", "stick_rise_se", "stick_rise_r2_median")
 
 
-def row_of(point, units, revolution_time):
+def rise_of(ratios, r2):
+    """The force's rise in the point's sticks (stats/stick_rise.py): mean slope over K omega / r
+    with its standard error over the sticks, and the median R^2."""
+    n = len(ratios)
+    if n == 0:
+        return {"stick_rise": math.nan, "stick_rise_se": math.nan, "stick_rise_r2_median": math.nan}
+    se = float(np.std(ratios, ddof=1) / math.sqrt(n)) if n > 1 else math.nan
+    return {"stick_rise": float(np.mean(ratios)), "stick_rise_se": se,
+            "stick_rise_r2_median": float(np.median(r2))}
+
+
+def row_of(point, units, revolution_time, rise):
     s = summary_of(point)
     done = point.done_runs
     analysed = sum(r.stats.get("analysed_time", 0.0) for r in done) / revolution_time
@@ -31,7 +45,8 @@ def row_of(point, units, revolution_time):
             "force_p10": s.force_p10 * units.force, "force_p90": s.force_p90 * units.force,
             "stuck_fraction": t.get("stuck_fraction", math.nan), "stuck_fraction_se": stuck_se,
             "creep_velocity": s.creep * units.angvel, "creep_velocity_se": s.creep_err * units.angvel,
-            "waiting_time": s.waiting * units.time, "waiting_time_se": s.waiting_err * units.time}
+            "waiting_time": s.waiting * units.time, "waiting_time_se": s.waiting_err * units.time,
+            **rise}
 
 
 def number(x, digits=4):
@@ -46,9 +61,10 @@ def with_error(value, error):
     return number(value) + ("" if not math.isfinite(error) else f" ± {number(error, 2)}")
 
 
-def write_point_table(points, units, revolution_time, outdir, written):
-    """points.csv and points.md in outdir; revolution_time in sqrt(d/g)."""
-    rows = sorted((row_of(p, units, revolution_time) for p in points),
+def write_point_table(points, units, revolution_time, rises, outdir, written):
+    """points.csv and points.md in outdir; revolution_time in sqrt(d/g); rises[point_id]: the
+    (slope ratios, R^2) of its sticks."""
+    rows = sorted((row_of(p, units, revolution_time, rise_of(*rises[p.point_id])) for p in points),
                   key=lambda r: (-r["mu_d_pb"], r["mu_s_pb"], r["phi"]))
     csv_path = os.path.join(outdir, "points.csv")
     with open(csv_path, "w", newline="") as f:
@@ -60,7 +76,8 @@ def write_point_table(points, units, revolution_time, outdir, written):
     plain = lambda u: u.replace("$", "").replace("\\sqrt{d/g}", "sqrt(d/g)")
     header = ["phi", "mu_d_pb", "mu_s_pb", "seeds", "revolutions analysed", "sticks", ">= 20 sticks",
               f"mean force ({plain(force)})", f"10-90% band ({plain(force)})", "stuck fraction",
-              f"creep velocity ({plain(angvel)})", f"waiting time ({plain(time)})"]
+              f"creep velocity ({plain(angvel)})", f"waiting time ({plain(time)})",
+              "force rise in sticks / (K omega / r)", "its median R^2"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for r in rows:
         lines.append("| " + " | ".join([
@@ -70,7 +87,8 @@ def write_point_table(points, units, revolution_time, outdir, written):
             f"{number(r['force_p10'])} - {number(r['force_p90'])}",
             with_error(r["stuck_fraction"], r["stuck_fraction_se"]),
             with_error(r["creep_velocity"], r["creep_velocity_se"]),
-            with_error(r["waiting_time"], r["waiting_time_se"])]) + " |")
+            with_error(r["waiting_time"], r["waiting_time_se"]),
+            with_error(r["stick_rise"], r["stick_rise_se"]), number(r["stick_rise_r2_median"], 6)]) + " |")
     md_path = os.path.join(outdir, "points.md")
     with open(md_path, "w") as f:
         f.write("\n".join(lines) + "\n")
