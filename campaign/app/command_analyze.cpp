@@ -1,9 +1,8 @@
 // stickslip analyze FILE.h5 [-o OUT.h5]: recompute every stored run's analysis, without rerunning
 // anything. A run file of `stickslip run` is rewritten in place unless -o is given. A campaign's
-// archive or run file is never:
-// it is derived from the campaign's run files under its sweep's analysis settings, and the next
-// session would add runs analysed the old way beside the new ones. Its re-analysis goes to a new
-// file, with the sweep text and the point table to match, ready for the figures.
+// archive or run file never is: they follow the sweep's analysis settings, and the next session
+// would add runs analysed the old way beside the new ones. Their re-analysis goes to a new file;
+// an archive's with the sweep text and the point table to match, ready for the figures.
 #include <cstdio>
 #include <filesystem>
 
@@ -30,18 +29,13 @@ void PrintStatistics(const std::map<std::string, RunStatistics>& stats) {
 int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisDef& def) {
   ValidateAnalysisDef(def);
   const bool archive = IsArchiveFile(path);
-  if (archive && out_path.empty()) {
-    Log("stickslip analyze: " + path + " is a campaign's archive, which follows its sweep's analysis "
+  if (out_path.empty() && (archive || std::filesystem::path(path).parent_path().extension() == ".runs")) {
+    Log("stickslip analyze: " + path + " belongs to a campaign and follows its sweep's analysis "
         "settings; write the re-analysis to a new file with -o OUT.h5");
     return 1;
   }
   if (archive && CampaignLockHeld(path + ".lock")) {
     Log("stickslip analyze: a campaign is running on " + path + "; analyse it once the session has ended");
-    return 1;
-  }
-  if (!archive && out_path.empty() && std::filesystem::path(path).parent_path().extension() == ".runs") {
-    Log("stickslip analyze: " + path + " is one of a campaign's run files, which follow its sweep; "
-        "write the re-analysis to a new file with -o OUT.h5");
     return 1;
   }
   if (!out_path.empty() && FileExists(out_path)) {
