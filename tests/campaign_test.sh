@@ -605,6 +605,10 @@ open("held", "w"); time.sleep(30)' &
   if "$bin" analyze c/a.h5 -o busy.h5 > busy.log 2>&1; then fail "analyze ran on a running campaign's archive"; fi
   kill $holder
   grep -q "a campaign is running" busy.log && [[ ! -e busy.h5 ]] || fail "busy archive: $(cat busy.log)"
+  # A file without runs: said so, nothing written.
+  "$python" -c 'import h5py; h5py.File("empty.h5", "w")'
+  if "$bin" analyze empty.h5 -o out.h5 > empty.log 2>&1; then fail "analyze of a file without runs succeeded"; fi
+  grep -q "holds no runs" empty.log && [[ ! -e out.h5 ]] || fail "no runs: $(cat empty.log)"
   # The sweep with re.h5's analysis block, run as a campaign, gives re.h5: runs, sweep text, table.
   "$python" - re.h5 > re.json <<'PY'
 import json, sys, h5py

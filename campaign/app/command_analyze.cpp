@@ -28,7 +28,12 @@ void PrintStatistics(const std::map<std::string, RunStatistics>& stats) {
 
 int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisDef& def) {
   ValidateAnalysisDef(def);
-  const bool archive = IsArchiveFile(path);
+  const StoredFile kind = KindOfStoredFile(path);
+  if (kind == StoredFile::kNoRuns) {
+    Log("stickslip analyze: " + path + " holds no runs");
+    return 1;
+  }
+  const bool archive = kind == StoredFile::kArchive;
   if (out_path.empty() && (archive || std::filesystem::path(path).parent_path().extension() == ".runs")) {
     Log("stickslip analyze: " + path + " belongs to a campaign and follows its sweep's analysis "
         "settings; write the re-analysis to a new file with -o OUT.h5");

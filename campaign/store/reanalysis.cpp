@@ -11,9 +11,11 @@
 
 namespace ss {
 
-bool IsArchiveFile(const std::string& path) {
+StoredFile KindOfStoredFile(const std::string& path) {
   h5::File file = h5::File::OpenReadOnly(path);
-  return file.Root().Has("campaign");
+  const h5::Group root = file.Root();
+  if (!root.Has("runs")) return StoredFile::kNoRuns;
+  return root.Has("campaign") ? StoredFile::kArchive : StoredFile::kRunFile;
 }
 
 std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def) {

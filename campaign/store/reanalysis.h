@@ -9,8 +9,10 @@
 
 namespace ss {
 
-// Whether the file is a campaign's archive (it has /campaign) rather than one run's file.
-bool IsArchiveFile(const std::string& path);
+// What a stickslip file holds: no runs, one run's file (of `stickslip run` or a campaign's run
+// folder), or a campaign's archive (it has /campaign).
+enum class StoredFile { kNoRuns, kRunFile, kArchive };
+StoredFile KindOfStoredFile(const std::string& path);
 
 // Every run in the file at `path` analysed again under `def`, in place. In an archive, the sweep
 // text's analysis block and the point table follow, so the file says what it holds. Returns the
