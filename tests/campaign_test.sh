@@ -605,6 +605,16 @@ open("held", "w"); time.sleep(30)' &
   if "$bin" analyze c/a.h5 -o busy.h5 > busy.log 2>&1; then fail "analyze ran on a running campaign's archive"; fi
   kill $holder
   grep -q "a campaign is running" busy.log && [[ ! -e busy.h5 ]] || fail "busy archive: $(cat busy.log)"
+  # Only the options given change: the rest keep the sweep's block (skip_revolutions 0,
+  # min_stick_duration 0.5), not the defaults.
+  "$bin" analyze c/a.h5 -o bins.h5 --force-bins 7 > bins.log 2>&1 || fail "analyze --force-bins: $(cat bins.log)"
+  "$python" - bins.h5 <<'PY' || fail "the options not given did not keep the sweep's settings"
+import json, sys, h5py
+a = json.loads(h5py.File(sys.argv[1], "r")["campaign"].attrs["sweep_json"])["analysis"]
+assert (a["force_bins"], a["skip_revolutions"], a["min_stick_duration"]) == (7, 0, 0.5), a
+PY
+  if "$bin" analyze c/a.h5 -o bad.h5 --force-bins 0 > bad.log 2>&1; then fail "analyze took 0 force bins"; fi
+  [[ ! -e bad.h5 ]] || fail "a refused analysis wrote bad.h5"
   # A file without runs: said so, nothing written.
   "$python" -c 'import h5py; h5py.File("empty.h5", "w")'
   if "$bin" analyze empty.h5 -o out.h5 > empty.log 2>&1; then fail "analyze of a file without runs succeeded"; fi

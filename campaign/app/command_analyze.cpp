@@ -1,5 +1,7 @@
 // stickslip analyze FILE.h5 [-o OUT.h5]: recompute every stored run's analysis, without rerunning
-// anything. A run file of `stickslip run` is rewritten in place unless -o is given. A campaign's
+// anything, under the file's settings (an archive's sweep's analysis block, else the defaults)
+// with the options given changed. A run file of `stickslip run` is rewritten in place unless -o
+// is given. A campaign's
 // archive or run file never is: they follow the sweep's analysis settings, and the next session
 // would add runs analysed the old way beside the new ones. Their re-analysis goes to a new file;
 // an archive's with the sweep text and the point table to match, ready for the figures.
@@ -26,8 +28,7 @@ void PrintStatistics(const std::map<std::string, RunStatistics>& stats) {
 
 }  // namespace
 
-int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisDef& def) {
-  ValidateAnalysisDef(def);
+int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes) {
   const StoredFile kind = KindOfStoredFile(path);
   if (kind == StoredFile::kNoRuns) {
     Log("stickslip analyze: " + path + " holds no runs");
@@ -43,6 +44,7 @@ int AnalyzeCommand(const std::string& path, const std::string& out_path, const A
     Log("stickslip analyze: a campaign is running on " + path + "; analyse it once the session has ended");
     return 1;
   }
+  const AnalysisDef def = ReanalysisSettings(path, changes);
   if (!out_path.empty() && FileExists(out_path)) {
     Log("stickslip analyze: " + out_path + " exists; name a new file");
     return 1;

@@ -3,12 +3,13 @@
 
 #include <string>
 
-#include "analysis/analysis_settings.h"
+#include <nlohmann/json.hpp>
 
 namespace ss {
 
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
-int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisDef& def);
+// `changes`: the analysis keys given on the command line, with their values.
+int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes);
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;

@@ -1,13 +1,29 @@
 // stickslip: one executable, one subcommand per job a user has.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
+#include "campaign/spec/analysis_json.h"
 #include "campaign/store/build_info.h"
 #include "campaign/store/h5file.h"
 #include "campaign/store/storage_error.h"
+
+// The analysis options given, as the keys of the sweep's analysis block (an option is named
+// after its key): the rest keep the file's own settings.
+nlohmann::json GivenAnalysisKeys(const CLI::App& analyze, const ss::AnalysisDef& values) {
+  const nlohmann::json all = ss::AnalysisToJson(values);
+  nlohmann::json given = nlohmann::json::object();
+  for (const CLI::Option* option : analyze.get_options()) {
+    if (!option->count() || option->get_lnames().empty()) continue;
+    std::string key = option->get_lnames().back();
+    std::replace(key.begin(), key.end(), '-', '_');
+    if (all.contains(key)) given[key] = all[key];
+  }
+  return given;
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
@@ -37,7 +53,7 @@ int main(int argc, char** argv) {
   analyze->add_option("--force-bins", def.force_bins)->capture_default_str();
   analyze->add_option("--force-min", def.force_min)->capture_default_str();
   analyze->add_option("--force-max", def.force_max)->capture_default_str();
-  analyze->add_option("--min-sticks", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
+  analyze->add_option("--min-sticks,--min-sticks-for-statistics", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
 
   ss::BenchOptions b;
   CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
@@ -67,7 +83,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite);
-    if (*analyze) return ss::AnalyzeCommand(analyze_path, analyze_out, def);
+    if (*analyze) return ss::AnalyzeCommand(analyze_path, analyze_out, GivenAnalysisKeys(*analyze, def));
     if (*bench) return ss::BenchCommand(b);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);

@@ -1,5 +1,7 @@
 #include "campaign/store/reanalysis.h"
 
+#include <stdexcept>
+
 #include <nlohmann/json.hpp>
 
 #include "campaign/spec/analysis_json.h"
@@ -16,6 +18,22 @@ StoredFile KindOfStoredFile(const std::string& path) {
   const h5::Group root = file.Root();
   if (!root.Has("runs")) return StoredFile::kNoRuns;
   return root.Has("campaign") ? StoredFile::kArchive : StoredFile::kRunFile;
+}
+
+AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes) {
+  nlohmann::json block = nlohmann::json::object();
+  {
+    h5::File file = h5::File::OpenReadOnly(path);
+    const h5::Group root = file.Root();
+    if (root.Has("campaign"))
+      block = nlohmann::json::parse(root.OpenGroup("campaign").GetAttrString("sweep_json")).value("analysis", block);
+  }
+  block.update(changes);
+  std::vector<std::string> problems;
+  const AnalysisDef def = AnalysisFromJson(block, problems);
+  if (!problems.empty()) throw std::runtime_error(path + ": " + problems.front());
+  ValidateAnalysisDef(def);
+  return def;
 }
 
 std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def) {

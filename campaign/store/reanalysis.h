@@ -4,6 +4,8 @@
 #include <map>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
 
@@ -13,6 +15,10 @@ namespace ss {
 // folder), or a campaign's archive (it has /campaign).
 enum class StoredFile { kNoRuns, kRunFile, kArchive };
 StoredFile KindOfStoredFile(const std::string& path);
+
+// The settings a re-analysis of the file uses: an archive's sweep's analysis block, a run file's
+// defaults, with `changes` (analysis keys and values) applied. Throws naming any bad key or value.
+AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes);
 
 // Every run in the file at `path` analysed again under `def`, in place. In an archive, the sweep
 // text's analysis block and the point table follow, so the file says what it holds. Returns the
