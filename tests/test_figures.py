@@ -91,7 +91,7 @@ def toy_job(phi, mu_d, mu_s, seed, revolutions, dt):
 
 
 def write_toy_run(h5, phi, mu_d, mu_s, seed, status="done", revolutions=2.0, dt=0.5,
-                  fixed_length_strings=False, with_analysis=True):
+                  fixed_length_strings=False, with_analysis=True, analysis_attrs=None):
     x = toy_job(phi, mu_d, mu_s, seed, revolutions, dt)
     t, theta_d, theta_i, omega, force = toy_series(phi, mu_d, mu_s, seed, revolutions, dt)
     if status != "done":                  # an unstable run stops early and has no analysis
@@ -105,6 +105,7 @@ def write_toy_run(h5, phi, mu_d, mu_s, seed, status="done", revolutions=2.0, dt=
     analysis, sticks, pdfs = None, None, None
     if status == "done" and with_analysis:
         analysis, sticks, pdfs = toy_analysis(t, theta_d, omega, force)
+        analysis.update(analysis_attrs or {})
     string = (lambda s: np.bytes_(s.encode())) if fixed_length_strings else (lambda s: s)
     return x, write_run(h5, x, status=status,
                         reason="" if status == "done" else "overlap 0.31 d above the limit 0.1 d",
@@ -341,6 +342,22 @@ def test_a_one_seed_points_error_bars_are_its_runs_own():
     seeds = dict(table, mean_force_se=0.7, creep_velocity_se=3e-5, waiting_time_se=6.0)
     two = summary_of(SimpleNamespace(table=seeds, done_runs=[run, run]))
     assert (two.force_err, two.creep_err, two.waiting_err) == (0.7, 3e-5, 6.0)
+
+
+def test_a_pdf_missing_many_of_its_samples_says_how_many(tmp_path):
+    # A dense pack's forces can lie mostly beyond the force PDF's range: its density is then of
+    # the few samples within it, and the figure must say so.
+    path = tmp_path / "dense.h5"
+    with new_file(path) as h5:
+        jobs = [write_toy_run(h5, phi, 0.36, 1.0, 1, revolutions=1.6, dt=1.0,
+                              analysis_attrs={"force_outside_fraction": share, "velocity_outside_fraction": 0.0})[0]
+                for phi, share in ((0.7414, 0.004), (0.7724, 0.62))]
+        write_campaign(h5, jobs)
+    proc = run([FIGURES, str(path), "-o", str(tmp_path / "out")])
+    assert proc.returncode == 0, proc.stderr
+    assert "force PDF: samples beyond its range" in proc.stderr and "phi 0.7724: 62%" in proc.stderr
+    assert "0.7414" not in proc.stderr.split("force PDF:")[1].splitlines()[0]    # 0.4% is not said
+    assert "velocity PDF: samples beyond" not in proc.stderr
 
 
 def test_a_table_older_than_the_runs_is_said(tmp_path):

@@ -173,6 +173,9 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   a.WriteDataset("velocity_pdf_edges", st.velocity_pdf.edges, "rad/sqrt(d/g)");
   a.WriteDataset("force_pdf", st.force_pdf.density, "1/(m g)");
   a.WriteDataset("force_pdf_edges", st.force_pdf.edges, "m g");
+  // The share of the analysed samples beyond each PDF's range, which its density leaves out.
+  a.SetAttr("velocity_outside_fraction", st.velocity_pdf.outside_fraction);
+  a.SetAttr("force_outside_fraction", st.force_pdf.outside_fraction);
 }
 
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {

@@ -13,6 +13,16 @@ from . import note
 from .curves import FILE_NAME, PHYSICS, SYMBOL, base_name, drawn_curves, label, varying_keys
 
 PDF_NAME = {"velocity": "velocity_pdf", "force": "force_pdf"}
+OUTSIDE = {"velocity": "velocity_outside_fraction", "force": "force_outside_fraction"}
+SHOWN_OUTSIDE = 0.01         # a PDF missing more of its samples than this says so on the plot
+
+
+def outside_share(point, kind):
+    """The mean share of the point's analysed samples beyond the PDF's range, which its density
+    leaves out; NaN when its runs predate the attribute."""
+    shares = [r.stats[OUTSIDE[kind]] for r in point.done_runs
+              if math.isfinite(r.stats.get(OUTSIDE[kind], math.nan))]
+    return sum(shares) / len(shares) if shares else math.nan
 
 
 def colour_scale(values):
@@ -31,7 +41,7 @@ def pdf_values(pdf, kind, units):
 
 
 def draw_pdfs(ax, points, swept, kind, units, mappable):
-    lo, hi, positive = math.inf, -math.inf, False
+    lo, hi, positive, beyond = math.inf, -math.inf, False, []
     for point in points:
         pdf = point.pdfs.get(PDF_NAME[kind])
         if pdf is None:
@@ -42,6 +52,15 @@ def draw_pdfs(ax, points, swept, kind, units, mappable):
         if nonzero.size:
             positive = True
             lo, hi = min(lo, x[nonzero[0]]), max(hi, x[nonzero[-1]])
+        share = outside_share(point, kind)
+        if share > SHOWN_OUTSIDE:
+            beyond.append(f"{swept} {point.value(swept):g}: {100 * share:.0f}%")
+    if beyond:
+        # The density is of the samples within the range; these points have many beyond it.
+        ax.text(0.98, 0.02, "samples beyond the range:\n" + "\n".join(beyond), transform=ax.transAxes,
+                ha="right", va="bottom", fontsize=8, color="0.25")
+        note(f"{kind} PDF: samples beyond its range (the analysis' {kind}_min/max), left out of the "
+             f"density: {'; '.join(beyond)}")
     if kind == "velocity":
         ax.axvline(units.drive, color="0.2", ls=":", lw=1.2)
         ax.set_xlabel(units.angvel_label("intruder angular velocity"))
