@@ -1,10 +1,10 @@
 // stickslip analyze FILE.h5 [-o OUT.h5]: recompute every stored run's analysis, without rerunning
 // anything, under the file's settings (an archive's sweep's analysis block, else the defaults)
 // with the options given changed. A run file of `stickslip run` is rewritten in place unless -o
-// is given. A campaign's
-// archive or run file never is: they follow the sweep's analysis settings, and the next session
-// would add runs analysed the old way beside the new ones. Their re-analysis goes to a new file;
-// an archive's with the sweep text and the point table to match, ready for the figures.
+// is given. A campaign's archive or run file never is: they follow the sweep's analysis
+// settings, and the next session would add runs analysed the old way beside the new ones. Their
+// re-analysis goes to a new file; an archive's with the sweep text and the point table to match,
+// ready for the figures.
 #include <cstdio>
 #include <filesystem>
 

@@ -240,7 +240,6 @@ void Archive::WriteCampaignGroup(h5::Group& root) {
 
 void Archive::RewriteTable(h5::Group& root) {
   h5::Group campaign = root.OpenGroup("campaign");
-  if (campaign.Has("table")) campaign.Remove("table");
   WriteTableGroup(campaign);
 }
 

@@ -91,6 +91,7 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
     velocity.Add(a.velocity_pdf);
     force.Add(a.force_pdf);
   }
+  if (campaign.Has("table")) campaign.Remove("table");
   h5::Group table = campaign.CreateGroup("table");
   for (const Column& c : cols) table.WriteDataset(c.name, c.values, c.unit);
   table.WriteDataset("point_id", point_ids, "1");

@@ -15,8 +15,8 @@ namespace ss {
 // What a table shows, by job id and status: a table whose runs_hash differs is stale.
 std::string PointTableRunsHash(const std::map<std::string, RunStatus>& status);
 
-// Writes campaign/table (which must not exist) from each run's status and statistics, then the
-// campaign group's content digest.
+// Writes campaign/table, replacing any table there, from each run's status and statistics; then
+// the campaign group's content digest.
 void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<std::string, RunStatus>& status,
                      const std::map<std::string, RunStatistics>& stats);
 

@@ -54,7 +54,6 @@ std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, cons
     const SweepDef sweep = ParseSweep(sweep_json);
     campaign.SetAttr("sweep_json", sweep.canonical_text);
     campaign.SetAttr("sweep_hash", sweep.hash);
-    if (campaign.Has("table")) campaign.Remove("table");
     WritePointTable(campaign, sweep, status, stats);
   }
   file.Close();
