@@ -374,6 +374,35 @@ f = h5py.File(sys.argv[1], "r+"); f["runs"].create_group("00000000deadbeef").att
   assert_equal_archives "$ref/a.h5" a.h5
 }
 
+# A block zeroed inside the archive's global heap (where HDF5 keeps its variable-length strings)
+# makes HDF5 itself loop forever on reading a run's status: status and analyze must refuse it in
+# bounded time (the whole-file check in the checker process), damage nothing, and the next
+# campaign rebuilds it.
+test_archive_that_stalls_hdf5_refused_by_status_and_analyze() {
+  copy_reference
+  "$python" -c 'import sys
+data = open(sys.argv[1], "rb").read()
+heap = data.index(b"GCOL")
+with open(sys.argv[1], "r+b") as f:
+    f.seek(heap + 243); f.write(bytes(512))' a.h5
+  damaged=$(sha256sum < a.h5)
+  local rc=0
+  timeout 50 "$bin" status a.h5 > status.out 2> status.err || rc=$?
+  cat status.out status.err
+  [[ $rc == 1 ]] || fail "status of an archive that stalls HDF5 exited $rc, not 1 (124: it hung)"
+  grep -q "is damaged" status.err || fail "status does not say the archive is damaged"
+  rc=0
+  timeout 50 "$bin" analyze a.h5 -o out.h5 > analyze.out 2> analyze.err || rc=$?
+  cat analyze.err
+  [[ $rc == 1 ]] || fail "analyze of an archive that stalls HDF5 exited $rc, not 1 (124: it hung)"
+  grep -q "is damaged" analyze.err || fail "analyze does not say the archive is damaged"
+  [[ ! -e out.h5 ]] || fail "analyze left out.h5 behind"
+  [[ $(sha256sum < a.h5) == "$damaged" ]] || fail "status or analyze changed the damaged archive"
+  campaign rebuild.log sweep.json -o a.h5 || fail "campaign over the damaged archive: $(tail -20 rebuild.log)"
+  assert_to_run rebuild.log 0
+  assert_equal_archives "$ref/a.h5" a.h5
+}
+
 test_damaged_run_file_rerun() {
   copy_reference
   victim=$(stored_ids a.h5.runs | head -1)
@@ -697,7 +726,8 @@ test_second_signal_quits_at_once() {
 
 tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_run
        test_resume_runs_nothing test_extended_sweep_runs_only_new_jobs test_changed_sweep_refused
-       test_bad_sweeps_refused test_damaged_archive_rebuilt test_damaged_run_file_rerun
+       test_bad_sweeps_refused test_damaged_archive_rebuilt test_archive_that_stalls_hdf5_refused_by_status_and_analyze
+       test_damaged_run_file_rerun
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences

@@ -21,8 +21,9 @@ content digest, so any changed value, type or shape is seen; /constants and the 
 do not, and compare_archives.py does not compare /constants: a change there would pass unseen.)
 
 Cases are drawn from a seeded random generator (the seed is printed; --seed repeats a run) in a
-fixed rotation over the kinds, until each kind's quota or the time budget (--seconds, default
-75) is spent. Exit 0 when every case passed; the counts per kind and outcome are printed.
+shuffled order over the kinds, until each kind's quota or the time budget (--seconds, default
+75) is spent; past the budget, only until each kind has had 5 cases. Exit 0 when every case
+passed; the counts per kind and outcome are printed.
 """
 import argparse
 import collections
@@ -391,8 +392,10 @@ def main():
     kinds = [k for k, n in QUOTA.items() for _ in range(n)]
     rng.shuffle(kinds)
     for kind in kinds:
-        if time.monotonic() > deadline:
-            break
+        # Past the budget, only kinds still short of 5 cases go on: a few slow cases (a damaged
+        # archive that stalls HDF5 costs the checker's 20 s) must not leave a kind untested.
+        if time.monotonic() > deadline and tried[kind] >= min(5, QUOTA[kind]):
+            continue
         tried[kind] += 1
         try:
             how, outcome = m.one(kind)
@@ -410,10 +413,7 @@ def main():
         print(f"kept {work}")
     else:
         shutil.rmtree(work)
-    short = [k for k in QUOTA if tried[k] < min(5, QUOTA[k])]
-    if short:
-        print(f"FAIL: the time budget left too few cases of {', '.join(short)} (at least 5 each)")
-    if m.failures or short:
+    if m.failures:
         print(f"FAIL: {len(m.failures)} case(s) failed")
         return 1
     print("PASS: no crash; every case refused with a message, accepted as valid, or recovered as promised")

@@ -29,6 +29,12 @@ void PrintStatistics(const std::map<std::string, RunStatistics>& stats) {
 }  // namespace
 
 int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes) {
+  // First: the running master may hold the archive for writing, which the whole-file check of
+  // KindOfStoredFile would take for damage.
+  if (CampaignLockHeld(path + ".lock")) {
+    Log("stickslip analyze: a campaign is running on " + path + "; analyse it once the session has ended");
+    return 1;
+  }
   const StoredFile kind = KindOfStoredFile(path);
   if (kind == StoredFile::kNoRuns) {
     Log("stickslip analyze: " + path + " holds no runs");
@@ -38,10 +44,6 @@ int AnalyzeCommand(const std::string& path, const std::string& out_path, const n
   if (out_path.empty() && (archive || std::filesystem::path(path).parent_path().extension() == ".runs")) {
     Log("stickslip analyze: " + path + " belongs to a campaign and follows its sweep's analysis "
         "settings; write the re-analysis to a new file with -o OUT.h5");
-    return 1;
-  }
-  if (archive && CampaignLockHeld(path + ".lock")) {
-    Log("stickslip analyze: a campaign is running on " + path + "; analyse it once the session has ended");
     return 1;
   }
   const AnalysisDef def = ReanalysisSettings(path, changes);

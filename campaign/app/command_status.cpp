@@ -7,6 +7,7 @@
 #include <map>
 
 #include "campaign/app/commands.h"
+#include "campaign/app/log.h"
 #include "campaign/app/progress_line.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
@@ -64,6 +65,13 @@ void PrintInProgress(const std::string& archive_path) {
 
 int StatusCommand(const std::string& path) {
   h5::File file = h5::File::OpenReadOnly(path, kWaitForTheMasterSeconds);
+  // HDF5 itself can stall or crash on a damaged file, so the checker process reads it whole
+  // first; the file held open here keeps the master from writing meanwhile.
+  if (!h5::IsReadableHdf5(path)) {
+    Log("stickslip status: " + path + " is damaged (HDF5 cannot read it whole); the next `stickslip campaign` "
+        "on it rebuilds it from its run folder");
+    return 1;
+  }
   h5::Group root = file.Root();
   std::map<RunStatus, int> counts;
   std::size_t stored = 0;
