@@ -4,7 +4,6 @@
 # table, in simulation units and in the experiment's.
 #   analysis/results/paper_reduced/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
 #   analysis/results/paper_reduced/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
-# (not while a campaign runs on an archive: its re-analysis waits for the session's end)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
@@ -18,19 +17,12 @@ if ! $draw_only; then
     "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks"
   done
 fi
-# The sweeps keep the default force PDF range, 0-400 m g; at phi 0.7824 93% of the force samples
-# lie above it (up to 1883 m g). The figures are drawn from a re-analysis to 0-2000 m g in bins
-# of 5 m g (`stickslip analyze -o`, the sweep's other settings kept), not from the archive itself.
-bin=${STICKSLIP_BIN:-$top/build/stickslip}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
+# The sweeps' analysis spans the force PDF over 0-2000 m g (at phi 0.7824 93% of the samples lie
+# above the default 400), so the figures are drawn from the archives as they are.
 for s in "${sweeps[@]}"; do
   [[ -f $dir/$s.h5 ]] || { echo "rebuild: no $dir/$s.h5 yet" >&2; continue; }
   out=$top/analysis/results/paper_reduced/$s
-  drawn=$scratch/$s.h5
-  "$bin" analyze "$dir/$s.h5" -o "$drawn" --force-max 2000 --force-bins 400 > /dev/null 2> "$scratch/log" \
-    || { cat "$scratch/log" >&2; exit 1; }
-  "$top/analysis/figures" "$drawn" -o "$out" > /dev/null
-  "$top/analysis/figures" "$drawn" -o "$out/lab_units" --lab-units > /dev/null
+  "$top/analysis/figures" "$dir/$s.h5" -o "$out" > /dev/null
+  "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
   echo "rebuild: $out"
 done
