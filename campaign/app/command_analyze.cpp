@@ -40,8 +40,8 @@ int AnalyzeCommand(const std::string& path, const std::string& out_path, const n
     Log("stickslip analyze: " + path + " holds no runs");
     return 1;
   }
-  const bool archive = kind == StoredFile::kArchive;
-  if (out_path.empty() && (archive || std::filesystem::path(path).parent_path().extension() == ".runs")) {
+  const bool in_campaign = kind == StoredFile::kArchive || std::filesystem::path(path).parent_path().extension() == ".runs";
+  if (out_path.empty() && in_campaign) {
     Log("stickslip analyze: " + path + " belongs to a campaign and follows its sweep's analysis "
         "settings; write the re-analysis to a new file with -o OUT.h5");
     return 1;
