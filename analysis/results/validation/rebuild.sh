@@ -5,8 +5,10 @@
 #   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
 #   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
 # Stage 1 is the sweep cut to phi 0.7724, mu_d_pb 0.36 (40 of its 120 jobs, the same job ids), so
-# that one point reaches a verdict before the whole sweep's 45 core-hours are spent; stage 2 then
-# extends the same archive to the whole sweep.
+# that one point reaches a verdict before the whole sweep's 45 core-hours are spent; stage 1a
+# before it is that point's seeds 1 and 2 only (20 jobs), so that every setting has a first paired
+# reading while the last two references (about 2.8 core-hours each) still wait. Each stage extends
+# the same archive: a sweep may grow.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
@@ -16,8 +18,7 @@ ranks=${2:-$(nproc)}
 mkdir -p "$dir"
 archive=$dir/validation.h5
 if ! $draw_only; then
-  stage1=$dir/validation_stage1.json
-  python3 - "$top/sweeps/validation.json" "$stage1" <<'PY'
+  python3 - "$top/sweeps/validation.json" "$dir" <<'PY'
 import json, sys
 sweep = json.load(open(sys.argv[1]))
 grids = []
@@ -28,11 +29,24 @@ for g in sweep["grids"]:
     if g not in grids:
         grids.append(g)
 sweep["grids"] = grids
-sweep["description"] = "Stage 1 of the validation: its stick-slip point only. " + sweep["description"]
-json.dump(sweep, open(sys.argv[2], "w"), indent=1)
+description = sweep["description"]
+sweep["description"] = "Stage 1 of the validation: its stick-slip point only. " + description
+json.dump(sweep, open(sys.argv[2] + "/validation_stage1.json", "w"), indent=1)
+sweep["seeds"] = [1, 2]
+sweep["description"] = "Stage 1a of the validation: its stick-slip point, seeds 1 and 2. " + description
+json.dump(sweep, open(sys.argv[2] + "/validation_stage1a.json", "w"), indent=1)
 PY
-  "$top/cluster/run-campaign" "$stage1" "$archive" "$ranks"
-  "$top/cluster/run-campaign" "$top/sweeps/validation.json" "$archive" "$ranks"
+  # A stage with nothing left to run is passed over: the archive may already hold a later one,
+  # and a sweep that shrinks is refused.
+  run_stage() {
+    local plan
+    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$1" -o "$archive" --dry-run)
+    grep -q ' to run$' <<<"$plan" || return 0
+    "$top/cluster/run-campaign" "$1" "$archive" "$ranks"
+  }
+  run_stage "$dir/validation_stage1a.json"
+  run_stage "$dir/validation_stage1.json"
+  run_stage "$top/sweeps/validation.json"
 fi
 [[ -f $archive ]] || { echo "rebuild: no $archive yet" >&2; exit 1; }
 "$top/analysis/validation" "$archive" -o "$top/analysis/results/validation"
