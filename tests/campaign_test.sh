@@ -378,7 +378,7 @@ f = h5py.File(sys.argv[1], "r+"); f["runs"].create_group("00000000deadbeef").att
 # makes HDF5 itself loop forever on reading a run's status: status and analyze must refuse it in
 # bounded time (the whole-file check in the checker process), damage nothing, and the next
 # campaign rebuilds it.
-test_archive_that_stalls_hdf5_refused_by_status_and_analyze() {
+test_archive_that_stalls_hdf5_refused_by_status_analyze_and_figures() {
   copy_reference
   "$python" -c 'import sys
 data = open(sys.argv[1], "rb").read()
@@ -397,7 +397,14 @@ with open(sys.argv[1], "r+b") as f:
   [[ $rc == 1 ]] || fail "analyze of an archive that stalls HDF5 exited $rc, not 1 (124: it hung)"
   grep -q "is damaged" analyze.err || fail "analyze does not say the archive is damaged"
   [[ ! -e out.h5 ]] || fail "analyze left out.h5 behind"
-  [[ $(sha256sum < a.h5) == "$damaged" ]] || fail "status or analyze changed the damaged archive"
+  # The Python tools share one opening (read/archive.py): the figures stand for them all.
+  rc=0
+  timeout 50 "$here/../analysis/figures" a.h5 -o figs > figures.out 2> figures.err || rc=$?
+  cat figures.err
+  [[ $rc == 2 ]] || fail "figures of an archive that stalls HDF5 exited $rc, not 2 (124: it hung)"
+  grep -q "is damaged" figures.err || fail "figures do not say the archive is damaged"
+  [[ ! -e figs ]] || fail "figures made their folder for a damaged archive"
+  [[ $(sha256sum < a.h5) == "$damaged" ]] || fail "status, analyze or figures changed the damaged archive"
   campaign rebuild.log sweep.json -o a.h5 || fail "campaign over the damaged archive: $(tail -20 rebuild.log)"
   assert_to_run rebuild.log 0
   assert_equal_archives "$ref/a.h5" a.h5
@@ -726,7 +733,7 @@ test_second_signal_quits_at_once() {
 
 tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_run
        test_resume_runs_nothing test_extended_sweep_runs_only_new_jobs test_changed_sweep_refused
-       test_bad_sweeps_refused test_damaged_archive_rebuilt test_archive_that_stalls_hdf5_refused_by_status_and_analyze
+       test_bad_sweeps_refused test_damaged_archive_rebuilt test_archive_that_stalls_hdf5_refused_by_status_analyze_and_figures
        test_damaged_run_file_rerun
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs

@@ -198,3 +198,37 @@ def test_a_file_held_for_writing_is_waited_for_then_refused_by_name(tmp_path, mo
         with archive.open_file(str(path)) as h5:
             assert "constants" in h5
         assert len(pauses) == 1
+
+
+# --- A damaged file ------------------------------------------------------------------------
+
+def test_a_file_hdf5_cannot_read_whole_is_refused_as_damaged_and_left_as_it_was(tmp_path):
+    """A zeroed compressed chunk opens but fails to read: refused by name before any reading."""
+    from stickslip_plots.read import archive
+    path = tmp_path / "a.h5"
+    with new_file(path) as h5:
+        h5.create_dataset("series", data=np.arange(4096.0), chunks=(4096,), compression="gzip")
+    with h5py.File(path, "r") as h5:
+        chunk = h5["series"].id.get_chunk_info(0)
+    with open(path, "r+b") as f:
+        f.seek(chunk.byte_offset)
+        f.write(bytes(chunk.size))
+    damaged = path.read_bytes()
+    with pytest.raises(ArchiveError) as error:
+        archive.open_file(str(path))
+    assert f"{path} is damaged: HDF5 cannot read it whole" in str(error.value)
+    assert path.read_bytes() == damaged
+
+
+def test_a_file_that_stalls_hdf5_is_refused_after_the_limit(tmp_path, monkeypatch):
+    """The read-whole child is killed past the limit (a zeroed global heap makes HDF5 loop:
+    campaign_test.sh checks that with a real archive)."""
+    from stickslip_plots.read import archive
+    path = tmp_path / "a.h5"
+    with new_file(path):
+        pass
+    monkeypatch.setattr(archive, "CHECK_SECONDS", 0.5)
+    monkeypatch.setattr(archive, "_READ_WHOLE", "import time; time.sleep(30)")
+    with pytest.raises(ArchiveError) as error:
+        archive.open_file(str(path))
+    assert "is damaged" in str(error.value) and "stalled" in str(error.value)

@@ -1,5 +1,8 @@
 """Opening a stickslip file, and refusing clearly one written before what a reader needs."""
 
+import os
+import subprocess
+import sys
 import time
 
 import h5py
@@ -21,17 +24,56 @@ REGENERATE = ("the file was written by a stickslip older than this reader. Regen
 WAIT_FOR_WRITER_SECONDS = 30.0
 
 
+# A damaged block can make HDF5 itself loop forever (a zeroed global heap, where variable-length
+# strings live), so a file is first read whole by a child process that is killed past a limit:
+# 20 s and 1 s per 5 MB, as the C++ tools' checker (campaign/store/h5_check_process.cpp).
+CHECK_SECONDS = 20.0
+_READ_WHOLE = """
+import sys, h5py
+def read(name, obj):
+    for key in obj.attrs:
+        obj.attrs[key]
+    if isinstance(obj, h5py.Dataset):
+        obj[()]
+with h5py.File(sys.argv[1], "r") as h5:
+    read("/", h5)
+    h5.visititems(read)
+"""
+
+
+def check_whole(path):
+    """ArchiveError unless HDF5 reads every attribute and dataset of the file within the limit."""
+    limit = CHECK_SECONDS + os.path.getsize(path) / 5e6
+    damaged = f"{path} is damaged: HDF5 cannot read it whole"
+    try:
+        child = subprocess.run([sys.executable, "-c", _READ_WHOLE, path], capture_output=True,
+                               text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        raise ArchiveError(f"{damaged} (it stalled for {limit:.0f} s)") from None
+    if child.returncode != 0:
+        lines = child.stderr.strip().splitlines()
+        raise ArchiveError(f"{damaged} ({lines[-1] if lines else f'exit {child.returncode}'})")
+
+
 def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
-    """The file opened read-only, or ArchiveError naming the path and HDF5's complaint."""
+    """The file opened read-only and checked whole, or ArchiveError naming the path and why.
+    It is held open during the check, so that a campaign's master cannot write meanwhile."""
     deadline = time.monotonic() + wait_seconds
     while True:
         try:
-            return h5py.File(path, "r")
+            h5 = h5py.File(path, "r")
+            break
         except (OSError, ValueError) as error:
             if "unable to lock file" in str(error) and time.monotonic() < deadline:
                 time.sleep(0.05)
                 continue
             raise ArchiveError(f"cannot open {path}: {error}") from None
+    try:
+        check_whole(path)
+    except ArchiveError:
+        h5.close()
+        raise
+    return h5
 
 
 def require(h5, names, what="file"):
