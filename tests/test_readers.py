@@ -194,7 +194,8 @@ def test_a_file_held_for_writing_is_waited_for_then_refused_by_name(tmp_path, mo
         assert "unable to lock file" in str(error.value) and str(path) in str(error.value)
         # The writer lets go while the reader waits (on its first pause).
         pauses = []
-        monkeypatch.setattr(archive.time, "sleep", lambda s: pauses.append(fcntl.flock(writer, fcntl.LOCK_UN)))
+        # The reader's own pause only: subprocess also sleeps while it waits for the check.
+        monkeypatch.setattr(archive, "sleep", lambda s: pauses.append(fcntl.flock(writer, fcntl.LOCK_UN)))
         with archive.open_file(str(path)) as h5:
             assert "constants" in h5
         assert len(pauses) == 1

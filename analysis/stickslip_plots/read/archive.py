@@ -3,7 +3,7 @@
 import os
 import subprocess
 import sys
-import time
+from time import monotonic, sleep
 
 import h5py
 
@@ -58,14 +58,14 @@ def check_whole(path):
 def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
     """The file opened read-only and checked whole, or ArchiveError naming the path and why.
     It is held open during the check, so that a campaign's master cannot write meanwhile."""
-    deadline = time.monotonic() + wait_seconds
+    deadline = monotonic() + wait_seconds
     while True:
         try:
             h5 = h5py.File(path, "r")
             break
         except (OSError, ValueError) as error:
-            if "unable to lock file" in str(error) and time.monotonic() < deadline:
-                time.sleep(0.05)
+            if "unable to lock file" in str(error) and monotonic() < deadline:
+                sleep(0.05)
                 continue
             raise ArchiveError(f"cannot open {path}: {error}") from None
     try:
