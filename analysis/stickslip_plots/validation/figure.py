@@ -39,7 +39,9 @@ def validation_figure(comparisons, labels, margin, outdir, written):
     axes[0][0].set_yticklabels([SHORT[n] for n in STATISTICS])
     axes[0][0].invert_yaxis()
     handles, names = axes[0][0].get_legend_handles_labels()
-    fig.legend(handles, names, fontsize=7, loc="lower center", ncol=min(4, len(names)), frameon=False)
+    # Two legend columns per panel: a setting's name is about half a panel wide.
+    ncol = max(1, min(4, 2 * len(axes[0]), len(names)))
+    fig.legend(handles, names, fontsize=7, loc="lower center", ncol=ncol, frameon=False)
     fig.suptitle(f"Each setting against the reference; dashed: the margin ±{margin:g}", fontsize=10)
-    fig.tight_layout(rect=(0, 0.04 + 0.025 * ((len(names) - 1) // 4 + 1), 1, 1))
+    fig.tight_layout(rect=(0, 0.04 + 0.025 * ((len(names) - 1) // ncol + 1), 1, 1))
     return save(fig, outdir, "validation.png", written)
