@@ -9,7 +9,10 @@ import pytest
 
 from conftest import launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, png_ok, write_campaign, write_run
+from stickslip_plots.method.settings import PAPER_METHOD
 from stickslip_plots.stats.pdf import Pdf
+from stickslip_plots.validation.chart import chart_points
+from stickslip_plots.validation.cli import read_comparisons
 from stickslip_plots.validation.equivalence import (Deviation, paired_scalar, pooled_pdf_distance,
                                                    t95)
 
@@ -112,9 +115,9 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     out = tmp_path / "out"
     r = run([launcher("validation"), str(archive), "-o", str(out)])
     assert r.returncode == 0, r.stderr
-    for name in ("validation_table.md", "validation.csv", "validation.png"):
+    for name in ("validation_table.md", "validation.csv", "validation.png", "validation_chart.png"):
         assert str(out / name) in r.stdout
-    assert png_ok(out / "validation.png")
+        assert name.endswith(".md") or name.endswith(".csv") or png_ok(out / name)
     rows = {line.split("|")[1].strip(): line for line in (out / "validation_table.md").read_text().splitlines()
             if line.startswith("| vi")}
     assert rows["vi5"].rstrip(" |").endswith("equivalent")
@@ -125,6 +128,22 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     biased = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "mean_force")
     assert float(biased["deviation"]) == pytest.approx(5.0, rel=1e-6)   # 5 floors, exactly
     assert float(biased["se"]) == pytest.approx(0.0, abs=1e-9) and biased["n"] == "4"
+
+
+@pytest.mark.integration
+def test_chart_places_each_setting_at_its_largest_deviation_and_colours_it_by_its_bound(tmp_path):
+    archive = tmp_path / "validation.h5"
+    write_validation(archive)
+    comparisons, _ = read_comparisons(str(archive), PAPER_METHOD)
+    (ref_cost, points), = chart_points(comparisons, 1.0).values()
+    by_name = {p.name: p for p in points}
+    assert ref_cost == pytest.approx(50.0)               # 100 s over 2000 time units
+    assert by_name["vi5"].largest == 0.0 and by_name["vi5"].bound == 0.0
+    assert by_name["vi5"].verdict == "equivalent" and by_name["vi5"].runs == 4
+    assert by_name["vi10"].largest == pytest.approx(5.0) and by_name["vi10"].verdict == "different"
+    # A small mean with a wide spread: the point sits below the margin, its bar above it.
+    noisy = by_name["vi30"]
+    assert noisy.largest == pytest.approx(0.05) and noisy.bound > 1.0 and noisy.verdict == "inconclusive"
 
 
 @pytest.mark.integration

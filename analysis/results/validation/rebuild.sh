@@ -4,6 +4,8 @@
 # table and figure.
 #   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
 #   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
+#   analysis/results/validation/rebuild.sh --stick-slip-point [CAMPAIGN_DIR [RANKS]]
+#                                            run stages 1a and 1 only, then draw
 # Stage 1 is the sweep cut to phi 0.7724, mu_d_pb 0.36 (40 of its 120 jobs, the same job ids), so
 # that one point reaches a verdict before the whole sweep's 45 core-hours are spent; stage 1a
 # before it is that point's seeds 1 and 2 only (20 jobs), so that every setting has a first paired
@@ -12,7 +14,9 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
+whole_sweep=true
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
+[[ ${1:-} == --stick-slip-point ]] && { whole_sweep=false; shift; }
 dir=${1:-$top/../campaigns}
 ranks=${2:-$(nproc)}
 mkdir -p "$dir"
@@ -46,7 +50,7 @@ PY
   }
   run_stage "$dir/validation_stage1a.json"
   run_stage "$dir/validation_stage1.json"
-  run_stage "$top/sweeps/validation.json"
+  ! $whole_sweep || run_stage "$top/sweeps/validation.json"
 fi
 [[ -f $archive ]] || { echo "rebuild: no $archive yet" >&2; exit 1; }
 "$top/analysis/validation" "$archive" -o "$top/analysis/results/validation"

@@ -105,6 +105,8 @@ def chart_figure(regimes, outdir, written):
         if pending:
             messages.append(f"not run yet: {', '.join(pending[:6])}"
                             + (f" +{len(pending) - 6} more" if len(pending) > 6 else ""))
+        if done < total:
+            messages.append(f"{total - done} of {total} planned runs not done yet")
         if not rows or not costs:
             messages.append("no runs yet")
         # What is missing goes under the panel, where it hides no point.

@@ -3,7 +3,8 @@
 The validation of methods against the reference (sweeps/validation.json), from a campaign's
 archive: per point and setting, each statistic's paired deviation in noise floors with its 90%
 interval, and an equivalence verdict (stickslip_plots/validation/equivalence.py defines them).
-Writes validation_table.md, validation.csv and validation.png into OUTDIR, printing each path."""
+Writes validation_table.md, validation.csv, validation.png and validation_chart.png (cost
+against the largest deviation with its upper bound) into OUTDIR, printing each path."""
 
 import argparse
 import json
@@ -16,6 +17,7 @@ from ..read.constants import read_constants
 from ..read.points import read_points
 from ..read.runs import read_runs
 from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_reference, physics_of
+from .chart import validation_chart
 from .compare import compare_all
 from .figure import validation_figure
 from .report import write_csv, write_markdown
@@ -25,6 +27,24 @@ note = notes_of("validation")
 
 def label_of(physics):
     return ", ".join(f"{k} {physics[k]:g}" for k in ("phi", "mu_d_pb", "mu_s_pb"))
+
+
+def read_comparisons(path, reference_keys):
+    """({point key: [Comparison]}, {point key: label}) of a campaign archive; ArchiveError when
+    it is no campaign or holds no reference setting."""
+    with open_file(path) as h5:
+        if not is_campaign(h5):
+            raise ArchiveError(f"{path} is not a campaign archive (no /campaign)")
+        constants = read_constants(h5)
+        points = read_points(h5, read_runs(h5))
+    settings = make_settings(points, reference_keys)
+    reference = pick_reference(settings, note)
+    if reference is None:
+        raise ArchiveError(f"no setting is the reference ({json.dumps(reference_keys)}) in this archive")
+    name_settings(settings, reference, reference_keys)
+    comparisons = compare_all(settings, reference, constants.revolution_time)
+    labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
+    return comparisons, labels
 
 
 def main(argv=None):
@@ -37,23 +57,10 @@ def main(argv=None):
                              "(default: the paper's method, %s)" % json.dumps(PAPER_METHOD))
     args = parser.parse_args(argv)
     try:
-        with open_file(args.input) as h5:
-            if not is_campaign(h5):
-                raise ArchiveError(f"{args.input} is not a campaign archive (no /campaign)")
-            constants = read_constants(h5)
-            points = read_points(h5, read_runs(h5))
+        comparisons, labels = read_comparisons(args.input, args.reference)
     except ArchiveError as error:
         print(f"validation: {error}", file=sys.stderr)
         return 2
-    settings = make_settings(points, args.reference)
-    reference = pick_reference(settings, note)
-    if reference is None:
-        print(f"validation: no setting is the reference ({json.dumps(args.reference)}) in this archive",
-              file=sys.stderr)
-        return 2
-    name_settings(settings, reference, args.reference)
-    comparisons = compare_all(settings, reference, constants.revolution_time)
-    labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
     os.makedirs(args.outdir, exist_ok=True)
     written = []
     for name, write in (("validation_table.md", write_markdown), ("validation.csv", write_csv)):
@@ -61,6 +68,7 @@ def main(argv=None):
         write(path, comparisons, labels, args.margin)
         announce(path)
     validation_figure(comparisons, labels, args.margin, args.outdir, written)
+    validation_chart(comparisons, labels, args.margin, args.outdir, written)
     return 0
 
 
