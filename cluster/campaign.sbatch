@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # A stickslip campaign as a Slurm batch job that survives its wall-time limit:
 #
-#   sbatch --ntasks=64 --time=24:00:00 cluster/campaign.sbatch SWEEP.json ARCHIVE.h5
+#   sbatch --ntasks=64 --time=24:00:00 cluster/campaign.sbatch SWEEP.json ARCHIVE.h5 [CAMPAIGN_OPTIONS...]
 #
+# CAMPAIGN_OPTIONS go to `stickslip campaign` as they are, e.g. --reuse OTHER.h5.
 # Ahead of the limit Slurm sends USR1 to this script (--signal=B:USR1@600); the script passes it
 # to mpirun, which forwards it to every rank; each running job saves its state at its next save
 # point and the campaign exits with code 3. The script then requeues itself (--requeue), and the
@@ -31,9 +32,9 @@ launcher=${STICKSLIP_LAUNCHER:-mpirun}   # or srun, where Open MPI was built wit
 echo "stickslip: job ${SLURM_JOB_ID:-?} (restart ${SLURM_RESTART_COUNT:-0}) on ${SLURM_JOB_NODELIST:-?}, ${SLURM_NTASKS:-1} ranks, $(date -u +%FT%TZ)"
 [[ $(id -u) -eq 0 ]] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 if [[ $launcher == srun ]]; then
-  srun "$bin" campaign "$sweep" -o "$archive" &
+  srun "$bin" campaign "$sweep" -o "$archive" "${@:3}" &
 else
-  mpirun -np "${SLURM_NTASKS:-1}" "$bin" campaign "$sweep" -o "$archive" &
+  mpirun -np "${SLURM_NTASKS:-1}" "$bin" campaign "$sweep" -o "$archive" "${@:3}" &
 fi
 pid=$!
 trap 'echo "stickslip: wall time is near, asking the campaign to save and stop"; kill -USR1 $pid' USR1 TERM

@@ -8,7 +8,8 @@
 # signal saves checkpoints and the rerun resumes from them bit for bit; an archive without its
 # run folder (or any other file at -o) is not silently replaced; an archive re-analysed into a
 # new file equals a campaign run under those settings, and the archive is left as it was;
-# compare_archives.py itself notices a one-bit change.
+# compare_archives.py itself notices a one-bit change; --reuse copies in the identical done
+# runs of another campaign analysed alike, and nothing else.
 #
 #   tests/campaign_test.sh BUILD/stickslip [TEST_NAME...]
 #
@@ -479,6 +480,36 @@ test_dry_run_runs_nothing() {
   [[ $(md5sum < a.h5) == "$a_md5" && $(fingerprint a.h5.runs) == "$before" ]] || fail "the dry run touched the campaign"
 }
 
+test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched() {
+  before=$(fingerprint "$ref/a.h5.runs")
+  tiny_sweep b.json "0.8, 1.0"               # mu_s_pb 0.8: 4 of its 8 jobs are the reference's
+  comm -12 <(dry_run_ids "$ref/sweep.json") <(dry_run_ids b.json) > shared.ids
+  [[ $(wc -l < shared.ids) == 4 ]] || fail "the sweeps share $(wc -l < shared.ids) jobs, expected 4"
+  "$bin" campaign b.json -o b.h5 --reuse "$ref/a.h5" --dry-run > dry.out || fail "dry run with --reuse"
+  grep -q "8 jobs, 0 stored, 4 to reuse" dry.out || fail "dry run with --reuse: $(tail -1 dry.out)"
+  [[ ! -e b.h5.runs ]] || fail "the dry run created the run folder"
+  mpi_campaign b.log b.json -o b.h5 --reuse "$ref/a.h5" || fail "campaign with --reuse: $(tail -20 b.log)"
+  cat b.log
+  grep -q "4 run(s) copied in" b.log || fail "no reuse line in the log"
+  assert_to_run b.log 4
+  while read -r id; do
+    cmp "$ref/a.h5.runs/$id.h5" "b.h5.runs/$id.h5" || fail "run $id is not the reference's file"
+  done < shared.ids
+  "$bin" status b.h5 | grep -qE "jobs 8: done 8 " || fail "status after reuse: $("$bin" status b.h5)"
+  archive_ids b.h5 | diff <(dry_run_ids b.json) - || fail "the archive's runs are not the sweep's jobs"
+  [[ $(fingerprint "$ref/a.h5.runs") == "$before" ]] || fail "the source's run folder changed"
+  # A campaign analysed otherwise takes nothing: a run file carries its analysis.
+  tiny_sweep c.json "0.8, 1.0"
+  sed -i 's/"min_stick_duration": 0.5/"min_stick_duration": 0.7/' c.json
+  "$bin" campaign c.json -o c.h5 --reuse "$ref/a.h5" --dry-run > c.out 2> c.err || fail "dry run, other analysis"
+  grep -q "8 jobs, 0 stored;" c.out || fail "runs analysed otherwise were reused: $(tail -1 c.out)"
+  grep -q "analysed under other settings" c.err || fail "no note on the other analysis: $(cat c.err)"
+  # A source that is no campaign is refused before any work.
+  if campaign bad.log b.json -o d.h5 --reuse nowhere.h5; then fail "a missing --reuse source was accepted"; fi
+  grep -q "no campaign there" bad.log || fail "the refusal does not say why: $(cat bad.log)"
+  [[ ! -e d.h5 && ! -e d.h5.runs ]] || fail "the refused campaign created files"
+}
+
 test_unstable_jobs_recorded_and_retried() {
   # One point whose overlap limit no run can meet: its jobs end "unstable" at the first check.
   tiny_sweep sweep.json "0.5" "1, 2" 3000 "0.2"
@@ -736,6 +767,7 @@ tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_
        test_bad_sweeps_refused test_damaged_archive_rebuilt test_archive_that_stalls_hdf5_refused_by_status_analyze_and_figures
        test_damaged_run_file_rerun
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
+       test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences
        test_reanalysed_archive_equals_a_campaign_under_those_settings

@@ -17,6 +17,7 @@
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/campaign_lock.h"
+#include "campaign/store/run_reuse.h"
 #include "campaign/store/storage_error.h"
 
 namespace ss {
@@ -74,22 +75,44 @@ std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep, const
   return why;
 }
 
-void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored) {
-  std::set<std::string> done;
-  for (const StoredRun& run : stored) done.insert(run.job_id);
+std::vector<std::string> JobIds(const SweepDef& sweep) {
+  std::vector<std::string> ids;
+  for (const JobDef& job : sweep.jobs) ids.push_back(JobId(job));
+  return ids;
+}
+
+std::set<std::string> IdsOf(const std::vector<StoredRun>& runs) {
+  std::set<std::string> ids;
+  for (const StoredRun& run : runs) ids.insert(run.job_id);
+  return ids;
+}
+
+// The sweep's jobs that the --reuse campaigns already did, their notes logged.
+std::vector<ReusableRun> Reusable(const SweepDef& sweep, const std::vector<StoredRun>& stored,
+                                  const std::vector<RunStore>& sources) {
+  std::vector<std::string> notes;
+  auto runs = FindReusableRuns(JobIds(sweep), IdsOf(stored), sources, sweep.analysis, notes);
+  for (const std::string& note : notes) Log("--reuse: " + note);
+  return runs;
+}
+
+void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored, const std::vector<ReusableRun>& reusable) {
+  std::set<std::string> done = IdsOf(stored), taken;
+  for (const ReusableRun& run : reusable) taken.insert(run.job_id);
   std::printf("%-16s %7s %7s %7s %6s %11s %6s %11s  %s\n", "job_id", "phi", "mu_d_pb", "mu_s_pb", "seed",
               "steps", "grains", "est. time", "state");
   double total = 0.0;
   for (const JobDef& job : sweep.jobs) {
     const std::string id = JobId(job);
-    const bool stored_run = done.count(id) > 0;
-    if (!stored_run) total += EstimatedSeconds(job);
+    const bool stored_run = done.count(id) > 0, reused = taken.count(id) > 0;
+    if (!stored_run && !reused) total += EstimatedSeconds(job);
     std::printf("%-16s %7.4f %7.3f %7.3f %6llu %11lld %6d %11s  %s\n", id.c_str(), job.phi, job.mu_d_pb,
                 job.mu_s_pb, static_cast<unsigned long long>(job.seed), static_cast<long long>(job.steps),
                 job.counts.total(), FormatDuration(EstimatedSeconds(job)).c_str(),
-                stored_run ? "stored" : "to run");
+                stored_run ? "stored" : reused ? "reused" : "to run");
   }
-  std::printf("%zu jobs, %zu stored; about %s of one core to run the rest\n", sweep.jobs.size(), done.size(),
+  std::printf("%zu jobs, %zu stored%s; about %s of one core to run the rest\n", sweep.jobs.size(), done.size(),
+              reusable.empty() ? "" : (", " + std::to_string(reusable.size()) + " to reuse").c_str(),
               FormatDuration(total).c_str());
 }
 
@@ -125,8 +148,10 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
     return 1;
   }
   RunStore store(archive_path + ".runs");
+  const std::vector<RunStore> sources = ReuseSources(o.reuse);
   if (o.dry_run) {
-    PrintDryRun(sweep, store.StoredRuns());
+    const auto stored = store.StoredRuns();
+    PrintDryRun(sweep, stored, Reusable(sweep, stored, sources));
     return 0;
   }
   // A read-only folder is refused here, before the lock file or anything else is written.
@@ -165,11 +190,19 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
     runs.erase(std::remove_if(runs.begin(), runs.end(), [](const StoredRun& r) { return r.status != RunStatus::kDone; }),
                runs.end());
   }
+  if (!sources.empty()) {
+    const auto reusable = Reusable(sweep, runs, sources);
+    for (const ReusableRun& run : reusable) {
+      CopyRunInto(store, run);
+      runs.push_back({run.job_id, RunStatus::kDone});
+    }
+    std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
+    Log("--reuse: " + std::to_string(reusable.size()) + " run(s) copied in from other campaigns instead of run again");
+  }
   Archive archive(archive_path, store, sweep);
   Log(archive.Synchronize(runs));
 
-  std::set<std::string> stored;
-  for (const StoredRun& run : runs) stored.insert(run.job_id);
+  const std::set<std::string> stored = IdsOf(runs);
   std::vector<JobDef> pending;
   for (const JobDef& job : sweep.jobs)
     if (!stored.count(JobId(job))) pending.push_back(job);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,7 @@ struct BenchOptions {
 int BenchCommand(const BenchOptions& options);
 struct CampaignOptions {
   std::string sweep_path, archive_path;
+  std::vector<std::string> reuse;  // archives whose identical, done runs are taken, not rerun
   bool retry_failed = false, dry_run = false;
   double checkpoint_seconds = 600;
 };

@@ -72,6 +72,9 @@ int main(int argc, char** argv) {
   campaign->add_option("-o,--output", c.archive_path, "campaign archive (HDF5)")->required();
   campaign->add_flag("--retry-failed", c.retry_failed, "run failed and unstable jobs again");
   campaign->add_flag("--dry-run", c.dry_run, "list the jobs and their estimated cost; run nothing");
+  campaign->add_option("--reuse", c.reuse,
+                       "another campaign's archive: its done runs of the same jobs, analysed alike, are copied in "
+                       "instead of run again (repeatable)");
   campaign->add_option("--checkpoint-seconds", c.checkpoint_seconds,
                        "wall time between a running job's checkpoints (taken at save points)")
       ->capture_default_str()->check(CLI::PositiveNumber);

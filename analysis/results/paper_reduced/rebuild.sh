@@ -13,8 +13,12 @@ ranks=${2:-$(nproc)}
 sweeps=(phi_frictional_reduced mu_d_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
 mkdir -p "$dir"
 if ! $draw_only; then
+  # The sweeps share points (phi 0.7724 at mu_d_pb 0.36 and at 0, mu_s_pb 1.0: three sweeps each):
+  # each campaign takes the runs the earlier ones already did (--reuse) instead of running them again.
+  done_before=()
   for s in "${sweeps[@]}"; do
-    "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks"
+    "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks" "${done_before[@]}"
+    done_before+=(--reuse "$dir/$s.h5")
   done
 fi
 # The sweeps' analysis spans the force PDF over 0-2000 m g (at phi 0.7824 93% of the samples lie
