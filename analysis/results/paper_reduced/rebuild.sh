@@ -30,3 +30,12 @@ for s in "${sweeps[@]}"; do
   "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
   echo "rebuild: $out"
 done
+# The claims, from every archive there is; a one-seed point's error bar includes the
+# packing-to-packing spread the validation's reference shows, once it has 2 seeds or more.
+archives=()
+for s in "${sweeps[@]}"; do [[ -f $dir/$s.h5 ]] && archives+=("$dir/$s.h5"); done
+validation=()
+[[ -f $dir/validation.h5 ]] && validation=(--validation "$dir/validation.h5")
+if ((${#archives[@]})); then
+  "$top/analysis/claims" "${archives[@]}" -o "$top/analysis/results/paper_reduced" "${validation[@]}"
+fi

@@ -1,0 +1,62 @@
+"""stickslip-claims ARCHIVE.h5... -o OUTDIR [--validation VALIDATION.h5]
+
+The paper's claims (Carlevaro et al. 2020, Secs. IV-V), each measured on the points of the
+given campaign archives and judged by a stated rule (stickslip_plots/claims/rules.py). Writes
+claims.md into OUTDIR and prints its path. With --validation, a one-seed point's error bar is at
+least the packing-to-packing spread that the validation's reference runs show."""
+
+import argparse
+import os
+import sys
+
+from ..plotting import announce
+from ..read.archive import ArchiveError
+from .points import read_sweeps, reference_spread
+from .rules import evaluate
+
+NAMES = {"mean_force": "mean force", "force_p10": "force p10", "force_p90": "force p90",
+         "stuck_fraction": "stuck fraction", "creep_velocity": "creep velocity", "waiting_time": "waiting time"}
+
+
+def write_claims(path, claims, sweeps, sources):
+    counts = {}
+    for c in claims:
+        counts[c.verdict] = counts.get(c.verdict, 0) + 1
+    spread = ", ".join(f"{NAMES[k]} {100 * v:.0f}%" for k, v in sweeps.spread.items())
+    lines = ["# The paper's claims, measured", "",
+             f"From {len(sweeps.points)} points of " + ", ".join(f"`{os.path.basename(s)}`" for s in sources) + ". "
+             + ", ".join(f"{n} {v}" for v, n in sorted(counts.items())) + ".", "",
+             "Error bars: " + (f"a one-seed point's error is the larger of its own and the packing-to-packing "
+                               f"spread of the validation's reference (relative: {spread})."
+                               if spread else "each point's own (no --validation: the packing-to-packing "
+                                              "spread is not included, and the force percentiles have none)."),
+             "A difference counts beyond 1.645 combined errors; the rules are in "
+             "`analysis/stickslip_plots/claims/rules.py`.", "",
+             "| # | claim | measured | verdict | by the rule |", "|---|---|---|---|---|"]
+    for c in claims:
+        lines.append(f"| {c.number} | {c.title} | {c.measured or '—'} | **{c.verdict}** | {c.why} |")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="claims", description=__doc__.split("\n\n")[1])
+    parser.add_argument("archives", nargs="+", help="campaign archives of the paper sweeps")
+    parser.add_argument("-o", "--outdir", default=".", help="output folder (default: .)")
+    parser.add_argument("--validation", help="the validation's archive, for the packing-to-packing spread")
+    args = parser.parse_args(argv)
+    try:
+        spread = reference_spread(args.validation) if args.validation else {}
+        sweeps = read_sweeps(args.archives, spread)
+    except ArchiveError as error:
+        print(f"claims: {error}", file=sys.stderr)
+        return 2
+    os.makedirs(args.outdir, exist_ok=True)
+    path = os.path.join(args.outdir, "claims.md")
+    write_claims(path, evaluate(sweeps), sweeps, args.archives)
+    announce(path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,134 @@
+"""The paper sweeps' points, pooled over their archives and keyed by their physics.
+
+A claim speaks of physics (phi, mu_d_pb, mu_s_pb), not of a sweep file: phi 0.7724 on the
+frictional base is a point of the phi, the mu_d and the mu_s sweeps alike. Every done point of
+every archive given is taken; where two archives hold the same physics, the one analysed over
+more time is kept.
+
+Error bars. A point of the reduced sweeps has one seed, so its own error bar (the block-averaged
+standard error of the mean force, the spread over its sticks for creep and waiting time) leaves
+out the packing-to-packing spread. The validation measures that spread where it ran the
+reference on 4 packings (phi 0.7724, mu_d_pb 0.36): given it (`spread`), a one-seed value's
+error is the larger of its own and that relative spread times the value."""
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..figures.summaries import summary_of
+from ..read.archive import is_campaign, open_file, ArchiveError
+from ..read.constants import read_constants
+from ..read.points import read_points
+from ..read.runs import read_runs
+
+SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity", "waiting_time")
+
+
+@dataclass
+class PhysicsPoint:
+    phi: float
+    mu_d: float
+    mu_s: float
+    seeds: int
+    revolutions: float              # analysed, over its seeds
+    sticks: int
+    values: dict                    # statistic -> value (simulation units)
+    errors: dict                    # statistic -> its error, the larger of its own and the spread
+    own_errors: dict                # statistic -> the point's own error (NaN: none)
+    few_sticks: bool                # below the paper's rule (creep and waiting time)
+    velocity_pdf: object = None     # stats.pdf.Pdf, seed-pooled
+    force_pdf: object = None
+    source: str = ""
+
+    @property
+    def key(self):
+        return physics_key(self.phi, self.mu_d, self.mu_s)
+
+
+def physics_key(phi, mu_d, mu_s):
+    return (round(phi, 4), round(mu_d, 3), round(mu_s, 3))
+
+
+@dataclass
+class Sweeps:
+    points: dict = field(default_factory=dict)    # physics key -> PhysicsPoint
+    drive_omega: float = math.nan                 # rad per sqrt(d/g)
+    revolution_time: float = math.nan
+    spread: dict = field(default_factory=dict)    # statistic -> relative seed-to-seed spread
+
+    def curve(self, **fixed):
+        """The points holding `fixed` (phi, mu_d, mu_s), sorted by the one that varies."""
+        chosen = [p for p in self.points.values()
+                  if all(math.isclose(getattr(p, k), v, abs_tol=1e-9) for k, v in fixed.items())]
+        free = [k for k in ("phi", "mu_d", "mu_s") if k not in fixed]
+        return sorted(chosen, key=lambda p: tuple(getattr(p, k) for k in free))
+
+
+def point_of(point, revolution_time, spread, source):
+    done = point.done_runs
+    if not done or not point.table:
+        return None
+    s = summary_of(point)
+    t = point.table
+    values = {"mean_force": s.mean_force, "force_p10": s.force_p10, "force_p90": s.force_p90,
+              "stuck_fraction": t.get("stuck_fraction", math.nan), "creep_velocity": s.creep,
+              "waiting_time": s.waiting}
+    own = {"mean_force": s.force_err, "force_p10": math.nan, "force_p90": math.nan,
+           "stuck_fraction": t.get("stuck_fraction_se", math.nan) if len(done) > 1 else math.nan,
+           "creep_velocity": s.creep_err, "waiting_time": s.waiting_err}
+    errors = {}
+    for name in SCALARS:
+        candidates = [own[name]]
+        if len(done) == 1 and name in spread:
+            candidates.append(spread[name] * abs(values[name]))
+        candidates = [c for c in candidates if math.isfinite(c)]
+        errors[name] = max(candidates) if candidates else math.nan
+    job = point.job
+    return PhysicsPoint(job["phi"], job["mu_d_pb"], job["mu_s_pb"], len(done),
+                        sum(r.stats.get("analysed_time", 0.0) for r in done) / revolution_time,
+                        int(s.total_sticks), values, errors, own, s.few_sticks,
+                        point.pdfs.get("velocity_pdf"), point.pdfs.get("force_pdf"), source)
+
+
+def read_archive(path):
+    with open_file(path) as h5:
+        if not is_campaign(h5):
+            raise ArchiveError(f"{path} is not a campaign archive (no /campaign)")
+        return read_constants(h5), read_points(h5, read_runs(h5))
+
+
+def reference_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0, velocity_iterations=100):
+    """{statistic: seed-to-seed standard deviation / mean} of the validation's reference runs at
+    its stick-slip point; empty below 2 done runs."""
+    _, points = read_archive(validation_path)
+    for point in points:
+        job = point.job
+        if (physics_key(job["phi"], job["mu_d_pb"], job["mu_s_pb"]) == physics_key(phi, mu_d, mu_s)
+                and job.get("velocity_iterations") == velocity_iterations):
+            runs = [r for r in point.done_runs if r.stats]
+            if len(runs) < 2:
+                return {}
+            spread = {}
+            for name in SCALARS:
+                x = np.array([r.stats.get(name, math.nan) for r in runs], dtype=float)
+                x = x[np.isfinite(x)]
+                if x.size >= 2 and x.mean() != 0:
+                    spread[name] = float(x.std(ddof=1) / abs(x.mean()))
+            return spread
+    return {}
+
+
+def read_sweeps(paths, spread=None):
+    sweeps = Sweeps(spread=spread or {})
+    for path in paths:
+        constants, points = read_archive(path)
+        sweeps.drive_omega, sweeps.revolution_time = constants.drive_omega, constants.revolution_time
+        for point in points:
+            p = point_of(point, constants.revolution_time, sweeps.spread, path)
+            if p is None:
+                continue
+            kept = sweeps.points.get(p.key)
+            if kept is None or p.revolutions > kept.revolutions:
+                sweeps.points[p.key] = p
+    return sweeps

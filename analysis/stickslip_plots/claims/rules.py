@@ -1,0 +1,383 @@
+"""The paper's claims, each as a rule on the sweeps' points: what is measured, and the verdict.
+
+Verdicts: "reproduced", "not reproduced", "inconclusive" (noise could flip it, or the points
+are too few), "no data". A difference counts only beyond 1.645 of its error (one-sided 95%); the
+errors are those of claims/points.py (a one-seed point's own, or the packing-to-packing spread
+the validation measured, whichever is larger). The PDFs' shapes have no error bar: a shape
+claim is read from the mode (the bin of highest density), and is reproduced only where the
+mode is unambiguous: at zero (below a third of the drive speed) or at the drive speed (within
+half of it either side), and for the force, near zero meaning the first two bins."""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+Z = 1.645
+FRICTIONAL, FRICTIONLESS = 0.36, 0.0
+
+
+@dataclass
+class Claim:
+    number: int
+    title: str
+    measured: str
+    verdict: str
+    why: str
+
+
+def fmt(x, digits=3):
+    return "—" if not (isinstance(x, (int, float)) and math.isfinite(x)) else f"{x:.{digits}g}"
+
+
+def pm(value, error, digits=3):
+    return fmt(value, digits) + ("" if not math.isfinite(error) else f" ± {fmt(error, 2)}")
+
+
+def compare(a, ea, b, eb):
+    """+1 when a > b beyond Z combined errors, -1 when below, 0 otherwise (or no error)."""
+    e = math.hypot(ea, eb)
+    if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(e) and e > 0):
+        return 0
+    return 1 if a - b > Z * e else (-1 if b - a > Z * e else 0)
+
+
+def velocity_mode(point, drive):
+    """The velocity PDF's mode over the drive speed, and 'zero', 'drive' or 'between'."""
+    pdf = point.velocity_pdf
+    if pdf is None or not np.any(pdf.density > 0):
+        return math.nan, "none"
+    mode = float(pdf.centres[int(np.argmax(pdf.density))]) / drive
+    return mode, "zero" if abs(mode) < 1 / 3 else ("drive" if 0.5 <= mode <= 1.5 else "between")
+
+
+def force_mode(point):
+    """The force PDF's mode (m g), and whether it lies in the first two bins."""
+    pdf = point.force_pdf
+    if pdf is None or not np.any(pdf.density > 0):
+        return math.nan, False
+    i = int(np.argmax(pdf.density))
+    return float(pdf.centres[i]), i <= 1
+
+
+def weighted_slope(x, y, e):
+    """Least-squares slope of y on x weighted by 1/e^2, and its standard error."""
+    x, y, e = (np.asarray(v, dtype=float) for v in (x, y, e))
+    ok = np.isfinite(x) & np.isfinite(y) & np.isfinite(e) & (e > 0)
+    if ok.sum() < 3:
+        return math.nan, math.nan
+    w = 1.0 / e[ok] ** 2
+    xm = np.sum(w * x[ok]) / w.sum()
+    sxx = np.sum(w * (x[ok] - xm) ** 2)
+    slope = float(np.sum(w * (x[ok] - xm) * y[ok]) / sxx)
+    return slope, float(1.0 / math.sqrt(sxx))
+
+
+def modes_text(points, drive, key="phi"):
+    return ", ".join(f"{getattr(p, key):g}: {fmt(velocity_mode(p, drive)[0], 2)}" for p in points)
+
+
+def claim_stick_slip(s):
+    p = s.points.get((0.7724, FRICTIONAL, 1.0))
+    if p is None:
+        return "no data", "", "phi 0.7724 on the frictional base not stored"
+    per_rev = p.sticks / p.revolutions if p.revolutions > 0 else math.nan
+    stuck = p.values["stuck_fraction"]
+    measured = f"stuck fraction {pm(stuck, p.errors['stuck_fraction'])}, {fmt(per_rev)} sticks per analysed revolution"
+    ok = stuck > 0.5 and per_rev >= 2
+    return ("reproduced" if ok else "not reproduced"), measured, "stuck most of the time, in repeated sticks"
+
+
+def claim_frictionless_flow(s):
+    points = s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
+    if not points:
+        return "no data", "", "no frictionless point stored"
+    classes = [velocity_mode(p, s.drive_omega)[1] for p in points]
+    stuck = ", ".join(f"{p.phi:g}: {fmt(p.values['stuck_fraction'], 2)}" for p in points)
+    measured = f"velocity mode / drive: {modes_text(points, s.drive_omega)}; stuck fraction {stuck}"
+    flowing = [c == "drive" and p.values["stuck_fraction"] < 0.5 for c, p in zip(classes, points)]
+    verdict = "reproduced" if all(flowing) else ("not reproduced" if not any(flowing) else "inconclusive")
+    return verdict, measured, f"{sum(flowing)} of {len(points)} phi flow at the drive speed, stuck under half the time"
+
+
+def claim_velocity_pdf_frictional(s):
+    points = s.curve(mu_d=FRICTIONAL, mu_s=1.0)
+    if len(points) < 2:
+        return "no data", "", "fewer than 2 frictional phi stored"
+    low, high = velocity_mode(points[0], s.drive_omega)[1], velocity_mode(points[-1], s.drive_omega)[1]
+    measured = f"velocity mode / drive: {modes_text(points, s.drive_omega)}"
+    if low == "drive" and high == "zero":
+        return "reproduced", measured, f"the lowest phi peaks at the drive speed, the highest at zero"
+    if high != "zero" or low == "zero":
+        return "not reproduced", measured, f"lowest phi: {low}, highest: {high}"
+    return "inconclusive", measured, f"lowest phi: {low}, highest: {high}"
+
+
+def claim_velocity_pdf_frictionless(s):
+    points = s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
+    if not points:
+        return "no data", "", "no frictionless point stored"
+    classes = [velocity_mode(p, s.drive_omega)[1] for p in points]
+    measured = f"velocity mode / drive: {modes_text(points, s.drive_omega)}"
+    n = classes.count("drive")
+    verdict = "reproduced" if n == len(points) else ("not reproduced" if "zero" in classes else "inconclusive")
+    return verdict, measured, f"{n} of {len(points)} phi peak at the drive speed"
+
+
+def claim_force_pdf_frictional(s):
+    points = s.curve(mu_d=FRICTIONAL, mu_s=1.0)
+    if len(points) < 2:
+        return "no data", "", "fewer than 2 frictional phi stored"
+    modes = [force_mode(p) for p in points]
+    measured = "force mode (m g): " + ", ".join(f"{p.phi:g}: {fmt(m[0])}" for p, m in zip(points, modes))
+    low_zero, high_zero = modes[0][1], modes[-1][1]
+    if low_zero and not high_zero:
+        return "reproduced", measured, "near zero at the lowest phi, away from it at the highest"
+    return "not reproduced", measured, f"lowest phi near zero: {low_zero}; highest phi near zero: {high_zero}"
+
+
+def claim_force_pdf_frictionless(s):
+    points = s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
+    if not points:
+        return "no data", "", "no frictionless point stored"
+    modes = [force_mode(p) for p in points]
+    p90 = ", ".join(f"{p.phi:g}: {fmt(p.values['force_p90'])}" for p in points)
+    measured = ("force mode (m g): " + ", ".join(f"{p.phi:g}: {fmt(m[0])}" for p, m in zip(points, modes))
+                + f"; p90 (m g): {p90}")
+    n = sum(m[1] for m in modes)
+    verdict = "reproduced" if n == len(points) else ("not reproduced" if n == 0 else "inconclusive")
+    return verdict, measured, f"{n} of {len(points)} phi peak in the first two force bins"
+
+
+def trend(points, name):
+    return weighted_slope([p.phi for p in points], [p.values[name] for p in points],
+                          [p.errors[name] for p in points])
+
+
+def claim_mean_force(s):
+    fr, fl = s.curve(mu_d=FRICTIONAL, mu_s=1.0), s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
+    if len(fr) < 3 or len(fl) < 3:
+        return "no data", "", "fewer than 3 phi on a base"
+    (a, ea), (b, eb) = trend(fr, "mean_force"), trend(fl, "mean_force")
+    shared = [(p, q) for p in fr for q in fl if math.isclose(p.phi, q.phi)]
+    higher = [compare(p.values["mean_force"], p.errors["mean_force"], q.values["mean_force"], q.errors["mean_force"])
+              for p, q in shared]
+    ratio = ", ".join(f"{p.phi:g}: {fmt(p.values['mean_force'] / q.values['mean_force'], 2)}" for p, q in shared)
+    measured = (f"slope against phi (m g per unit phi): frictional {pm(a, ea)}, frictionless {pm(b, eb)}; "
+                f"frictional / frictionless: {ratio}")
+    grows = a > Z * ea and b > Z * eb
+    if grows and shared and all(h == 1 for h in higher):
+        return "reproduced", measured, "grows with phi on both bases; higher on the frictional one at every phi"
+    if a < -Z * ea or b < -Z * eb or any(h == -1 for h in higher):
+        return "not reproduced", measured, "falls with phi on a base, or lower on the frictional one"
+    return "inconclusive", measured, "a trend or a difference within its errors"
+
+
+def with_sticks(points):
+    return [p for p in points if not p.few_sticks and p.sticks > 0]
+
+
+def claim_creep(s):
+    fr = with_sticks(s.curve(mu_d=FRICTIONAL, mu_s=1.0))
+    fl = [p for p in s.curve(mu_d=FRICTIONLESS, mu_s=1.0) if p.sticks > 0]
+    if len(fr) < 3:
+        return "no data", "", f"{len(fr)} frictional phi with 20 sticks or more; 3 needed"
+    slope, se = trend(fr, "creep_velocity")
+    mean = float(np.mean([p.values["creep_velocity"] for p in fr]))
+    span = fr[-1].phi - fr[0].phi
+    shared = [(q, p) for q in fl for p in fr if math.isclose(p.phi, q.phi)]
+    larger = [compare(q.values["creep_velocity"], q.errors["creep_velocity"],
+                      p.values["creep_velocity"], p.errors["creep_velocity"]) for q, p in shared]
+    measured = (f"frictional: change over phi {fmt(fr[0].phi)}-{fmt(fr[-1].phi)} {pm(slope * span / mean, se * span / mean, 2)} "
+                f"of the mean creep {fmt(mean)}; frictionless / frictional at "
+                + (", ".join(f"{q.phi:g}: {fmt(q.values['creep_velocity'] / p.values['creep_velocity'], 2)}"
+                             for q, p in shared) or "no phi with sticks on both"))
+    flat = abs(slope) <= Z * se
+    if not flat:
+        return "not reproduced", measured, "the frictional creep changes with phi beyond its error"
+    if shared and all(l == 1 for l in larger):
+        return "reproduced", measured, "flat within its error on the frictional base; larger on the frictionless one"
+    return "inconclusive", measured, "flat within its error; the frictionless comparison is missing or within errors"
+
+
+def claim_waiting_ratio(s):
+    fr = {p.key[0]: p for p in s.curve(mu_d=FRICTIONAL, mu_s=1.0) if p.sticks >= 2}
+    fl = [p for p in s.curve(mu_d=FRICTIONLESS, mu_s=1.0) if p.sticks >= 2 and p.key[0] in fr]
+    if not fl:
+        return "no data", "", "no phi with 2 sticks or more on both bases"
+    q = fl[-1]
+    p = fr[q.key[0]]
+    r = q.values["waiting_time"] / p.values["waiting_time"]
+    e = r * math.hypot(q.errors["waiting_time"] / q.values["waiting_time"],
+                       p.errors["waiting_time"] / p.values["waiting_time"])
+    measured = f"at phi {q.phi:g}: frictionless / frictional waiting time {pm(r, e, 2)} ({q.sticks} and {p.sticks} sticks)"
+    if not math.isfinite(e):
+        return "inconclusive", measured, "no error bar"
+    if r + Z * e < 5 or r - Z * e > 20:
+        return "not reproduced", measured, "its 90% interval lies outside 5-20 (\"about ten times\")"
+    if 5 <= r <= 20 and r - Z * e > 1:
+        return "reproduced", measured, "within 5-20 and above 1 beyond its error"
+    return "inconclusive", measured, "its interval reaches both inside and outside 5-20"
+
+
+def claim_waiting_low_phi(s):
+    fr = s.curve(mu_d=FRICTIONAL, mu_s=1.0)
+    low = next((p for p in fr if math.isclose(p.phi, 0.648)), None)
+    mid = [p for p in fr if 0.66 < p.phi < 0.72 and p.sticks > 0]
+    if low is None or low.sticks == 0 or not mid:
+        return "no data", "", "phi 0.648 or 0.67-0.71 missing or without sticks"
+    m = float(np.mean([p.values["waiting_time"] for p in mid]))
+    em = math.sqrt(sum(p.errors["waiting_time"] ** 2 for p in mid)) / len(mid)
+    c = compare(low.values["waiting_time"], low.errors["waiting_time"], m, em)
+    measured = f"waiting time at 0.648 {pm(low.values['waiting_time'], low.errors['waiting_time'])}, at 0.67-0.71 {pm(m, em)}"
+    return {1: "reproduced", -1: "not reproduced", 0: "inconclusive"}[c], measured, "the difference against its error"
+
+
+def mu_d_curve(s):
+    return s.curve(phi=0.7724, mu_s=1.0)
+
+
+def claim_large_forces_mu_d(s):
+    points = [p for p in mu_d_curve(s) if p.mu_d >= 0.1 - 1e-9]
+    if len(points) < 2:
+        return "no data", "", "fewer than 2 mu_d_pb in 0.1-0.36"
+    lo, hi = points[0], points[-1]
+    c = compare(hi.values["force_p90"], hi.errors["force_p90"], lo.values["force_p90"], lo.errors["force_p90"])
+    measured = "p90 of the force (m g): " + ", ".join(f"{p.mu_d:g}: {pm(p.values['force_p90'], p.errors['force_p90'])}"
+                                                   for p in points)
+    return {1: "reproduced", -1: "not reproduced", 0: "inconclusive"}[c], measured, \
+        f"p90 at mu_d_pb {hi.mu_d:g} against {lo.mu_d:g}, beyond their errors"
+
+
+def claim_zero_force_peak(s):
+    points = mu_d_curve(s)
+    below = [p for p in points if p.mu_d < 0.1 - 1e-9]
+    above = [p for p in points if p.mu_d >= 0.1 - 1e-9]
+    if len(below) < 2 or not above:
+        return "no data", "", "2 mu_d_pb below 0.1 and one above needed"
+    measured = "force mode (m g): " + ", ".join(f"{p.mu_d:g}: {fmt(force_mode(p)[0])}" for p in points)
+    n = sum(force_mode(p)[1] for p in below)
+    verdict = "reproduced" if n == len(below) else ("not reproduced" if n == 0 else "inconclusive")
+    return verdict, measured, f"{n} of {len(below)} mu_d_pb below 0.1 peak in the first two force bins"
+
+
+def claim_velocity_pdf_mu_d(s):
+    points = mu_d_curve(s)
+    if sum(p.mu_d < 0.1 - 1e-9 for p in points) < 2 or sum(p.mu_d > 0.1 + 1e-9 for p in points) < 2:
+        return "no data", "", "2 mu_d_pb on each side of 0.1 needed"
+    measured = "velocity mode / drive: " + modes_text(points, s.drive_omega, "mu_d")
+    right = [(velocity_mode(p, s.drive_omega)[1] == ("zero" if p.mu_d > 0.1 + 1e-9 else "drive"))
+             for p in points if not math.isclose(p.mu_d, 0.1)]
+    verdict = "reproduced" if all(right) else ("not reproduced" if not any(right) else "inconclusive")
+    return verdict, measured, f"{sum(right)} of {len(right)} mu_d_pb (0.1 aside) peak where the paper says"
+
+
+def claim_transition(s):
+    points = {round(p.mu_d, 3): p for p in mu_d_curve(s)}
+    a, b, c = (points.get(k) for k in (0.36, 0.1, 0.02))
+    if not (a and b and c):
+        return "no data", "", "mu_d_pb 0.36, 0.1 and 0.02 needed"
+    parts, steep = [], []
+    for name in ("creep_velocity", "waiting_time"):
+        ratios = [x.values[name] / y.values[name] if y.values[name] else math.nan for x, y in ((b, a), (c, b))]
+        parts.append(f"{name.replace('_', ' ')}: x{fmt(ratios[0], 2)} from 0.36 to 0.1, x{fmt(ratios[1], 2)} from 0.1 to 0.02")
+        steep.append(compare(c.values[name], c.errors[name], b.values[name], b.errors[name]) == 1
+                     and abs(compare(b.values[name], b.errors[name], a.values[name], a.errors[name])) == 0)
+    verdict = "reproduced" if all(steep) else "inconclusive"
+    return verdict, "; ".join(parts), "little change above 0.1, a rise beyond the errors below it"
+
+
+def mu_s_curves(s):
+    return {mu_d: s.curve(phi=0.7724, mu_d=mu_d) for mu_d in (FRICTIONLESS, FRICTIONAL)}
+
+
+def claim_mu_s_marginal(s):
+    curves = mu_s_curves(s)
+    if any(len(c) < 2 for c in curves.values()):
+        return "no data", "", "fewer than 2 mu_s_pb at a mu_d_pb"
+    parts, changed = [], 0
+    for mu_d, points in curves.items():
+        lo, hi = points[0], points[-1]
+        for name in ("mean_force", "creep_velocity", "waiting_time"):
+            c = compare(hi.values[name], hi.errors[name], lo.values[name], lo.errors[name])
+            changed += c != 0
+            parts.append(f"mu_d {mu_d:g} {name.replace('_', ' ')} {pm(lo.values[name], lo.errors[name])} -> "
+                         f"{pm(hi.values[name], hi.errors[name])}")
+    verdict = "reproduced" if changed == 0 else "not reproduced"
+    return verdict, "; ".join(parts), f"{changed} of 6 change beyond their errors from the lowest mu_s_pb to 1.0"
+
+
+def claim_force_spread_mu_s(s):
+    points = mu_s_curves(s)[FRICTIONAL]
+    if len(points) < 2:
+        return "no data", "", "fewer than 2 mu_s_pb at mu_d_pb 0.36"
+    lo, hi = points[0], points[-1]
+    width = lambda p: p.values["force_p90"] - p.values["force_p10"]  # noqa: E731
+    werr = lambda p: math.hypot(p.errors["force_p90"], p.errors["force_p10"])  # noqa: E731
+    drop = compare(width(hi), werr(hi), width(lo), werr(lo))
+    same_mean = compare(hi.values["mean_force"], hi.errors["mean_force"], lo.values["mean_force"], lo.errors["mean_force"])
+    measured = (f"10-90% width (m g) at mu_s_pb {lo.mu_s:g}: {pm(width(lo), werr(lo))}, at {hi.mu_s:g}: "
+                f"{pm(width(hi), werr(hi))}; mean force {pm(lo.values['mean_force'], lo.errors['mean_force'])} and "
+                f"{pm(hi.values['mean_force'], hi.errors['mean_force'])}")
+    if drop == 1 and same_mean == 0:
+        return "reproduced", measured, "narrower at the lower mu_s_pb beyond its error, the mean within its"
+    if drop == -1:
+        return "not reproduced", measured, "wider at the lower mu_s_pb"
+    return "inconclusive", measured, "the widths, or the means, within or beyond their errors against the claim"
+
+
+def claim_strong_forces_mu_s(s):
+    parts, verdicts = [], []
+    for mu_d, points in mu_s_curves(s).items():
+        if len(points) < 2:
+            continue
+        lo, hi = points[0], points[-1]
+        verdicts.append(compare(hi.values["force_p90"], hi.errors["force_p90"], lo.values["force_p90"], lo.errors["force_p90"]))
+        parts.append(f"mu_d {mu_d:g}: p90 " + ", ".join(f"{p.mu_s:g}: {fmt(p.values['force_p90'])}" for p in points)
+                     + "; velocity mode / drive " + modes_text(points, s.drive_omega, "mu_s"))
+    if not verdicts:
+        return "no data", "", "fewer than 2 mu_s_pb at both mu_d_pb"
+    verdict = ("reproduced" if all(v == 1 for v in verdicts) else
+               "not reproduced" if any(v == -1 for v in verdicts) else "inconclusive")
+    return verdict, "; ".join(parts), "p90 at mu_s_pb 1.0 against the lowest, beyond their errors"
+
+
+def claim_events(s):
+    points = list({p.key: p for p in mu_d_curve(s) + mu_s_curves(s)[FRICTIONLESS]}.values())
+    if not points:
+        return "no data", "", "no mu_d or mu_s point stored"
+    measured = ", ".join(f"(mu_d {p.mu_d:g}, mu_s {p.mu_s:g}): {p.sticks}" for p in points)
+    zero = [p for p in points if p.mu_d == 0]
+    few = all(p.sticks < 20 for p in zero)
+    return ("reproduced" if zero and few else "not reproduced" if zero else "no data"), measured, \
+        "every mu_d_pb = 0 point rests on fewer than 20 sticks, as in the paper"
+
+
+RULES = [
+    (1, "stick-slip on the frictional base", claim_stick_slip),
+    (2, "intermittent flow on the frictionless base", claim_frictionless_flow),
+    (3, "velocity PDF against phi, frictional", claim_velocity_pdf_frictional),
+    (4, "velocity PDF, frictionless", claim_velocity_pdf_frictionless),
+    (5, "force PDF, frictional", claim_force_pdf_frictional),
+    (6, "force PDF, frictionless", claim_force_pdf_frictionless),
+    (7, "mean force against phi", claim_mean_force),
+    (8, "creep velocity against phi", claim_creep),
+    (9, "waiting-time ratio of the bases", claim_waiting_ratio),
+    (10, "waiting time at low phi, frictional", claim_waiting_low_phi),
+    (11, "large forces against mu_d", claim_large_forces_mu_d),
+    (12, "zero-force peak below mu_d 0.1", claim_zero_force_peak),
+    (13, "velocity PDF against mu_d", claim_velocity_pdf_mu_d),
+    (14, "the transition near mu_d 0.1", claim_transition),
+    (15, "mu_s plays a marginal role", claim_mu_s_marginal),
+    (16, "the force spread and mu_s", claim_force_spread_mu_s),
+    (17, "mu_s and strong forces", claim_strong_forces_mu_s),
+    (18, "how many events", claim_events),
+]
+
+
+def evaluate(sweeps):
+    claims = []
+    for number, title, rule in RULES:
+        verdict, measured, why = rule(sweeps)
+        claims.append(Claim(number, title, measured, verdict, why))
+    return claims

@@ -1,0 +1,98 @@
+"""analysis/claims on synthetic phi sweeps whose answers are known: the paper's claims 2-10 hold by
+construction, and a creep that grows with phi breaks claim 8 alone."""
+
+import re
+
+import numpy as np
+import pytest
+
+from conftest import launcher, run
+from stickslip_fixtures import CONSTANTS, job, new_file, write_campaign, write_run
+from stickslip_plots.claims.points import read_sweeps
+from stickslip_plots.claims.rules import evaluate, velocity_mode, weighted_slope
+
+DRIVE = CONSTANTS["drive_omega"]
+PHIS = [0.648, 0.6691, 0.6899, 0.7104, 0.7724]
+V_EDGES = np.linspace(-0.002, 0.01, 49)     # 0.00025 wide; the drive speed 0.004 is bin 24
+F_EDGES = np.linspace(0.0, 400.0, 81)        # 5 m g wide
+
+
+def spike(edges, at):
+    density = np.full(len(edges) - 1, 1e-3)
+    density[np.searchsorted(edges, at) - 1] = 1.0
+    return density / (density.sum() * np.diff(edges)[0])
+
+
+def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes):
+    jobs = []
+    with new_file(path) as h5:
+        for i, phi in enumerate(PHIS):
+            j = job(phi=phi, mu_d_pb=mu_d, seed=1)
+            jobs.append(j)
+            stats = dict(n_sticks=sticks[i], analysed_time=2 * CONSTANTS["revolution_time"], few_sticks=int(sticks[i] < 20),
+                         min_sticks_for_statistics=20, mean_force=forces[i], force_se=0.02 * forces[i],
+                         force_p10=0.5 * forces[i], force_p90=2 * forces[i], stuck_fraction=0.3 if flowing[i] else 0.8,
+                         creep_velocity=creeps[i], creep_velocity_se=0.05 * creeps[i],
+                         waiting_time=waits[i], waiting_time_se=0.05 * waits[i])
+            pdfs = {"velocity_pdf": (spike(V_EDGES, DRIVE if flowing[i] else 1e-5), V_EDGES),
+                    "force_pdf": (spike(F_EDGES, force_modes[i]), F_EDGES)}
+            write_run(h5, j, analysis=stats, pdfs=pdfs)
+        write_campaign(h5, jobs)
+
+
+def paper_like(tmp_path, frictional_creep=(1e-4,) * 5):
+    frictional, frictionless = tmp_path / "fr.h5", tmp_path / "fl.h5"
+    write_sweep(frictional, 0.36, [20, 40, 60, 80, 200], frictional_creep, [30, 15, 15, 15, 10],
+                [25] * 5, [True, True, False, False, False], [2.0, 2.0, 60.0, 80.0, 150.0])
+    write_sweep(frictionless, 0.0, [5, 6, 7, 8, 20], [5e-4] * 5, [np.nan, np.nan, np.nan, 90, 100],
+                [0, 0, 0, 3, 5], [True] * 5, [2.0] * 5)
+    return [str(frictional), str(frictionless)]
+
+
+def verdicts(paths):
+    return {c.number: c.verdict for c in evaluate(read_sweeps(paths))}
+
+
+def test_velocity_mode_is_read_in_drive_units():
+    class P:
+        velocity_pdf = None
+    p = P()
+    from stickslip_plots.stats.pdf import Pdf
+    p.velocity_pdf = Pdf(V_EDGES, spike(V_EDGES, DRIVE))
+    mode, kind = velocity_mode(p, DRIVE)
+    assert mode == pytest.approx(1.0, abs=0.04) and kind == "drive"
+    p.velocity_pdf = Pdf(V_EDGES, spike(V_EDGES, 1e-5))
+    assert velocity_mode(p, DRIVE)[1] == "zero"
+
+
+def test_weighted_slope_of_a_line_is_exact():
+    slope, se = weighted_slope([0, 1, 2, 3], [1, 3, 5, 7], [1, 1, 1, 1])
+    assert slope == pytest.approx(2.0) and se == pytest.approx(1 / np.sqrt(5.0))
+
+
+@pytest.mark.integration
+def test_claims_hold_on_a_paper_like_sweep(tmp_path):
+    v = verdicts(paper_like(tmp_path))
+    for number in (2, 3, 4, 5, 6, 7, 8, 9, 10):
+        assert v[number] == "reproduced", (number, v[number])
+    for number in (11, 12, 13, 14, 15, 16, 17):             # no mu_d or mu_s sweep given
+        assert v[number] == "no data", (number, v[number])
+
+
+@pytest.mark.integration
+def test_a_creep_that_grows_with_phi_breaks_claim_8_only(tmp_path):
+    v = verdicts(paper_like(tmp_path, frictional_creep=(1e-4, 1.5e-4, 2e-4, 2.5e-4, 4e-4)))
+    assert v[8] == "not reproduced"
+    assert v[7] == "reproduced" and v[9] == "reproduced"
+
+
+@pytest.mark.integration
+def test_claims_command_writes_the_table(tmp_path):
+    paths = paper_like(tmp_path)
+    r = run([launcher("claims"), *paths, "-o", str(tmp_path / "out")])
+    assert r.returncode == 0, r.stderr
+    text = (tmp_path / "out" / "claims.md").read_text()
+    assert re.search(r"\| 9 \| waiting-time ratio of the bases \| at phi 0.7724: frictionless / frictional waiting "
+                     r"time 10 ± [0-9.]+ \(5 and 25 sticks\) \| \*\*reproduced\*\*", text)
+    r = run([launcher("claims"), str(tmp_path / "missing.h5"), "-o", str(tmp_path / "out")])
+    assert r.returncode == 2
