@@ -431,7 +431,7 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
       {"mu_d", 14 * 3},           {"mu_d_reduced", 8},
       {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
       {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420},
-      {"validation", 10 * 3 * 4}, {"implicit_screen", 32}};
+      {"validation", (10 + 5 + 5) * 4}, {"implicit_screen", 32}};
   for (const auto& [name, count] : jobs) {
     SCOPED_TRACE(name);
     const SweepDef def = ReadSweepFile(kSweepsDir + "/" + name + ".json");
@@ -472,8 +472,9 @@ TEST(SweepFiles, DemoTakesAFewMinutesOnTwoCores) {
 }
 
 // The validation pairs every setting with the paper's method on the same packings: each of its
-// three points runs the reference and every setting on seeds 1-4, for 1.5 revolutions, sampled
-// every 0.1 time units.
+// three points runs the reference and its settings on seeds 1-4, for 1.5 revolutions, sampled
+// every 0.1 time units; the stick-slip point runs all ten, the other two the five the fidelity
+// issue names (reference, default, 10 iterations, no save points, free spin).
 TEST(SweepFiles, ValidationPairsEverySettingWithTheReference) {
   std::map<std::pair<double, double>, std::map<std::string, std::set<std::uint64_t>>> seeds;
   int references = 0;
@@ -493,7 +494,8 @@ TEST(SweepFiles, ValidationPairsEverySettingWithTheReference) {
   EXPECT_EQ(references, 3 * 4);
   ASSERT_EQ(seeds.size(), 3u);
   for (const auto& [point, settings] : seeds) {
-    EXPECT_EQ(settings.size(), 10u);
+    const bool stick_slip = point.first == 0.7724 && point.second == 0.36;
+    EXPECT_EQ(settings.size(), stick_slip ? 10u : 5u) << point.first << " " << point.second;
     for (const auto& [method, s] : settings) EXPECT_EQ(s, (std::set<std::uint64_t>{1, 2, 3, 4})) << method;
   }
 }

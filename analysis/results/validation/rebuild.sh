@@ -6,8 +6,8 @@
 #   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
 #   analysis/results/validation/rebuild.sh --stick-slip-point [CAMPAIGN_DIR [RANKS]]
 #                                            run stages 1a and 1 only, then draw
-# Stage 1 is the sweep cut to phi 0.7724, mu_d_pb 0.36 (40 of its 120 jobs, the same job ids), so
-# that one point reaches a verdict before the whole sweep's 45 core-hours are spent; stage 1a
+# Stage 1 is the sweep cut to phi 0.7724, mu_d_pb 0.36 (40 of its 80 jobs, the same job ids), so
+# that one point reaches a verdict before the whole sweep's 42 core-hours (by the estimate) are spent; stage 1a
 # before it is that point's seeds 1 and 2 only (20 jobs), so that every setting has a first paired
 # reading while the last two references (about 2.8 core-hours each) still wait. Each stage extends
 # the same archive: a sweep may grow.
