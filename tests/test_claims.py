@@ -96,3 +96,23 @@ def test_claims_command_writes_the_table(tmp_path):
                      r"time 10 ± [0-9.]+ \(5 and 25 sticks\) \| \*\*reproduced\*\*", text)
     r = run([launcher("claims"), str(tmp_path / "missing.h5"), "-o", str(tmp_path / "out")])
     assert r.returncode == 2
+
+
+@pytest.mark.integration
+def test_packing_spread_pools_the_reference_and_the_default_only(tmp_path):
+    from stickslip_plots.claims.points import packing_spread
+    path = tmp_path / "validation.h5"
+    method = dict(phi=0.7724, mu_d_pb=0.36, dt=0.001, basal_friction="paper", intruder_spin="fixed",
+                  save_interval=100000)
+    forces = {100: [100.0, 120.0], 5: [90.0, 110.0], 10: [10.0, 500.0]}   # vi10 is neither: left out
+    jobs = []
+    with new_file(path) as h5:
+        for vi, values in forces.items():
+            for seed, force in enumerate(values, start=1):
+                j = job(seed=seed, velocity_iterations=vi, **method)
+                jobs.append(j)
+                write_run(h5, j, analysis=dict(n_sticks=20, few_sticks=0, analysed_time=1000.0, mean_force=force))
+        write_campaign(h5, jobs)
+    # Residuals over each method's mean: +-1/11 and +-0.1, over 2 degrees of freedom.
+    expected = np.sqrt((2 / 121 + 0.02) / 2)
+    assert packing_spread(str(path))["mean_force"] == pytest.approx(expected)

@@ -3,7 +3,7 @@
 The paper's claims (Carlevaro et al. 2020, Secs. IV-V), each measured on the points of the
 given campaign archives and judged by a stated rule (stickslip_plots/claims/rules.py). Writes
 claims.md into OUTDIR and prints its path. With --validation, a one-seed point's error bar is at
-least the packing-to-packing spread that the validation's reference runs show."""
+least the packing-to-packing spread that the validation's reference and default runs show."""
 
 import argparse
 import os
@@ -11,7 +11,7 @@ import sys
 
 from ..plotting import announce
 from ..read.archive import ArchiveError
-from .points import read_sweeps, reference_spread
+from .points import packing_spread, read_sweeps
 from .rules import evaluate
 
 NAMES = {"mean_force": "mean force", "force_p10": "force p10", "force_p90": "force p90",
@@ -27,7 +27,7 @@ def write_claims(path, claims, sweeps, sources):
              f"From {len(sweeps.points)} points of " + ", ".join(f"`{os.path.basename(s)}`" for s in sources) + ". "
              + ", ".join(f"{n} {v}" for v, n in sorted(counts.items())) + ".", "",
              "Error bars: " + (f"a one-seed point's error is the larger of its own and the packing-to-packing "
-                               f"spread of the validation's reference (relative: {spread})."
+                               f"spread of the validation's reference and default at phi 0.7724, mu_d_pb 0.36 (relative: {spread})."
                                if spread else "each point's own (no --validation: the packing-to-packing "
                                               "spread is not included, and the force percentiles have none)."),
              "A difference counts beyond 1.645 combined errors; the rules are in "
@@ -46,7 +46,7 @@ def main(argv=None):
     parser.add_argument("--validation", help="the validation's archive, for the packing-to-packing spread")
     args = parser.parse_args(argv)
     try:
-        spread = reference_spread(args.validation) if args.validation else {}
+        spread = packing_spread(args.validation) if args.validation else {}
         sweeps = read_sweeps(args.archives, spread)
     except ArchiveError as error:
         print(f"claims: {error}", file=sys.stderr)

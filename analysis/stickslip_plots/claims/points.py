@@ -8,8 +8,9 @@ more time is kept.
 Error bars. A point of the reduced sweeps has one seed, so its own error bar (the block-averaged
 standard error of the mean force, the spread over its sticks for creep and waiting time) leaves
 out the packing-to-packing spread. The validation measures that spread where it ran the
-reference on 4 packings (phi 0.7724, mu_d_pb 0.36): given it (`spread`), a one-seed value's
-error is the larger of its own and that relative spread times the value."""
+reference and the default on the same 4 packings (phi 0.7724, mu_d_pb 0.36): given it
+(`spread`), a one-seed value's error is the larger of its own and that relative spread times the
+value."""
 
 import math
 from dataclasses import dataclass, field
@@ -98,25 +99,37 @@ def read_archive(path):
         return read_constants(h5), read_points(h5, read_runs(h5))
 
 
-def reference_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0, velocity_iterations=100):
-    """{statistic: seed-to-seed standard deviation / mean} of the validation's reference runs at
-    its stick-slip point; empty below 2 done runs."""
+# The methods whose packing-to-packing spread a one-seed point of the paper sweeps shares: the
+# reference (the paper's method) and the default the sweeps run, both as the validation runs them.
+SPREAD_METHODS = ({"velocity_iterations": 100}, {"velocity_iterations": 5})
+SPREAD_COMMON = {"dt": 0.001, "basal_friction": "paper", "intruder_spin": "fixed", "save_interval": 100000}
+
+
+def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
+    """{statistic: relative seed-to-seed standard deviation} at the validation's stick-slip point,
+    pooled over the reference and the default: each run's value over its method's mean, the
+    squared residuals summed over both methods, over n - 2 degrees of freedom. Empty below 3 runs."""
     _, points = read_archive(validation_path)
+    groups = []
     for point in points:
         job = point.job
-        if (physics_key(job["phi"], job["mu_d_pb"], job["mu_s_pb"]) == physics_key(phi, mu_d, mu_s)
-                and job.get("velocity_iterations") == velocity_iterations):
-            runs = [r for r in point.done_runs if r.stats]
-            if len(runs) < 2:
-                return {}
-            spread = {}
-            for name in SCALARS:
-                x = np.array([r.stats.get(name, math.nan) for r in runs], dtype=float)
-                x = x[np.isfinite(x)]
-                if x.size >= 2 and x.mean() != 0:
-                    spread[name] = float(x.std(ddof=1) / abs(x.mean()))
-            return spread
-    return {}
+        if physics_key(job["phi"], job["mu_d_pb"], job["mu_s_pb"]) != physics_key(phi, mu_d, mu_s):
+            continue
+        if all(job.get(k) == v for k, v in SPREAD_COMMON.items()) and any(
+                all(job.get(k) == v for k, v in m.items()) for m in SPREAD_METHODS):
+            groups.append([r for r in point.done_runs if r.stats])
+    spread = {}
+    for name in SCALARS:
+        residuals, dof = [], 0
+        for runs in groups:
+            x = np.array([r.stats.get(name, math.nan) for r in runs], dtype=float)
+            x = x[np.isfinite(x)]
+            if x.size >= 2 and x.mean() != 0:
+                residuals.extend(x / x.mean() - 1.0)
+                dof += x.size - 1
+        if dof >= 2:
+            spread[name] = float(math.sqrt(np.sum(np.square(residuals)) / dof))
+    return spread
 
 
 def read_sweeps(paths, spread=None):
