@@ -23,11 +23,11 @@ def spike(edges, at):
     return density / (density.sum() * np.diff(edges)[0])
 
 
-def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes):
+def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes, mu_s=1.0):
     jobs = []
     with new_file(path) as h5:
         for i, phi in enumerate(PHIS):
-            j = job(phi=phi, mu_d_pb=mu_d, seed=1)
+            j = job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=1)
             jobs.append(j)
             stats = dict(n_sticks=sticks[i], analysed_time=2 * CONSTANTS["revolution_time"], few_sticks=int(sticks[i] < 20),
                          min_sticks_for_statistics=20, mean_force=forces[i], force_se=0.02 * forces[i],
@@ -116,3 +116,12 @@ def test_packing_spread_pools_the_reference_and_the_default_only(tmp_path):
     # Residuals over each method's mean: +-1/11 and +-0.1, over 2 degrees of freedom.
     expected = np.sqrt((2 / 121 + 0.02) / 2)
     assert packing_spread(str(path))["mean_force"] == pytest.approx(expected)
+
+
+@pytest.mark.integration
+def test_the_frictionless_reading_that_flows_matches_better(tmp_path):
+    paths = paper_like(tmp_path)
+    assert verdicts(paths)[19] == "no data"
+    stuck = tmp_path / "mu_s0.h5"        # a reading under which the intruder sticks at every phi
+    write_sweep(stuck, 0.0, [50] * 5, [1e-5] * 5, [20] * 5, [30] * 5, [False] * 5, [100.0] * 5, mu_s=0.0)
+    assert verdicts(paths + [str(stuck)])[19] == "mu_s_pb 1.0 matches better"

@@ -353,6 +353,33 @@ def claim_events(s):
         "every mu_d_pb = 0 point rests on fewer than 20 sticks, as in the paper"
 
 
+def frictionless_reading(s):
+    """Which reading of the frictionless base matches claims 2, 4 and 6 and the creep half of 8,
+    phi by phi where both readings ran: mu_s_pb 1.0 (the paper's Table II) or 0 (no base at all)."""
+    base = {p.key[0]: p for p in s.curve(mu_d=FRICTIONAL, mu_s=1.0)}
+    held, parts = {1.0: 0, 0.0: 0}, []
+    zero = {p.key[0]: p for p in s.curve(mu_d=FRICTIONLESS, mu_s=0.0)}
+    one = {p.key[0]: p for p in s.curve(mu_d=FRICTIONLESS, mu_s=1.0)}
+    phis = sorted(set(zero) & set(one))
+    if not phis:
+        return "no data", "", "no phi run under both readings"
+    for phi in phis:
+        for mu_s, p in ((1.0, one[phi]), (0.0, zero[phi])):
+            mode, kind = velocity_mode(p, s.drive_omega)
+            checks = [kind == "drive" and p.values["stuck_fraction"] < 0.5, force_mode(p)[1]]
+            if phi in base and p.sticks > 0 and base[phi].sticks > 0:
+                checks.append(compare(p.values["creep_velocity"], p.errors["creep_velocity"],
+                                      base[phi].values["creep_velocity"], base[phi].errors["creep_velocity"]) == 1)
+            held[mu_s] += sum(checks)
+            parts.append(f"phi {phi:g}, mu_s {mu_s:g}: velocity mode / drive {fmt(mode, 2)}, stuck "
+                         f"{fmt(p.values['stuck_fraction'], 2)}, {p.sticks} sticks")
+    measured = "; ".join(parts)
+    why = f"of the checks at {len(phis)} phi, mu_s_pb 1.0 passes {held[1.0]}, mu_s_pb 0 passes {held[0.0]}"
+    if held[1.0] == held[0.0]:
+        return "both alike", measured, why
+    return ("mu_s_pb 1.0 matches better" if held[1.0] > held[0.0] else "mu_s_pb 0 matches better"), measured, why
+
+
 RULES = [
     (1, "stick-slip on the frictional base", claim_stick_slip),
     (2, "intermittent flow on the frictionless base", claim_frictionless_flow),
@@ -372,6 +399,7 @@ RULES = [
     (16, "the force spread and mu_s", claim_force_spread_mu_s),
     (17, "mu_s and strong forces", claim_strong_forces_mu_s),
     (18, "how many events", claim_events),
+    (19, "the frictionless base's reading (mu_s_pb 1.0 or 0)", frictionless_reading),
 ]
 
 
