@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..figures.point_table import number as fmt, with_error
+
 Z = 1.645
 FRICTIONAL, FRICTIONLESS = 0.36, 0.0
 
@@ -24,14 +26,6 @@ class Claim:
     measured: str
     verdict: str
     why: str
-
-
-def fmt(x, digits=3):
-    return "—" if not (isinstance(x, (int, float)) and math.isfinite(x)) else f"{x:.{digits}g}"
-
-
-def pm(value, error, digits=3):
-    return fmt(value, digits) + ("" if not math.isfinite(error) else f" ± {fmt(error, 2)}")
 
 
 def compare(a, ea, b, eb):
@@ -83,7 +77,7 @@ def claim_stick_slip(s):
         return "no data", "", "phi 0.7724 on the frictional base not stored"
     per_rev = p.sticks / p.revolutions if p.revolutions > 0 else math.nan
     stuck = p.values["stuck_fraction"]
-    measured = f"stuck fraction {pm(stuck, p.errors['stuck_fraction'])}, {fmt(per_rev)} sticks per analysed revolution"
+    measured = f"stuck fraction {with_error(stuck, p.errors['stuck_fraction'])}, {fmt(per_rev)} sticks per analysed revolution"
     ok = stuck > 0.5 and per_rev >= 2
     return ("reproduced" if ok else "not reproduced"), measured, "stuck most of the time, in repeated sticks"
 
@@ -163,7 +157,7 @@ def claim_mean_force(s):
     higher = [compare(p.values["mean_force"], p.errors["mean_force"], q.values["mean_force"], q.errors["mean_force"])
               for p, q in shared]
     ratio = ", ".join(f"{p.phi:g}: {fmt(p.values['mean_force'] / q.values['mean_force'], 2)}" for p, q in shared)
-    measured = (f"slope against phi (m g per unit phi): frictional {pm(a, ea)}, frictionless {pm(b, eb)}; "
+    measured = (f"slope against phi (m g per unit phi): frictional {with_error(a, ea)}, frictionless {with_error(b, eb)}; "
                 f"frictional / frictionless: {ratio}")
     grows = a > Z * ea and b > Z * eb
     if grows and shared and all(h == 1 for h in higher):
@@ -188,7 +182,7 @@ def claim_creep(s):
     shared = [(q, p) for q in fl for p in fr if math.isclose(p.phi, q.phi)]
     larger = [compare(q.values["creep_velocity"], q.errors["creep_velocity"],
                       p.values["creep_velocity"], p.errors["creep_velocity"]) for q, p in shared]
-    measured = (f"frictional: change over phi {fmt(fr[0].phi)}-{fmt(fr[-1].phi)} {pm(slope * span / mean, se * span / mean, 2)} "
+    measured = (f"frictional: change over phi {fmt(fr[0].phi)}-{fmt(fr[-1].phi)} {with_error(slope * span / mean, se * span / mean)} "
                 f"of the mean creep {fmt(mean)}; frictionless / frictional at "
                 + (", ".join(f"{q.phi:g}: {fmt(q.values['creep_velocity'] / p.values['creep_velocity'], 2)}"
                              for q, p in shared) or "no phi with sticks on both"))
@@ -210,7 +204,7 @@ def claim_waiting_ratio(s):
     r = q.values["waiting_time"] / p.values["waiting_time"]
     e = r * math.hypot(q.errors["waiting_time"] / q.values["waiting_time"],
                        p.errors["waiting_time"] / p.values["waiting_time"])
-    measured = f"at phi {q.phi:g}: frictionless / frictional waiting time {pm(r, e, 2)} ({q.sticks} and {p.sticks} sticks)"
+    measured = f"at phi {q.phi:g}: frictionless / frictional waiting time {with_error(r, e)} ({q.sticks} and {p.sticks} sticks)"
     if not math.isfinite(e):
         return "inconclusive", measured, "no error bar"
     if r + Z * e < 5 or r - Z * e > 20:
@@ -229,7 +223,7 @@ def claim_waiting_low_phi(s):
     m = float(np.mean([p.values["waiting_time"] for p in mid]))
     em = math.sqrt(sum(p.errors["waiting_time"] ** 2 for p in mid)) / len(mid)
     c = compare(low.values["waiting_time"], low.errors["waiting_time"], m, em)
-    measured = f"waiting time at 0.648 {pm(low.values['waiting_time'], low.errors['waiting_time'])}, at 0.67-0.71 {pm(m, em)}"
+    measured = f"waiting time at 0.648 {with_error(low.values['waiting_time'], low.errors['waiting_time'])}, at 0.67-0.71 {with_error(m, em)}"
     return {1: "reproduced", -1: "not reproduced", 0: "inconclusive"}[c], measured, "the difference against its error"
 
 
@@ -243,7 +237,7 @@ def claim_large_forces_mu_d(s):
         return "no data", "", "fewer than 2 mu_d_pb in 0.1-0.36"
     lo, hi = points[0], points[-1]
     c = compare(hi.values["force_p90"], hi.errors["force_p90"], lo.values["force_p90"], lo.errors["force_p90"])
-    measured = "p90 of the force (m g): " + ", ".join(f"{p.mu_d:g}: {pm(p.values['force_p90'], p.errors['force_p90'])}"
+    measured = "p90 of the force (m g): " + ", ".join(f"{p.mu_d:g}: {with_error(p.values['force_p90'], p.errors['force_p90'])}"
                                                    for p in points)
     return {1: "reproduced", -1: "not reproduced", 0: "inconclusive"}[c], measured, \
         f"p90 at mu_d_pb {hi.mu_d:g} against {lo.mu_d:g}, beyond their errors"
@@ -301,8 +295,8 @@ def claim_mu_s_marginal(s):
         for name in ("mean_force", "creep_velocity", "waiting_time"):
             c = compare(hi.values[name], hi.errors[name], lo.values[name], lo.errors[name])
             changed += c != 0
-            parts.append(f"mu_d {mu_d:g} {name.replace('_', ' ')} {pm(lo.values[name], lo.errors[name])} -> "
-                         f"{pm(hi.values[name], hi.errors[name])}")
+            parts.append(f"mu_d {mu_d:g} {name.replace('_', ' ')} {with_error(lo.values[name], lo.errors[name])} -> "
+                         f"{with_error(hi.values[name], hi.errors[name])}")
     verdict = "reproduced" if changed == 0 else "not reproduced"
     return verdict, "; ".join(parts), f"{changed} of 6 change beyond their errors from the lowest mu_s_pb to 1.0"
 
@@ -316,9 +310,9 @@ def claim_force_spread_mu_s(s):
     werr = lambda p: math.hypot(p.errors["force_p90"], p.errors["force_p10"])  # noqa: E731
     drop = compare(width(hi), werr(hi), width(lo), werr(lo))
     same_mean = compare(hi.values["mean_force"], hi.errors["mean_force"], lo.values["mean_force"], lo.errors["mean_force"])
-    measured = (f"10-90% width (m g) at mu_s_pb {lo.mu_s:g}: {pm(width(lo), werr(lo))}, at {hi.mu_s:g}: "
-                f"{pm(width(hi), werr(hi))}; mean force {pm(lo.values['mean_force'], lo.errors['mean_force'])} and "
-                f"{pm(hi.values['mean_force'], hi.errors['mean_force'])}")
+    measured = (f"10-90% width (m g) at mu_s_pb {lo.mu_s:g}: {with_error(width(lo), werr(lo))}, at {hi.mu_s:g}: "
+                f"{with_error(width(hi), werr(hi))}; mean force {with_error(lo.values['mean_force'], lo.errors['mean_force'])} and "
+                f"{with_error(hi.values['mean_force'], hi.errors['mean_force'])}")
     if drop == 1 and same_mean == 0:
         return "reproduced", measured, "narrower at the lower mu_s_pb beyond its error, the mean within its"
     if drop == -1:
