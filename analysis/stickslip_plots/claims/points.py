@@ -18,10 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..figures.summaries import summary_of
-from ..read.archive import is_campaign, open_file, ArchiveError
-from ..read.constants import read_constants
-from ..read.points import read_points
-from ..read.runs import read_runs
+from ..read.points import read_campaign
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity", "waiting_time")
 
@@ -31,16 +28,13 @@ class PhysicsPoint:
     phi: float
     mu_d: float
     mu_s: float
-    seeds: int
     revolutions: float              # analysed, over its seeds
     sticks: int
     values: dict                    # statistic -> value (simulation units)
     errors: dict                    # statistic -> its error, the larger of its own and the spread
-    own_errors: dict                # statistic -> the point's own error (NaN: none)
     few_sticks: bool                # below the paper's rule (creep and waiting time)
     velocity_pdf: object = None     # stats.pdf.Pdf, seed-pooled
     force_pdf: object = None
-    source: str = ""
 
     @property
     def key(self):
@@ -55,7 +49,6 @@ def physics_key(phi, mu_d, mu_s):
 class Sweeps:
     points: dict = field(default_factory=dict)    # physics key -> PhysicsPoint
     drive_omega: float = math.nan                 # rad per sqrt(d/g)
-    revolution_time: float = math.nan
     spread: dict = field(default_factory=dict)    # statistic -> relative seed-to-seed spread
 
     def curve(self, **fixed):
@@ -66,7 +59,7 @@ class Sweeps:
         return sorted(chosen, key=lambda p: tuple(getattr(p, k) for k in free))
 
 
-def point_of(point, revolution_time, spread, source):
+def point_of(point, revolution_time, spread):
     done = point.done_runs
     if not done or not point.table:
         return None
@@ -86,17 +79,10 @@ def point_of(point, revolution_time, spread, source):
         candidates = [c for c in candidates if math.isfinite(c)]
         errors[name] = max(candidates) if candidates else math.nan
     job = point.job
-    return PhysicsPoint(job["phi"], job["mu_d_pb"], job["mu_s_pb"], len(done),
+    return PhysicsPoint(job["phi"], job["mu_d_pb"], job["mu_s_pb"],
                         sum(r.stats.get("analysed_time", 0.0) for r in done) / revolution_time,
-                        int(s.total_sticks), values, errors, own, s.few_sticks,
-                        point.pdfs.get("velocity_pdf"), point.pdfs.get("force_pdf"), source)
-
-
-def read_archive(path):
-    with open_file(path) as h5:
-        if not is_campaign(h5):
-            raise ArchiveError(f"{path} is not a campaign archive (no /campaign)")
-        return read_constants(h5), read_points(h5, read_runs(h5))
+                        int(s.total_sticks), values, errors, s.few_sticks,
+                        point.pdfs.get("velocity_pdf"), point.pdfs.get("force_pdf"))
 
 
 # The methods whose packing-to-packing spread a one-seed point of the paper sweeps shares: the
@@ -109,7 +95,7 @@ def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
     """{statistic: relative seed-to-seed standard deviation} at the validation's stick-slip point,
     pooled over the reference and the default: each run's value over its method's mean, the
     squared residuals summed over both methods, over n - 2 degrees of freedom. Empty below 3 runs."""
-    _, points = read_archive(validation_path)
+    _, points = read_campaign(validation_path)
     groups = []
     for point in points:
         job = point.job
@@ -135,10 +121,10 @@ def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
 def read_sweeps(paths, spread=None):
     sweeps = Sweeps(spread=spread or {})
     for path in paths:
-        constants, points = read_archive(path)
-        sweeps.drive_omega, sweeps.revolution_time = constants.drive_omega, constants.revolution_time
+        constants, points = read_campaign(path)
+        sweeps.drive_omega = constants.drive_omega
         for point in points:
-            p = point_of(point, constants.revolution_time, sweeps.spread, path)
+            p = point_of(point, constants.revolution_time, sweeps.spread)
             if p is None:
                 continue
             kept = sweeps.points.get(p.key)

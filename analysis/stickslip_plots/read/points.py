@@ -9,8 +9,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..stats.pdf import Pdf
-from .archive import is_campaign, require
+from .archive import ArchiveError, is_campaign, open_file, require
 from .attributes import strings
+from .constants import read_constants
+from .runs import read_runs
 
 JOBS = "campaign/jobs"
 TABLE = "campaign/table"
@@ -95,3 +97,11 @@ def read_points(h5, runs):
         if run.job_id not in point.job_ids:     # a run file: its runs are its jobs
             point.job_ids.append(run.job_id)
     return list(points.values())
+
+
+def read_campaign(path):
+    """(Constants, points) of a campaign archive; ArchiveError when it is none."""
+    with open_file(path) as h5:
+        if not is_campaign(h5):
+            raise ArchiveError(f"{path} is not a campaign archive (no /campaign)")
+        return read_constants(h5), read_points(h5, read_runs(h5))

@@ -12,10 +12,8 @@ import os
 import sys
 
 from ..plotting import announce, notes_of
-from ..read.archive import ArchiveError, is_campaign, open_file
-from ..read.constants import read_constants
-from ..read.points import read_points
-from ..read.runs import read_runs
+from ..read.archive import ArchiveError
+from ..read.points import read_campaign
 from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_reference, physics_of
 from .chart import validation_chart
 from .compare import compare_all
@@ -32,11 +30,7 @@ def label_of(physics):
 def read_comparisons(path, reference_keys):
     """({point key: [Comparison]}, {point key: label}) of a campaign archive; ArchiveError when
     it is no campaign or holds no reference setting."""
-    with open_file(path) as h5:
-        if not is_campaign(h5):
-            raise ArchiveError(f"{path} is not a campaign archive (no /campaign)")
-        constants = read_constants(h5)
-        points = read_points(h5, read_runs(h5))
+    constants, points = read_campaign(path)
     settings = make_settings(points, reference_keys)
     reference = pick_reference(settings, note)
     if reference is None:
