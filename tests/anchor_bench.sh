@@ -27,12 +27,10 @@ if [[ ! -f settled.restart ]]; then
   lmp -in in.annulus -var mode prep -log prep.log -screen none
 fi
 
-# stickslip: 3 time units from the state, the method's "ms/time unit" column. The row is the one
-# whose name begins with ONLY or holds it in brackets ("paper vi 10" is not "paper vi 100
-# (reference)"; "default" is "paper vi 5 (default)").
+# stickslip: 3 time units from the state, the method's "ms/time unit" column (ONLY names one
+# method, by its name or its label in brackets: "default" is "paper vi 5 (default)").
 stickslip_ms() {
-  "$bin" bench --state "$state" --only "$only" --steps 3000 |
-    awk -v m="$only" 'NR > 2 && (index($0, m " ") == 1 || index($0, "(" m ")")) {print $(NF - 3); exit}'
+  "$bin" bench --state "$state" --only "$only" --steps 3000 | awk 'NR == 3 {print $(NF - 3)}'
 }
 # LAMMPS: the timed production run of 20000 steps at its dt (the last "Loop time").
 nprod=20000 lammps_dt=0.0011

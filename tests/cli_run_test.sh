@@ -75,4 +75,12 @@ if "$bin" run "$dir/bad.json" -o "$dir/bad.h5" 2>"$dir/err"; then echo "accepted
 grep -q "mu_d_pb" "$dir/err"
 [[ ! -e $dir/bad.h5 ]] || { echo "FAIL: a bad job wrote $dir/bad.h5"; exit 1; }
 if ls "$dir" | grep -q tmp; then echo "FAIL: a temporary file was left behind: $(ls "$dir")"; exit 1; fi
+# bench --only names one method, by its name or its bracketed label; an unknown one is refused,
+# with the names, before any state is read.
+"$bin" bench --make-state "$dir/state.h5" --make-state-time 0.2 > /dev/null
+rows() { "$bin" bench --state "$dir/state.h5" --only "$1" --steps 20 --chunk 10 | tail -n +3; }
+[[ $(rows "paper vi 10" | wc -l) == 1 && $(rows "paper vi 10") == "paper vi 10 "* ]] || { echo "FAIL: --only 'paper vi 10'"; exit 1; }
+[[ $(rows default | wc -l) == 1 && $(rows default) == *"(default)"* ]] || { echo "FAIL: --only default"; exit 1; }
+if "$bin" bench --state "$dir/state.h5" --only "vi 1" 2>"$dir/err"; then echo "FAIL: --only took a part of a name"; exit 1; fi
+grep -q 'no method named "vi 1"' "$dir/err" && grep -q "paper vi 100 (reference)" "$dir/err"
 echo "cli run ok"

@@ -208,9 +208,23 @@ std::vector<BenchMethod> BenchMethods() {
   return methods;
 }
 
+// `--only NAME` names one method: its whole name or the label in its brackets ("default"). A
+// substring would not do: "paper vi 10" is the start of "paper vi 100 (reference)".
+bool NamesMethod(const std::string& only, const std::string& name) {
+  if (only.empty() || only == name) return true;
+  const std::size_t open = name.find('(');
+  return open != std::string::npos && name.substr(open) == "(" + only + ")";
+}
+
 // Every method from the same saved state, for the same simulated time: ms per step and per time
 // unit, product against bare loop.
 int BenchFromState(const std::string& path, long long steps_at_reference_dt, long long chunk, const std::string& only) {
+  const std::vector<BenchMethod> methods = BenchMethods();
+  if (std::none_of(methods.begin(), methods.end(), [&](const BenchMethod& bm) { return NamesMethod(only, bm.name); })) {
+    std::string names;
+    for (const BenchMethod& bm : methods) names += std::string("\n  ") + bm.name;
+    throw std::runtime_error("bench: no method named \"" + only + "\"; the methods:" + names);
+  }
   const JobDef saved_job = ReadCheckpointJob(path);
   std::string problem;
   const auto saved = ReadCheckpoint(path, saved_job, &problem);
@@ -219,8 +233,8 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
   std::printf("from %s: phi %.4f, t = %.1f, %zu touching contacts; %.1f time units per method\n", path.c_str(),
               saved_job.phi, saved->world.step * saved_job.method.dt, saved->world.contacts.size(), time);
   std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio", "contacts");
-  for (const BenchMethod& bm : BenchMethods()) {
-    if (std::string(bm.name).find(only) == std::string::npos) continue;
+  for (const BenchMethod& bm : methods) {
+    if (!NamesMethod(only, bm.name)) continue;
     const StateTiming t = TimeFromState(saved_job, *saved, bm.method, time, chunk * kDefaultDt);
     std::printf("%-26s %12.3f %12.1f %12.3f %8.4f %9d%s\n", bm.name, t.ms_per_step, t.ms_per_time_unit,
                 t.bare_ms_per_step, t.ratio, t.contacts, t.stable ? "" : "  (went unstable)");

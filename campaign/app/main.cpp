@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
   bench->add_flag("--save-points", b.save_points, "the cost of save points and checkpoints (one per chunk) instead");
   bench->add_option("--state", b.state_path, "start every method from this checkpoint (see --make-state)")->check(CLI::ExistingFile);
   bench->add_option("--make-state", b.make_state_path, "run the reference job, save its state to this file, and stop");
-  bench->add_option("--only", b.only, "with --state: only the methods whose name holds this text, e.g. default");
+  bench->add_option("--only", b.only, "with --state: only this method, by its name or its label in brackets, e.g. default");
   bench->add_option("--make-state-time", b.make_state_time, "time units before --make-state saves")->capture_default_str()->check(CLI::PositiveNumber);
 
   ss::CampaignOptions c;
