@@ -10,7 +10,7 @@ import pytest
 from conftest import launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, png_ok, write_campaign, write_run
 from stickslip_plots.method.settings import PAPER_METHOD
-from stickslip_plots.stats.pdf import Pdf
+from stickslip_plots.stats.pdf import Pdf, merge_band
 from stickslip_plots.validation.chart import chart_points
 from stickslip_plots.validation.cli import read_comparisons
 from stickslip_plots.validation.equivalence import (Deviation, paired_scalar, pooled_pdf_distance,
@@ -79,6 +79,21 @@ def test_identical_pdfs_are_zero_apart_and_a_shift_is_not():
     assert paired.n == 4
 
 
+def test_merging_the_stuck_band_keeps_its_probability_and_the_rest_of_the_pdf():
+    edges = np.round(np.arange(-0.002, 0.0401, 0.0002), 6)
+    mass = np.zeros(edges.size - 1)
+    mass[[9, 10, 16, 31]] = [0.3, 0.4, 0.1, 0.2]     # both sides of zero, inside; 0.0012; the drive speed
+    p = Pdf(edges, mass / np.diff(edges))
+    m = merge_band(p, 0.001444)
+    inside = np.abs(p.centres) < 0.001444                # centres -0.0013 ... +0.0013: 14 bins
+    assert inside.sum() == 14 and m.density.size == p.density.size - 13
+    merged_mass = m.density * np.diff(m.edges)
+    assert merged_mass.sum() == pytest.approx(1.0)
+    assert merged_mass[3] == pytest.approx(0.8)         # bins 3..16 became bin 3
+    assert m.edges[3] == pytest.approx(-0.0014) and m.edges[4] == pytest.approx(0.0014)
+    assert merged_mass[31 - 13] == pytest.approx(0.2)   # the drive speed's bin, as it was
+
+
 # --- End to end: a synthetic validation campaign at one point, 4 seeds --------------------
 
 FLOOR = np.std([100.0, 110.0, 95.0, 105.0], ddof=1)
@@ -89,6 +104,18 @@ SETTINGS = {  # name: (method overrides, mean-force offset per seed in floors)
     "biased": ({"velocity_iterations": 10}, [5, 5, 5, 5]),
     "noisy": ({"velocity_iterations": 30}, [1.5, -1.0, 0.5, -0.8]),
 }
+
+
+V_EDGES = np.round(np.arange(-0.002, 0.0401, 0.0002), 6)
+
+
+def velocity_pdf(seed, stuck_below_zero):
+    """Stuck 70% of the time, the rest at a seed's speed near the drive's. "same" sits stuck
+    just below zero where the reference sits just above: the residual's sign, nothing else."""
+    mass = np.zeros(V_EDGES.size - 1)
+    mass[9 if stuck_below_zero else 10] = 0.7
+    mass[30 + seed] = 0.3
+    return mass / np.diff(V_EDGES), V_EDGES
 
 
 def write_validation(path):
@@ -102,9 +129,11 @@ def write_validation(path):
                              mean_force=REFERENCE["mean_force"][i] + offsets[i] * FLOOR,
                              stuck_fraction=REFERENCE["stuck_fraction"][i], force_p10=10.0 + i,
                              force_p90=200.0 + i, creep_velocity=2e-4 + 1e-5 * i, waiting_time=50.0 + i)
+                stats["omega_threshold"] = 0.001444
                 density = np.ones(80) / 400.0
                 write_run(h5, j, wall_seconds=100.0, analysis=stats,
-                          pdfs={"force_pdf": (density, np.linspace(0, 400, 81))})
+                          pdfs={"force_pdf": (density, np.linspace(0, 400, 81)),
+                                "velocity_pdf": velocity_pdf(seed, name == "same")})
         write_campaign(h5, jobs, name="validation")
 
 
@@ -125,6 +154,11 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     assert rows["vi30"].rstrip(" |").endswith("inconclusive")
     with open(out / "validation.csv") as f:
         rows = list(csv.DictReader(f))
+    # vi5's stuck samples sit on the other side of zero: far apart bin by bin, not when judged.
+    fine = next(r for r in rows if r["setting"] == "vi5" and r["statistic"] == "velocity_pdf")
+    merged = next(r for r in rows if r["setting"] == "vi5" and r["statistic"] == "velocity_pdf_stuck_merged")
+    assert float(fine["deviation"]) > 2.0 and fine["verdict"] == "different"
+    assert float(merged["deviation"]) == pytest.approx(0.0, abs=1e-12) and merged["verdict"] == "equivalent"
     biased = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "mean_force")
     assert float(biased["deviation"]) == pytest.approx(5.0, rel=1e-6)   # 5 floors, exactly
     assert float(biased["se"]) == pytest.approx(0.0, abs=1e-9) and biased["n"] == "4"

@@ -15,6 +15,19 @@ class Pdf:
         return 0.5 * (self.edges[1:] + self.edges[:-1])
 
 
+def merge_band(pdf, half_width):
+    """The same PDF with the bins whose centre lies within +-half_width merged into one bin
+    (their probability kept), the other bins as they were."""
+    inside = np.flatnonzero(np.abs(pdf.centres) < half_width)
+    if inside.size < 2:
+        return pdf
+    first, last = inside[0], inside[-1]
+    mass = pdf.density * np.diff(pdf.edges)
+    edges = np.concatenate([pdf.edges[:first + 1], pdf.edges[last + 1:]])
+    merged = np.concatenate([mass[:first], [mass[first:last + 1].sum()], mass[last + 1:]])
+    return Pdf(edges, merged / np.diff(edges))
+
+
 def l1_distance(a, b):
     """Sum |p - q| dx. Both must share their bins: one campaign bins every run alike."""
     if a.edges.shape != b.edges.shape or not np.allclose(a.edges, b.edges):

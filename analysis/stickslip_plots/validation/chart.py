@@ -36,7 +36,7 @@ def chart_points(comparisons, margin):
             continue
         points = []
         for c in rows:
-            values = [abs(d.value) for d in c.deviations.values() if math.isfinite(d.bound)]
+            values = [abs(d.value) for _, d in c.judged() if math.isfinite(d.bound)]
             points.append(ChartPoint(c.setting.name, cost_ms(c.point.runs), max(values, default=math.nan),
                                      c.largest()[1].bound, c.verdict(margin), len(c.done)))
         out[key] = (cost_ms(rows[0].reference_point.runs), points)

@@ -5,12 +5,19 @@ import math
 from dataclasses import dataclass, field
 
 from ..stats.paired import noise_floor
+from ..stats.pdf import merge_band
 from .equivalence import paired_scalar, pooled_pdf_distance, Deviation
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity",
            "waiting_time", "sticks_per_revolution")
-PDFS = ("force_pdf", "velocity_pdf")
+PDFS = ("force_pdf", "velocity_pdf_stuck_merged", "velocity_pdf")
 STATISTICS = SCALARS + PDFS
+# Shown, not judged. The stored velocity PDF's bins (2e-4 rad per time unit) resolve a stuck
+# intruder's residual velocity: its sign, at |omega| ~ 1e-5, too small for its float position to
+# follow, splits the stuck peak between the bins either side of zero, by the solver's
+# convergence. The judged form merges |omega| below the stick threshold into one bin; the
+# stuck fraction and creep velocity read that band.
+DIAGNOSTICS = ("velocity_pdf",)
 
 
 def run_value(run, name, revolution_time):
@@ -23,6 +30,9 @@ def run_value(run, name, revolution_time):
 
 def by_seed(point, name, revolution_time):
     runs = [r for r in point.runs if r.done and r.stats]
+    if name == "velocity_pdf_stuck_merged":
+        return {r.seed: merge_band(r.pdfs["velocity_pdf"], r.stats["omega_threshold"])
+                for r in runs if "velocity_pdf" in r.pdfs and "omega_threshold" in r.stats}
     if name in PDFS:
         return {r.seed: r.pdfs[name] for r in runs if name in r.pdfs}
     return {r.seed: run_value(r, name, revolution_time) for r in runs}
@@ -45,15 +55,18 @@ class Comparison:
     def unstable(self):
         return [r for r in self.point.runs if r.status == "unstable"]
 
+    def judged(self):
+        return [(n, d) for n, d in self.deviations.items() if n not in DIAGNOSTICS]
+
     def largest(self):
         """The statistic with the largest upper bound of |deviation|, and that Deviation."""
-        usable = [(n, d) for n, d in self.deviations.items() if math.isfinite(d.bound)]
+        usable = [(n, d) for n, d in self.judged() if math.isfinite(d.bound)]
         return max(usable, key=lambda nd: nd[1].bound) if usable else (None, Deviation())
 
     def verdict(self, margin):
         if self.unstable:
             return "unstable"
-        verdicts = [d.verdict(margin) for d in self.deviations.values() if math.isfinite(d.bound)]
+        verdicts = [d.verdict(margin) for _, d in self.judged() if math.isfinite(d.bound)]
         if not verdicts:
             return "n/a"
         for v in ("different", "inconclusive"):

@@ -10,7 +10,8 @@ from .compare import PDFS, STATISTICS
 
 SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
          "stuck_fraction": "stuck frac", "creep_velocity": "creep v", "waiting_time": "wait t",
-         "sticks_per_revolution": "sticks/rev", "force_pdf": "F PDF", "velocity_pdf": "v PDF"}
+         "sticks_per_revolution": "sticks/rev", "force_pdf": "F PDF",
+         "velocity_pdf_stuck_merged": "v PDF", "velocity_pdf": "v PDF, fine (not judged)"}
 
 
 def cost_ms(runs):
@@ -35,12 +36,15 @@ def write_markdown(path, comparisons, labels, margin):
     lines = [
         "# Validation: each setting against the reference", "",
         f"Deviation of each statistic in noise floors (the reference's seed-to-seed standard "
-        f"deviation; PDFs: pooled L1 distance over the reference's mean seed-to-seed L1), with "
+        f"deviation; PDFs: pooled L1 distance over the reference's mean seed-to-seed L1; the "
+        f"velocity PDF with the stuck band, |omega| below the stick threshold, as one bin), with "
         f"its two-sided 90% interval over the paired seeds. **equivalent**: the upper 90% bound "
         f"of |deviation| is below the margin {margin:g}; **different** (bold): the lower bound is "
         f"above it; *inconclusive* (italic) otherwise. Cost: median ms of one core per "
         f"simulated time unit in the campaign (campaign wall time, shared machine: use "
-        f"`stickslip bench` for speed claims).", ""]
+        f"`stickslip bench` for speed claims). The stored velocity PDF, bin by bin, is shown "
+        f"and not judged: inside the stuck band its bins resolve the sign of the stuck "
+        f"intruder's residual solver velocity (stickslip_plots/validation/compare.py).", ""]
     for key, rows in comparisons.items():
         if not rows:
             continue
@@ -67,7 +71,7 @@ def write_markdown(path, comparisons, labels, margin):
         "measured (none: the mean itself is at or beyond the margin).", ""]
     for key, rows in comparisons.items():
         for c in rows:
-            undecided = [(n, d) for n, d in c.deviations.items() if d.verdict(margin) == "inconclusive"]
+            undecided = [(n, d) for n, d in c.judged() if d.verdict(margin) == "inconclusive"]
             if undecided:
                 need = ", ".join(f"{SHORT[n]} {d.seeds_to_decide(margin) or 'none'}" for n, d in undecided)
                 lines.append(f"- {labels[key]}, {c.setting.name}: {need}")
