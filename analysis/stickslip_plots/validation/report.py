@@ -6,7 +6,7 @@ import statistics
 
 from ..method.accuracy import cost_ms as run_cost_ms
 from ..method.formatting import fmt
-from .compare import PDFS, STATISTICS
+from .compare import DIAGNOSTICS, PDFS, STATISTICS
 
 SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
          "stuck_fraction": "stuck frac", "creep_velocity": "creep v", "waiting_time": "wait t",
@@ -20,11 +20,11 @@ def cost_ms(runs):
     return statistics.median(costs) if costs else math.nan
 
 
-def cell(d, margin):
+def cell(d, margin, judged=True):
     if not math.isfinite(d.bound):
         return "—"
     text = f"{d.value:+.2f} [{d.lower:+.2f}, {d.upper:+.2f}]"
-    verdict = d.verdict(margin)
+    verdict = d.verdict(margin) if judged else "shown"
     return f"**{text}**" if verdict == "different" else (f"*{text}*" if verdict == "inconclusive" else text)
 
 
@@ -62,7 +62,7 @@ def write_markdown(path, comparisons, labels, margin):
             runs = f"{len(c.done)}/{len(c.point.job_ids)}" + (f", {len(c.unstable)} unstable" if c.unstable else "")
             bound = f"{worst.bound:.2f} ({SHORT[name]}, n={worst.n})" if name else "—"
             lines.append("| " + " | ".join([c.setting.name, runs, str(sticks(c.point)), fmt(cost_ms(c.point.runs))]
-                                          + [cell(c.deviations[n], margin) for n in STATISTICS]
+                                          + [cell(c.deviations[n], margin, n not in DIAGNOSTICS) for n in STATISTICS]
                                           + [bound, c.verdict(margin)]) + " |")
         lines.append("")
     lines += [
