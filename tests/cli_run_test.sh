@@ -83,4 +83,36 @@ rows() { "$bin" bench --state "$dir/state.h5" --only "$1" --steps 20 --chunk 10 
 [[ $(rows default | wc -l) == 1 && $(rows default) == *"(default)"* ]] || { echo "FAIL: --only default"; exit 1; }
 if "$bin" bench --state "$dir/state.h5" --only "vi 1" 2>"$dir/err"; then echo "FAIL: --only took a part of a name"; exit 1; fi
 grep -q 'no method named "vi 1"' "$dir/err" && grep -q "paper vi 100 (reference)" "$dir/err"
+# run --from: a job's state at a save point (bench --make-state --job) goes on exactly as the
+# run from the start did; under another method it is marked as such; another packing or dt is
+# refused before any work, with nothing written.
+cat > "$dir/saving.json" <<JOB
+{"phi": 0.7724, "mu_d_pb": 0.36, "mu_s_pb": 1.0, "seed": 5, "steps": 600, "save_interval": 200}
+JOB
+"$bin" run "$dir/saving.json" -o "$dir/whole.h5" > /dev/null
+"$bin" bench --make-state "$dir/at400.h5" --job "$dir/saving.json" --make-state-time 0.3 | grep -q "after 0.4 time units"
+"$bin" run "$dir/saving.json" -o "$dir/goes_on.h5" --from "$dir/at400.h5" > /dev/null
+sed 's/"seed": 5/"seed": 5, "velocity_iterations": 100/' "$dir/saving.json" > "$dir/vi100.json"
+"$bin" run "$dir/vi100.json" -o "$dir/vi100.h5" --from "$dir/at400.h5" > /dev/null
+/usr/bin/python3 - "$dir/whole.h5" "$dir/goes_on.h5" "$dir/vi100.h5" <<'PY'
+import sys, h5py, numpy as np
+whole, goes_on, vi100 = ((f, next(iter(f["runs"].values()))) for f in (h5py.File(p, "r") for p in sys.argv[1:]))
+for name in ("step", "spring_force", "omega_intruder", "theta_intruder", "contacts", "kinetic_energy"):
+    assert np.array_equal(whole[1]["series"][name][:], goes_on[1]["series"][name][:]), name
+assert "from_state" not in whole[1].attrs
+assert goes_on[1].attrs["from_state"].endswith("at step 400"), goes_on[1].attrs["from_state"]
+w, v = whole[1]["series"], vi100[1]["series"]
+assert np.array_equal(w["step"][:], v["step"][:])
+assert np.array_equal(w["spring_force"][:5], v["spring_force"][:5])        # steps 0-400: the state's past
+assert not np.array_equal(w["kinetic_energy"][5:], v["kinetic_energy"][5:])  # then 100 iterations
+assert vi100[1].attrs["velocity_iterations"] == 100
+print("run --from ok")
+PY
+sed 's/"seed": 5/"seed": 6/' "$dir/saving.json" > "$dir/other_seed.json"
+sed 's/"seed": 5/"seed": 5, "dt": 0.002/' "$dir/saving.json" > "$dir/other_dt.json"
+for j in other_seed other_dt; do
+  if "$bin" run "$dir/$j.json" -o "$dir/$j.h5" --from "$dir/at400.h5" 2>"$dir/err"; then echo "FAIL: went on from a state of $j"; exit 1; fi
+  grep -q "cannot go on from" "$dir/err" && [[ ! -e $dir/$j.h5 ]] || { echo "FAIL: $j: $(cat "$dir/err")"; exit 1; }
+done
+grep -q "dt 0.001" "$dir/err"
 echo "cli run ok"

@@ -18,6 +18,7 @@
 #include "campaign/app/commands.h"
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/exec/resumable_run.h"
+#include "campaign/spec/job_json.h"
 #include "core/run.h"
 
 namespace ss {
@@ -161,24 +162,41 @@ int SavePointCost(long long steps, long long chunk) {
   return 0;
 }
 
-// The reference job driven for `time` time units, its state written as a checkpoint.
-int MakeBenchState(const std::string& path, double time) {
-  JobDef job = ResolveCounts(JobDef{});
-  const auto steps = static_cast<long long>(std::llround(time / job.method.dt));
-  job.steps = steps + 1;  // a checkpoint lies before its job's end
-  job.method.save_interval = 0;
+// The reference job driven for `time` time units, its state written as a checkpoint. With a job
+// file instead, that job's state at its first save point from `time` on: the state its campaign
+// run saves there, from which `run --from` goes on exactly as that run did.
+int MakeBenchState(const std::string& path, double time, const std::string& job_path) {
+  JobDef job = ResolveCounts(job_path.empty() ? JobDef{} : ReadJobFile(job_path));
+  auto steps = static_cast<long long>(std::llround(time / job.method.dt));
+  if (job_path.empty()) {
+    job.steps = steps + 1;  // a checkpoint lies before its job's end
+    job.method.save_interval = 0;
+  } else if (job.method.save_interval > 0) {
+    steps = (steps + job.method.save_interval - 1) / job.method.save_interval * job.method.save_interval;
+  }
+  if (steps >= job.steps)
+    throw std::runtime_error("bench --make-state: step " + std::to_string(steps) + " is not before the job's end (" +
+                             std::to_string(job.steps) + " steps)");
   RunLoop loop(job);
   RunHooks hooks;
   hooks.progress = [](const RunProgress& p) {
     std::fprintf(stderr, "\rmaking the state: %lld of %lld steps", static_cast<long long>(p.step),
                  static_cast<long long>(p.total_steps));
   };
+  bool saved = false;
+  hooks.save_point = [&](const RunLoop& at) {
+    if (at.simulation().step() < steps) return false;
+    WriteCheckpoint(path, job, at.State());
+    return saved = true;
+  };
   loop.Advance(steps, hooks);
   std::fprintf(stderr, "\n");
-  if (loop.output().status != RunStatus::kDone) throw std::runtime_error("the reference run went unstable: " + loop.output().reason);
-  WriteCheckpoint(path, job, loop.State());
-  std::printf("%s: the reference scene after %.1f time units, %d touching contacts, spring force %.2f m g\n",
-              path.c_str(), time, loop.simulation().Measure().contacts, loop.simulation().Measure().spring_force);
+  if (loop.output().status != RunStatus::kDone) throw std::runtime_error("the run went unstable: " + loop.output().reason);
+  if (!saved) WriteCheckpoint(path, job, loop.State());
+  const Sample now = loop.simulation().Measure();
+  std::printf("%s: job %s (phi %.4f, seed %llu) after %.1f time units, %d touching contacts, spring force %.2f m g\n",
+              path.c_str(), JobId(job).c_str(), job.phi, static_cast<unsigned long long>(job.seed),
+              loop.simulation().step() * job.method.dt, now.contacts, now.spring_force);
   return 0;
 }
 
@@ -244,7 +262,7 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
 }
 
 int BenchCommand(const BenchOptions& o) {
-  if (!o.make_state_path.empty()) return MakeBenchState(o.make_state_path, o.make_state_time);
+  if (!o.make_state_path.empty()) return MakeBenchState(o.make_state_path, o.make_state_time, o.make_state_job);
   if (!o.state_path.empty()) return BenchFromState(o.state_path, o.steps, o.chunk, o.only);
   if (o.scaling) return ScalingTable(o.steps);
   if (o.save_points) return SavePointCost(o.steps, o.chunk);

@@ -1,11 +1,13 @@
-// stickslip run JOB.json -o RUN.h5: one job, its analysis, one result file.
+// stickslip run JOB.json -o RUN.h5 [--from STATE.h5]: one job, its analysis, one result file.
 #include <unistd.h>
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/checkpoint_file.h"
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
 #include "campaign/spec/job_json.h"
@@ -14,7 +16,47 @@
 
 namespace ss {
 
-int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite) {
+namespace {
+
+// The saved state `path` if `job` can go on from it: the same packing (phi, grains, seed) at the
+// same dt, before the job's end. Anything else may differ: that is what a continuation is for
+// (a jam reached under one method, continued under another). Otherwise nothing, and why.
+std::optional<RunState> StateToGoOnFrom(const std::string& path, const JobDef& given, std::string* from,
+                                        std::string* problem) {
+  const JobDef job = ResolveCounts(given);
+  JobDef saved_job;
+  try {
+    saved_job = ReadCheckpointJob(path);
+  } catch (const std::exception& e) {
+    *problem = e.what();
+    return std::nullopt;
+  }
+  saved_job = ResolveCounts(saved_job);
+  if (saved_job.phi != job.phi || saved_job.seed != job.seed || saved_job.counts.large != job.counts.large ||
+      saved_job.counts.small != job.counts.small) {
+    *problem = "the state is of another packing (phi, seed or grain counts differ)";
+    return std::nullopt;
+  }
+  if (saved_job.method.dt != job.method.dt) {
+    *problem = "the state was saved at dt " + std::to_string(saved_job.method.dt) + ", the job runs at " +
+               std::to_string(job.method.dt);
+    return std::nullopt;
+  }
+  auto state = ReadCheckpoint(path, saved_job, problem);
+  if (!state) return std::nullopt;
+  if (state->world.step >= job.steps) {
+    *problem = "the state is at step " + std::to_string(state->world.step) + ", not before the job's end";
+    return std::nullopt;
+  }
+  // The friction joints' memory belongs to the implicit model; the other model starts it from zero.
+  if (saved_job.method.basal_friction != job.method.basal_friction) state->world.joint_impulses.clear();
+  *from = "job " + JobId(saved_job) + " at step " + std::to_string(state->world.step);
+  return state;
+}
+
+}  // namespace
+
+int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite, const std::string& from_path) {
   // Everything is checked before any work starts, and nothing is written on a bad job.
   JobDef job;
   try {
@@ -25,6 +67,12 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   }
   if (FileExists(out_path) && !overwrite) {
     Log("stickslip run: " + out_path + " exists; pass --overwrite to replace it");
+    return 1;
+  }
+  std::optional<RunState> state;
+  std::string from, problem;
+  if (!from_path.empty() && !(state = StateToGoOnFrom(from_path, job, &from, &problem))) {
+    Log("stickslip run: cannot go on from " + from_path + ": " + problem);
     return 1;
   }
   const std::string id = JobId(job);
@@ -38,8 +86,16 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   const bool terminal = ::isatty(STDERR_FILENO);
   if (terminal)
     hooks.progress = [&](const RunProgress& p) { std::cerr << "\r" << ProgressLine(p, job.method.dt) << "   " << std::flush; };
-  RunMeta meta{HostName(), 0, UtcNow(), ""};
-  RunOutput out = RunJob(job, hooks);
+  RunMeta meta{HostName(), 0, UtcNow(), "", from};
+  RunOutput out;
+  if (state) {
+    Log("job " + id + ": going on from " + from);
+    RunLoop loop(job, std::move(*state));
+    loop.Advance(job.steps, hooks);
+    out = loop.TakeOutput();
+  } else {
+    out = RunJob(job, hooks);
+  }
   meta.end_time = UtcNow();
   if (terminal) std::cerr << "\n";
 

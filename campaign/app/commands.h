@@ -8,16 +8,18 @@
 
 namespace ss {
 
-int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite);
+// from_path: a saved state of the same packing and dt (bench --make-state) the job goes on from.
+int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite, const std::string& from_path);
 // `changes`: the analysis keys given on the command line, with their values.
 int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes);
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;
   std::string state_path;        // start from this checkpoint's state (a loaded, jammed pack)
-  std::string make_state_path;   // instead: run the reference job and save its state here
+  std::string make_state_path;   // instead: run the reference job (or make_state_job) and save its state here
+  std::string make_state_job;    // a job file: its state at its first save point at or after make_state_time
   double make_state_time = 1454.4;  // time units before the state is saved: one revolution
-  std::string only;              // with state_path: only the methods whose name holds this
+  std::string only;              // with state_path: only this method (its name or bracketed label)
 };
 int BenchCommand(const BenchOptions& options);
 struct CampaignOptions {

@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   run->add_option("job", job_path, "job JSON file")->required();
   run->add_option("-o,--output", out_path, "result HDF5 file")->required();
   run->add_flag("--overwrite", overwrite, "replace an existing output file");
+  std::string from_path;
+  run->add_option("--from", from_path, "go on from this saved state of the same packing and dt (bench --make-state)")
+      ->check(CLI::ExistingFile);
 
   std::string analyze_path, analyze_out;
   ss::AnalysisDef def;
@@ -65,6 +68,8 @@ int main(int argc, char** argv) {
   bench->add_option("--make-state", b.make_state_path, "run the reference job, save its state to this file, and stop");
   bench->add_option("--only", b.only, "with --state: only this method, by its name or its label in brackets, e.g. default");
   bench->add_option("--make-state-time", b.make_state_time, "time units before --make-state saves")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_option("--job", b.make_state_job, "with --make-state: this job instead, saved at its first save point from --make-state-time on, "
+                    "as its campaign run would have it")->check(CLI::ExistingFile);
 
   ss::CampaignOptions c;
   CLI::App* campaign = app.add_subcommand("campaign", "Run a sweep, alone or under mpirun; resumes where it stopped");
@@ -85,7 +90,7 @@ int main(int argc, char** argv) {
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*run) return ss::RunCommand(job_path, out_path, overwrite);
+    if (*run) return ss::RunCommand(job_path, out_path, overwrite, from_path);
     if (*analyze) return ss::AnalyzeCommand(analyze_path, analyze_out, GivenAnalysisKeys(*analyze, def));
     if (*bench) return ss::BenchCommand(b);
     if (*campaign) return ss::CampaignCommand(c);

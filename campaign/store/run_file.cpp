@@ -137,6 +137,7 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, con
   run.SetAttr("rank", meta.rank);
   run.SetAttr("start_time", meta.start_time);
   run.SetAttr("end_time", meta.end_time);
+  if (!meta.from_state.empty()) run.SetAttr("from_state", meta.from_state);
   run.SetAttr("wall_seconds", out.wall_seconds);
   run.SetAttr("steps_done", out.steps_done);
   run.SetAttr("steps_per_second", out.wall_seconds > 0 ? out.steps_done / out.wall_seconds : 0.0);

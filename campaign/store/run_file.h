@@ -19,6 +19,7 @@ struct RunMeta {
   std::string host;
   int rank = 0;
   std::string start_time, end_time;  // ISO 8601, UTC
+  std::string from_state;            // a run continued from a saved state: that state's job and step
 };
 
 // What every run file and archive begins with: root attributes naming the software, its
