@@ -193,10 +193,11 @@ int MakeBenchState(const std::string& path, double time, const std::string& job_
   std::fprintf(stderr, "\n");
   if (loop.output().status != RunStatus::kDone) throw std::runtime_error("the run went unstable: " + loop.output().reason);
   if (!saved) WriteCheckpoint(path, job, loop.State());
-  const Sample now = loop.simulation().Measure();
-  std::printf("%s: job %s (phi %.4f, seed %llu) after %.1f time units, %d touching contacts, spring force %.2f m g\n",
+  // The contacts the state carries (a save point's rebuilt world has made none of its own yet).
+  std::printf("%s: job %s (phi %.4f, seed %llu) after %.1f time units, %zu touching contacts, spring force %.2f m g\n",
               path.c_str(), JobId(job).c_str(), job.phi, static_cast<unsigned long long>(job.seed),
-              loop.simulation().step() * job.method.dt, now.contacts, now.spring_force);
+              loop.simulation().step() * job.method.dt, loop.State().world.contacts.size(),
+              loop.simulation().Measure().spring_force);
   return 0;
 }
 
