@@ -101,6 +101,7 @@ for name in ("step", "spring_force", "omega_intruder", "theta_intruder", "contac
     assert np.array_equal(whole[1]["series"][name][:], goes_on[1]["series"][name][:]), name
 assert "from_state" not in whole[1].attrs
 assert goes_on[1].attrs["from_state"].endswith("at step 400"), goes_on[1].attrs["from_state"]
+assert whole[1].attrs["steps_done"] == 600 and goes_on[1].attrs["steps_done"] == 200   # its own steps
 w, v = whole[1]["series"], vi100[1]["series"]
 assert np.array_equal(w["step"][:], v["step"][:])
 assert np.array_equal(w["spring_force"][:5], v["spring_force"][:5])        # steps 0-400: the state's past

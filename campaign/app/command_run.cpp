@@ -89,10 +89,14 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   RunMeta meta{HostName(), 0, UtcNow(), "", from};
   RunOutput out;
   if (state) {
+    // Its own cost: the steps and wall time of the continuation, not of the run that saved it.
     Log("job " + id + ": going on from " + from);
+    const std::int64_t from_step = state->world.step;
+    state->wall_seconds = 0.0;
     RunLoop loop(job, std::move(*state));
     loop.Advance(job.steps, hooks);
     out = loop.TakeOutput();
+    out.steps_done -= from_step;
   } else {
     out = RunJob(job, hooks);
   }

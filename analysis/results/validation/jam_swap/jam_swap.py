@@ -1,6 +1,6 @@
-"""jam_swap.md: the default's jammed run (validation seed 4) against its continuations from its
-state at t = 1200 under 5, 10 and 100 velocity iterations. Arguments: the campaign's run file,
-then the continuations' run files. Made by rebuild.sh beside it."""
+"""One table of jam_swap.md: a campaign run against its continuations from its state at a save
+point under other velocity iterations. Arguments: a title, the campaign's run file, then the
+continuations' run files (stickslip run --from). Made by rebuild.sh beside it."""
 
 import json
 import sys
@@ -28,37 +28,34 @@ def window(series, t0, t1):
 def row(name, series, threshold):
     theta0 = series["theta_intruder"][0]
     advanced = np.flatnonzero(series["theta_intruder"] - theta0 > SLIP)
-    released = (f"{series['time'][advanced[0]]:.1f} at {series['spring_force'][advanced[0]]:.0f} m g"
+    released = (f"{series['time'][advanced[0]]:.1f}, at {series['spring_force'][advanced[0]]:.0f} m g"
                 if advanced.size else "not released")
     return (f"| {name} | {np.mean(series['omega_intruder'] < threshold):.3f} | "
             f"{series['theta_intruder'][-1] - theta0:.4f} | {series['spring_force'].max():.0f} | {released} |")
 
 
-def main(whole_path, *continuations):
+def main(title, whole_path, *continuations):
     job, _, whole, threshold = run(whole_path)
     runs = [run(p) for p in continuations]
+    t0 = int(runs[0][1].rsplit(" ", 1)[1]) * job["dt"]   # from_state: "job ID at step N"
     t1 = max(r[2]["time"][-1] for r in runs)
-    lines = ["# The default's jam, continued under other solvers", "",
-             f"The validation's default run of seed 4 (`{whole_path.split('/')[-1]}`: phi {job['phi']}, "
-             f"mu_d_pb {job['mu_d_pb']}, 5 velocity iterations) is stuck from about t = 1020 to its end. "
-             f"Its state at the save point t = 1200 goes on for {t1 - 1200:.0f} time units under each "
-             f"solver below (`stickslip run JOB --from STATE`; made by `analysis/results/validation/jam_swap/rebuild.sh ../campaigns`, about 40 core-minutes). Over t = 1200-{t1:.0f}: the "
-             f"fraction of samples below the stick threshold ({threshold} rad per time unit), how far "
-             f"the intruder advanced, the largest spring force, and when it first advanced more than "
-             f"{SLIP} rad (released).", "",
-             "| run | stuck | advance (rad) | max F (m g) | released at t |", "|---|---|---|---|---|"]
-    lines.append(row("the campaign's run (5 iterations)", window(whole, 1200.0, t1), threshold))
+    vi = job["velocity_iterations"]
+    lines = [f"## {title}", "",
+             f"The campaign's run `{whole_path.split('/')[-1]}` (phi {job['phi']}, mu_d_pb {job['mu_d_pb']}, "
+             f"seed {job['seed']}, {vi} velocity iterations), and its state at the save point t = {t0:.0f} "
+             f"continued to t = {t1:.0f} under other iterations ({runs[0][1]}).", "",
+             "| run | stuck | advance (rad) | max F (m g) | released at t |", "|---|---|---|---|---|",
+             row(f"the campaign's run ({vi} iterations)", window(whole, t0, t1), threshold)]
     for j, _, series, _ in runs:
-        lines.append(row(f"from t = 1200, {j['velocity_iterations']} iterations", window(series, 1200.0, t1),
-                         threshold))
-    same = next((s for j, _, s, _ in runs if j["velocity_iterations"] == job["velocity_iterations"]), None)
+        lines.append(row(f"from t = {t0:.0f}, {j['velocity_iterations']} iterations", window(series, t0, t1), threshold))
+    same = next((s for j, _, s, _ in runs if j["velocity_iterations"] == vi), None)
     if same is not None:
         w = window(whole, 0.0, same["time"][-1])
         identical = all(np.array_equal(w[n], same[n]) for n in w)
-        lines += ["", f"The continuation under the campaign's own method repeats the campaign's run "
+        lines += ["", f"The continuation under the campaign's own {vi} iterations repeats the campaign's run "
                       f"{'bit for bit' if identical else 'NOT bit for bit'} to t = {same['time'][-1]:.0f} "
-                      f"(every recorded series; {runs[0][1]})."]
-    print("\n".join(lines))
+                      f"(every recorded series)."]
+    print("\n".join(lines + [""]))
 
 
 if __name__ == "__main__":

@@ -1,29 +1,47 @@
 #!/usr/bin/env bash
-# Is the default's jam (validation seed 4: stuck 0.995 from t = 1020 to the end, 797 m g mean
-# force) the packing's or the solver's? The default's run is saved at its save point t = 1200, in
-# the jam, and goes on from there for 300 time units under 5 (the default: must repeat the
-# campaign's run bit for bit), 10 and 100 (the reference's) velocity iterations.
-#   analysis/results/validation/jam_swap/rebuild.sh [CAMPAIGN_DIR]   # ~40 core-minutes
+# Do the cheaper solvers hold a stick the reference's would not, or let go of one it holds? Two
+# states of the validation's campaign runs at a save point, each continued for 300 time units
+# under other velocity iterations (`stickslip run JOB --from STATE`):
+#  - the default's seed 4 at t = 1200, jammed from t = 1020 to its end: under 5 (must repeat the
+#    campaign's run bit for bit), 10 and 100 (the reference's) iterations;
+#  - the reference's seed 3 at t = 600, in a stick it leaves at t = 690: under 5 and 10.
+#   analysis/results/validation/jam_swap/rebuild.sh [CAMPAIGN_DIR]
+# About 40 core-minutes, and 40 more to make the reference's state if it is not there yet.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../../../.." && pwd)
 bin=${STICKSLIP_BIN:-$top/build/stickslip}
-dir=${1:-$top/../campaigns}/jam_swap
-archive_runs=${1:-$top/../campaigns}/validation.h5.runs
+campaigns=${1:-$top/../campaigns}
+runs=$campaigns/validation.h5.runs
+dir=$campaigns/jam_swap
 mkdir -p "$dir"
-job=8b1ff6b82a162a59   # the default, seed 4, in sweeps/validation.json
-/usr/bin/python3 - "$archive_runs/$job.h5" "$dir" <<'PY'
+# swap NAME RUN_ID TIME ITERATIONS...: the run's job, its state at TIME, a continuation per count.
+swap() {
+  local name=$1 id=$2 time=$3; shift 3
+  /usr/bin/python3 - "$runs/$id.h5" "$dir/$name" "$time" "$@" <<'PY'
 import json, sys, h5py
 f = h5py.File(sys.argv[1], "r")
 job = json.loads(next(iter(f["runs"].values())).attrs["job_json"])
-json.dump(job, open(sys.argv[2] + "/default_s4.json", "w"), indent=1)
-for vi in (5, 10, 100):
-    json.dump(dict(job, velocity_iterations=vi, steps=1_500_000), open(f"{sys.argv[2]}/from1200_vi{vi}.json", "w"), indent=1)
+json.dump(job, open(f"{sys.argv[2]}.json", "w"), indent=1)
+steps = round(float(sys.argv[3]) / job["dt"]) + 300_000   # 300 time units on
+for vi in sys.argv[4:]:
+    json.dump(dict(job, velocity_iterations=int(vi), steps=steps), open(f"{sys.argv[2]}_vi{vi}.json", "w"), indent=1)
 PY
-state=$dir/state_default_s4_t1200.h5
-[[ -f $state ]] || "$bin" bench --make-state "$state" --job "$dir/default_s4.json" --make-state-time 1200
-for vi in 5 100 10; do
-  [[ -f $dir/from1200_vi$vi.h5 ]] || "$bin" run "$dir/from1200_vi$vi.json" -o "$dir/from1200_vi$vi.h5" --from "$state" > /dev/null
-done
-/usr/bin/python3 "$here/jam_swap.py" "$archive_runs/$job.h5" "$dir"/from1200_vi{5,10,100}.h5 > "$here/jam_swap.md"
+  [[ -f $dir/${name}_state.h5 ]] || "$bin" bench --make-state "$dir/${name}_state.h5" --job "$dir/$name.json" --make-state-time "$time"
+  for vi in "$@"; do
+    [[ -f $dir/${name}_vi$vi.h5 ]] || "$bin" run "$dir/${name}_vi$vi.json" -o "$dir/${name}_vi$vi.h5" --from "$dir/${name}_state.h5" > /dev/null
+  done
+}
+swap default_s4_t1200 8b1ff6b82a162a59 1200 5 100 10
+swap reference_s3_t600 a82a000264e2937c 600 5 10
+{
+  echo "# Jams and sticks, continued under other solvers"
+  echo
+  echo "Made by \`analysis/results/validation/jam_swap/rebuild.sh ../campaigns\`. Over the 300 time units after the state: the fraction of samples below the stick threshold, how far the intruder advanced, the largest spring force, and when it first advanced more than 0.05 rad (released)."
+  echo
+  /usr/bin/python3 "$here/jam_swap.py" "The default's jam (seed 4), from t = 1200" "$runs/8b1ff6b82a162a59.h5" \
+    "$dir"/default_s4_t1200_vi{5,10,100}.h5
+  /usr/bin/python3 "$here/jam_swap.py" "The reference's stick (seed 3), from t = 600" "$runs/a82a000264e2937c.h5" \
+    "$dir"/reference_s3_t600_vi{5,10}.h5
+} > "$here/jam_swap.md"
 echo "$here/jam_swap.md"
