@@ -1,6 +1,7 @@
-"""One table of jam_swap.md: a campaign run against its continuations from its state at a save
-point under other velocity iterations. Arguments: a title, the campaign's run file, then the
-continuations' run files (stickslip run --from). Made by rebuild.sh beside it."""
+"""The tables of jam_swap.md, from campaign runs and their continuations (stickslip run --from)
+under other velocity iterations. Made by rebuild.sh beside it:
+  jam_swap.py swap TITLE CAMPAIGN_RUN CONTINUATION...   one state, several solvers
+  jam_swap.py study TITLE CAMPAIGN_RUN:CONTINUATION...  several states, which lets go first"""
 
 import json
 import sys
@@ -25,19 +26,29 @@ def window(series, t0, t1):
     return {n: v[keep] for n, v in series.items()}
 
 
+def release(series):
+    """(time, spring force) when the intruder first advanced SLIP past its angle at the start of
+    `series`, or None."""
+    advanced = np.flatnonzero(series["theta_intruder"] - series["theta_intruder"][0] > SLIP)
+    return (series["time"][advanced[0]], series["spring_force"][advanced[0]]) if advanced.size else None
+
+
 def row(name, series, threshold):
     theta0 = series["theta_intruder"][0]
-    advanced = np.flatnonzero(series["theta_intruder"] - theta0 > SLIP)
-    released = (f"{series['time'][advanced[0]]:.1f}, at {series['spring_force'][advanced[0]]:.0f} m g"
-                if advanced.size else "not released")
+    r = release(series)
+    released = f"{r[0]:.1f}, at {r[1]:.0f} m g" if r else "not released"
     return (f"| {name} | {np.mean(series['omega_intruder'] < threshold):.3f} | "
             f"{series['theta_intruder'][-1] - theta0:.4f} | {series['spring_force'].max():.0f} | {released} |")
 
 
-def main(title, whole_path, *continuations):
+def start_time(from_state, dt):
+    return int(from_state.rsplit(" ", 1)[1]) * dt   # from_state: "job ID at step N"
+
+
+def swap(title, whole_path, *continuations):
     job, _, whole, threshold = run(whole_path)
     runs = [run(p) for p in continuations]
-    t0 = int(runs[0][1].rsplit(" ", 1)[1]) * job["dt"]   # from_state: "job ID at step N"
+    t0 = start_time(runs[0][1], job["dt"])
     t1 = max(r[2]["time"][-1] for r in runs)
     vi = job["velocity_iterations"]
     lines = [f"## {title}", "",
@@ -58,5 +69,32 @@ def main(title, whole_path, *continuations):
     print("\n".join(lines + [""]))
 
 
+def study(title, *pairs):
+    """pairs: WHOLE:CONTINUATION, a campaign run and one continuation of its state under other
+    iterations. Which lets go first, and under what force."""
+    lines = [f"## {title}", "",
+             "| seed | from t | F then (m g) | campaign's run: released at t, F | continued: released at t, F | first to let go |",
+             "|---|---|---|---|---|---|"]
+    earlier = {"campaign": 0, "continued": 0, "neither": 0}
+    for pair in pairs:
+        whole_path, cont_path = pair.split(":")
+        job, _, whole, _ = run(whole_path)
+        cjob, origin, cont, _ = run(cont_path)
+        t0 = start_time(origin, job["dt"])
+        t1 = cont["time"][-1]
+        a, b = release(window(whole, t0, t1)), release(window(cont, t0, t1))
+        first = ("neither" if not (a or b) else "campaign" if b is None or (a and a[0] < b[0])
+                 else "continued")
+        earlier[first] += 1
+        fmt = lambda r: f"{r[0]:.1f}, {r[1]:.0f} m g" if r else f"not by {t1:.0f}"
+        f0 = window(whole, t0, t0)["spring_force"][0]
+        lines.append(f"| {job['seed']} | {t0:.0f} | {f0:.0f} | {fmt(a)} | {fmt(b)} | {first} |")
+    vi = (job["velocity_iterations"], cjob["velocity_iterations"])
+    lines += ["", f"The campaign's run ({vi[0]} iterations) let go first from {earlier['campaign']}, "
+                  f"the continuation ({vi[1]} iterations) from {earlier['continued']}, neither within the "
+                  f"window from {earlier['neither']} of {len(pairs)} states.", ""]
+    print("\n".join(lines))
+
+
 if __name__ == "__main__":
-    main(*sys.argv[1:])
+    {"swap": swap, "study": study}[sys.argv[1]](*sys.argv[2:])

@@ -5,8 +5,11 @@
 #  - the default's seed 4 at t = 1200, jammed from t = 1020 to its end: under 5 (must repeat the
 #    campaign's run bit for bit), 10 and 100 (the reference's) iterations;
 #  - the reference's seed 3 at t = 600, in a stick it leaves at t = 690: under 5 and 10.
+# Then the study that decides between them: the default's 4 runs at the save points t = 500 and
+# 1000 (chosen by time alone), each continued under 100 iterations: which lets go first.
 #   analysis/results/validation/jam_swap/rebuild.sh [CAMPAIGN_DIR]
-# About 40 core-minutes, and 40 more to make the reference's state if it is not there yet.
+# About 40 core-minutes for the two swaps (40 more to make the reference's state if it is not
+# there yet), and 3.6 core-hours for the study, run two at a time.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../../../.." && pwd)
@@ -34,14 +37,27 @@ PY
 }
 swap default_s4_t1200 8b1ff6b82a162a59 1200 5 100 10
 swap reference_s3_t600 a82a000264e2937c 600 5 10
+defaults=(7cae88103c1f2b1e 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59)   # the default, seeds 1-4
+study=()
+for t in 500 1000; do
+  for id in "${defaults[@]}"; do study+=("$runs/$id.h5:$dir/study_${id:0:6}_t${t}_vi100.h5"); done
+done
+( for id in "${defaults[@]:0:2}"; do for t in 500 1000; do swap "study_${id:0:6}_t$t" "$id" "$t" 100; done; done ) &
+first=$!
+( for id in "${defaults[@]:2:2}"; do for t in 500 1000; do swap "study_${id:0:6}_t$t" "$id" "$t" 100; done; done ) &
+second=$!
+wait "$first"
+wait "$second"
 {
   echo "# Jams and sticks, continued under other solvers"
   echo
   echo "Made by \`analysis/results/validation/jam_swap/rebuild.sh ../campaigns\`. Over the 300 time units after the state: the fraction of samples below the stick threshold, how far the intruder advanced, the largest spring force, and when it first advanced more than 0.05 rad (released)."
   echo
-  /usr/bin/python3 "$here/jam_swap.py" "The default's jam (seed 4), from t = 1200" "$runs/8b1ff6b82a162a59.h5" \
+  /usr/bin/python3 "$here/jam_swap.py" swap "The default's jam (seed 4), from t = 1200" "$runs/8b1ff6b82a162a59.h5" \
     "$dir"/default_s4_t1200_vi{5,10,100}.h5
-  /usr/bin/python3 "$here/jam_swap.py" "The reference's stick (seed 3), from t = 600" "$runs/a82a000264e2937c.h5" \
+  /usr/bin/python3 "$here/jam_swap.py" swap "The reference's stick (seed 3), from t = 600" "$runs/a82a000264e2937c.h5" \
     "$dir"/reference_s3_t600_vi{5,10}.h5
+  /usr/bin/python3 "$here/jam_swap.py" study "The default's runs at t = 500 and 1000, continued under 100 iterations" \
+    "${study[@]}"
 } > "$here/jam_swap.md"
 echo "$here/jam_swap.md"
