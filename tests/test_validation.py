@@ -79,11 +79,14 @@ def test_identical_pdfs_are_zero_apart_and_a_shift_is_not():
     assert paired.n == 4
 
 
+# The velocity PDF's bins in a campaign: -0.002 to 0.04 rad per time unit, 2e-4 wide.
+V_EDGES = np.round(np.arange(-0.002, 0.0401, 0.0002), 6)
+
+
 def test_merging_the_stuck_band_keeps_its_probability_and_the_rest_of_the_pdf():
-    edges = np.round(np.arange(-0.002, 0.0401, 0.0002), 6)
-    mass = np.zeros(edges.size - 1)
+    mass = np.zeros(V_EDGES.size - 1)
     mass[[9, 10, 16, 31]] = [0.3, 0.4, 0.1, 0.2]     # both sides of zero, inside; 0.0012; the drive speed
-    p = Pdf(edges, mass / np.diff(edges))
+    p = Pdf(V_EDGES, mass / np.diff(V_EDGES))
     m = merge_band(p, 0.001444)
     inside = np.abs(p.centres) < 0.001444                # centres -0.0013 ... +0.0013: 14 bins
     assert inside.sum() == 14 and m.density.size == p.density.size - 13
@@ -104,9 +107,6 @@ SETTINGS = {  # name: (method overrides, mean-force offset per seed in floors)
     "biased": ({"velocity_iterations": 10}, [5, 5, 5, 5]),
     "noisy": ({"velocity_iterations": 30}, [1.5, -1.0, 0.5, -0.8]),
 }
-
-
-V_EDGES = np.round(np.arange(-0.002, 0.0401, 0.0002), 6)
 
 
 def velocity_pdf(seed, stuck_below_zero):
