@@ -49,6 +49,10 @@ std::size_t JointStateSize(const MethodDef& method, std::size_t grains) {
          (method.basal_friction == BasalFrictionModel::kImplicit ? kBasalFloats * grains : 0);
 }
 
+bool SameJoints(const MethodDef& a, const MethodDef& b) {
+  return a.intruder_hold == b.intruder_hold && a.basal_friction == b.basal_friction;
+}
+
 std::vector<ContactImpulse> CaptureContactImpulses(const b2World& world) {
   std::vector<ContactImpulse> out;
   for (const b2Contact* c = world.GetContactList(); c; c = c->GetNext()) {

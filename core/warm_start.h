@@ -48,6 +48,9 @@ std::vector<float> CaptureJointImpulses(const Scene& scene);
 std::size_t JointStateSize(const Scene& scene);
 // The same for a job's method and grain count, before any scene is built (a checkpoint's check).
 std::size_t JointStateSize(const MethodDef& method, std::size_t grains);
+// Whether two methods build the same joints (the intruder's hold, the implicit friction's), so
+// that impulses saved under one fit the other. Where they do not, the joints start from zero.
+bool SameJoints(const MethodDef& a, const MethodDef& b);
 void RestoreJointImpulses(const Scene& scene, const std::vector<float>& impulses);
 
 // Gives a world without bodies the previous time step dt, so that its first step warm-starts

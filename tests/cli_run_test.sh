@@ -109,6 +109,9 @@ assert not np.array_equal(w["kinetic_energy"][5:], v["kinetic_energy"][5:])  # t
 assert vi100[1].attrs["velocity_iterations"] == 100
 print("run --from ok")
 PY
+# Held by the explicit radial spring instead of the joint: other joints, so they start from zero.
+sed 's/"seed": 5/"seed": 5, "intruder_hold": "spring"/' "$dir/saving.json" > "$dir/spring.json"
+"$bin" run "$dir/spring.json" -o "$dir/spring.h5" --from "$dir/at400.h5" > /dev/null
 sed 's/"seed": 5/"seed": 6/' "$dir/saving.json" > "$dir/other_seed.json"
 sed 's/"seed": 5/"seed": 5, "dt": 0.002/' "$dir/saving.json" > "$dir/other_dt.json"
 for j in other_seed other_dt; do

@@ -20,6 +20,7 @@
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
 #include "core/run.h"
+#include "core/warm_start.h"
 
 namespace ss {
 
@@ -72,7 +73,7 @@ StateTiming TimeFromState(const JobDef& saved_job, const RunState& saved, const 
   // The same moment at this method's dt, so the drive angle goes on; the solver's memory is
   // kept where the joints are the same ones, the rest starts from zero.
   state.world.step = std::llround(saved.world.step * saved_job.method.dt / job.method.dt);
-  if (job.method.basal_friction != saved_job.method.basal_friction) state.world.joint_impulses.clear();
+  if (!SameJoints(job.method, saved_job.method)) state.world.joint_impulses.clear();
   state.series = Series{};
   const long long steps = std::max(1LL, std::llround(time / job.method.dt));
   const long long chunk = std::max(1LL, std::llround(chunk_time / job.method.dt));

@@ -13,6 +13,7 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/app/progress_line.h"
 #include "campaign/store/run_file.h"
+#include "core/warm_start.h"
 
 namespace ss {
 
@@ -48,8 +49,7 @@ std::optional<RunState> StateToGoOnFrom(const std::string& path, const JobDef& g
     *problem = "the state is at step " + std::to_string(state->world.step) + ", not before the job's end";
     return std::nullopt;
   }
-  // The friction joints' memory belongs to the implicit model; the other model starts it from zero.
-  if (saved_job.method.basal_friction != job.method.basal_friction) state->world.joint_impulses.clear();
+  if (!SameJoints(saved_job.method, job.method)) state->world.joint_impulses.clear();
   *from = "job " + JobId(saved_job) + " at step " + std::to_string(state->world.step);
   return state;
 }
