@@ -1,12 +1,13 @@
 """analysis/claims on synthetic phi sweeps whose answers are known: the paper's claims 2-10 hold by
 construction, and a creep that grows with phi breaks claim 8 alone."""
 
+import os
 import re
 
 import numpy as np
 import pytest
 
-from conftest import launcher, run
+from conftest import ROOT, launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, write_campaign, write_run
 from stickslip_plots.claims.points import read_sweeps
 from stickslip_plots.claims.rules import evaluate, velocity_mode, weighted_slope
@@ -116,6 +117,28 @@ def test_packing_spread_pools_the_reference_and_the_default_only(tmp_path):
     # Residuals over each method's mean: +-1/11 and +-0.1, over 2 degrees of freedom.
     expected = np.sqrt((2 / 121 + 0.02) / 2)
     assert packing_spread(str(path))["mean_force"] == pytest.approx(expected)
+
+
+@pytest.mark.integration
+def test_claims_takes_the_spread_from_json_and_refuses_a_bad_one(tmp_path):
+    paths = paper_like(tmp_path)
+    good = tmp_path / "spread.json"
+    good.write_text('{"spread": {"mean_force": 0.5, "stuck_fraction": 0.075}}')
+    r = run([launcher("claims"), *paths, "-o", str(tmp_path / "out"), "--spread", str(good)])
+    assert r.returncode == 0, r.stderr
+    assert "(relative: mean force 50%, stuck fraction 8%)" in (tmp_path / "out" / "claims.md").read_text()
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"spread": {"mean_forse": 0.5}}')
+    r = run([launcher("claims"), *paths, "-o", str(tmp_path / "bad_out"), "--spread", str(bad)])
+    assert r.returncode == 2 and "mean_forse" in r.stderr
+    assert not (tmp_path / "bad_out").exists()
+
+
+def test_the_committed_spread_is_readable():
+    from stickslip_plots.claims.cli import read_spread
+    spread = read_spread(os.path.join(ROOT, "analysis/results/validation/packing_spread.json"))
+    assert spread["mean_force"] == 0.53 and set(spread) == {"mean_force", "force_p10", "force_p90", "creep_velocity",
+                                                             "waiting_time", "stuck_fraction"}
 
 
 @pytest.mark.integration

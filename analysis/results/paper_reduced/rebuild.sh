@@ -10,7 +10,9 @@ draw_only=false
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
 dir=${1:-$top/../campaigns}
 ranks=${2:-$(nproc)}
-sweeps=(phi_frictional_reduced mu_d_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
+# mu_d first: its 8 points all run 2.5 revolutions (one session's work on 2 cores) and span both
+# bases at phi 0.7724, which three later sweeps reuse.
+sweeps=(mu_d_reduced phi_frictional_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
 mkdir -p "$dir"
 if ! $draw_only; then
   # The sweeps share points (phi 0.7724 at mu_d_pb 0.36 and at 0, mu_s_pb 1.0: three sweeps each):
@@ -34,7 +36,9 @@ done
 # packing-to-packing spread the validation's reference shows, once it has 2 seeds or more.
 archives=()
 for s in "${sweeps[@]}"; do [[ -f $dir/$s.h5 ]] && archives+=("$dir/$s.h5"); done
-validation=()
+# Without the validation's archive (lost with the campaign folder on 2026-12-20), the spread it
+# gave, as committed.
+validation=(--spread "$top/analysis/results/validation/packing_spread.json")
 [[ -f $dir/validation.h5 ]] && validation=(--validation "$dir/validation.h5")
 if ((${#archives[@]})); then
   "$top/analysis/claims" "${archives[@]}" -o "$top/analysis/results/paper_reduced" "${validation[@]}"

@@ -6,6 +6,7 @@ claims.md into OUTDIR and prints its path. With --validation, a one-seed point's
 least the packing-to-packing spread that the validation's reference and default runs show."""
 
 import argparse
+import json
 import os
 import sys
 
@@ -39,14 +40,33 @@ def write_claims(path, claims, sweeps, sources):
         f.write("\n".join(lines) + "\n")
 
 
+def read_spread(path):
+    """{statistic: relative spread} from a JSON file's "spread" object, checked before any work."""
+    try:
+        with open(path) as f:
+            spread = json.load(f)["spread"]
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        raise ArchiveError(f"cannot read the spread from {path}: {error!r}") from None
+    bad = [k for k, v in spread.items() if k not in NAMES or not isinstance(v, (int, float)) or not v > 0]
+    if bad:
+        raise ArchiveError(f"{path}: spread entries {', '.join(bad)} are not a statistic "
+                           f"({', '.join(NAMES)}) with a positive relative value")
+    return {k: float(v) for k, v in spread.items()}
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="claims", description=__doc__.split("\n\n")[1])
     parser.add_argument("archives", nargs="+", help="campaign archives of the paper sweeps")
     parser.add_argument("-o", "--outdir", default=".", help="output folder (default: .)")
-    parser.add_argument("--validation", help="the validation's archive, for the packing-to-packing spread")
+    given = parser.add_mutually_exclusive_group()
+    given.add_argument("--validation", help="the validation's archive, for the packing-to-packing spread")
+    given.add_argument("--spread", help="the packing-to-packing spread as JSON, {\"spread\": {statistic: "
+                                        "relative value}}, where the validation's archive is gone")
     args = parser.parse_args(argv)
     try:
         spread = packing_spread(args.validation) if args.validation else {}
+        if args.spread:
+            spread = read_spread(args.spread)
         sweeps = read_sweeps(args.archives, spread)
     except ArchiveError as error:
         print(f"claims: {error}", file=sys.stderr)
