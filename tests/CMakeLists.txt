@@ -40,8 +40,9 @@ add_test(NAME method_chart COMMAND ${pytest} ${CMAKE_CURRENT_SOURCE_DIR}/test_me
 add_test(NAME movie COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_movie.py)
 add_test(NAME validation COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_validation.py)
 add_test(NAME claims COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
+add_test(NAME slim COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_slim.py)
 set_tests_properties(movie PROPERTIES ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
-set_tests_properties(figures method_chart movie validation claims PROPERTIES TIMEOUT 600 LABELS integration)
+set_tests_properties(figures method_chart movie validation claims slim PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real one-node Slurm cluster
 # (2 tasks). Timing-dependent, so they run alone.

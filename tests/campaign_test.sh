@@ -572,15 +572,18 @@ runs = h5py.File(sys.argv[1], "r")["runs"]
 print(runs[sorted(runs)[0]].attrs["job_json"])' "$ref/a.h5" > job.json
   "$bin" run job.json -o mine.h5 > run.log 2>&1 || fail "stickslip run: $(cat run.log)"
   echo "a user's notes" > notes.txt
+  # A slim copy, alone and beside a run folder: a rebuild would drop what only it may still hold.
+  "$here/../analysis/slim" "$ref/a.h5" -o slim.h5 > /dev/null || fail "analysis/slim failed"
+  cp slim.h5 slim_beside_runs.h5 && cp -r "$ref/a.h5.runs" slim_beside_runs.h5.runs
   local f before
-  for f in mine.h5 notes.txt; do
+  for f in mine.h5 notes.txt slim.h5 slim_beside_runs.h5; do
     before=$(md5sum < "$f")
     if campaign "$f.log" sweep.json -o "$f"; then
       problems+=("a campaign replaced an existing file that is no campaign's archive ($f) with its archive")
     else
       echo "--- $f:"; cat "$f.log"
     fi
-    [[ $(md5sum < "$f") == "$before" ]] || echo "$f was overwritten"
+    [[ $(md5sum < "$f") == "$before" ]] || problems+=("$f was overwritten")
   done
   ((${#problems[@]} == 0)) || fail "$(printf '%s; ' "${problems[@]}")"
 }

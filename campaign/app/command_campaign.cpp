@@ -37,6 +37,17 @@ bool IsCampaignArchive(const std::string& path) {
   }
 }
 
+// A slim copy (analysis/slim) keeps an archive's analysis without its series, for committing:
+// a campaign rebuilding it from run files would destroy what it alone may still hold.
+bool IsSlimCopy(const std::string& path) {
+  if (!h5::IsReadableHdf5(path)) return false;
+  try {
+    return h5::File::OpenReadOnly(path).Root().HasAttr("slim_of");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 // The sweep the stored runs belong to (ARCHIVE.runs/sweep.json), its file named if damaged.
 SweepDef StoredSweep(const RunStore& store, const std::string& text) {
   try {
@@ -153,6 +164,11 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
     const auto stored = store.StoredRuns();
     PrintDryRun(sweep, stored, Reusable(sweep, stored, sources));
     return 0;
+  }
+  if (IsSlimCopy(archive_path)) {
+    Log("stickslip campaign: " + archive_path + " is a slim copy (analysis/slim: no time series), not an archive a "
+        "campaign can resume; refusing to replace it. Run the campaign into another file");
+    return 1;
   }
   // A read-only folder is refused here, before the lock file or anything else is written.
   RequireWritableFolder(DirectoryOf(archive_path));

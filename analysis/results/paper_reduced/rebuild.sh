@@ -13,12 +13,20 @@ ranks=${2:-$(nproc)}
 # mu_d first: its 8 points all run 2.5 revolutions (one session's work on 2 cores) and span both
 # bases at phi 0.7724, which three later sweeps reuse.
 sweeps=(mu_d_reduced phi_frictional_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
-mkdir -p "$dir"
+results=$top/analysis/results/paper_reduced
+# Each sweep's slim copy (analysis/slim: the archive without its time series) is committed here, so the claims can be rebuilt when the campaign folder is gone.
+slim=$results/archives
+mkdir -p "$dir" "$slim"
 if ! $draw_only; then
   # The sweeps share points (phi 0.7724 at mu_d_pb 0.36 and at 0, mu_s_pb 1.0: three sweeps each):
   # each campaign takes the runs the earlier ones already did (--reuse) instead of running them again.
   done_before=()
   for s in "${sweeps[@]}"; do
+    if [[ ! -e $dir/$s.h5.runs ]] && "$top/analysis/slim" --all-done "$slim/$s.h5" 2> /dev/null; then
+      echo "rebuild: $s: every job is done in $slim/$s.h5 and $dir holds none of it: not run again" \
+           "(remove that slim copy to run it)"
+      continue
+    fi
     "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks" "${done_before[@]}"
     done_before+=(--reuse "$dir/$s.h5")
   done
@@ -26,20 +34,25 @@ fi
 # The sweeps' analysis spans the force PDF over 0-2000 m g (at phi 0.7824 93% of the samples lie
 # above the default 400), so the figures are drawn from the archives as they are.
 for s in "${sweeps[@]}"; do
-  [[ -f $dir/$s.h5 ]] || { echo "rebuild: no $dir/$s.h5 yet" >&2; continue; }
-  out=$top/analysis/results/paper_reduced/$s
+  [[ -f $dir/$s.h5 ]] || { echo "rebuild: no $dir/$s.h5: figures as committed" >&2; continue; }
+  out=$results/$s
   "$top/analysis/figures" "$dir/$s.h5" -o "$out" > /dev/null
   "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
+  "$top/analysis/slim" "$dir/$s.h5" -o "$slim/$s.h5" > /dev/null
   echo "rebuild: $out"
 done
-# The claims, from every archive there is; a one-seed point's error bar includes the
-# packing-to-packing spread the validation's reference shows, once it has 2 seeds or more.
+# The claims, from every archive there is, else its committed slim copy; a one-seed point's
+# error bar includes the packing-to-packing spread the validation's reference shows.
 archives=()
-for s in "${sweeps[@]}"; do [[ -f $dir/$s.h5 ]] && archives+=("$dir/$s.h5"); done
+for s in "${sweeps[@]}"; do
+  if [[ -f $dir/$s.h5 ]]; then archives+=("$dir/$s.h5")
+  elif [[ -f $slim/$s.h5 ]]; then archives+=("$slim/$s.h5")
+  fi
+done
 # Without the validation's archive (lost with the campaign folder on 2026-12-20), the spread it
 # gave, as committed.
 validation=(--spread "$top/analysis/results/validation/packing_spread.json")
 [[ -f $dir/validation.h5 ]] && validation=(--validation "$dir/validation.h5")
 if ((${#archives[@]})); then
-  "$top/analysis/claims" "${archives[@]}" -o "$top/analysis/results/paper_reduced" "${validation[@]}"
+  "$top/analysis/claims" "${archives[@]}" -o "$results" "${validation[@]}"
 fi

@@ -52,5 +52,19 @@ PY
   run_stage "$dir/validation_stage1.json"
   ! $whole_sweep || run_stage "$top/sweeps/validation.json"
 fi
-[[ -f $archive ]] || { echo "rebuild: no $archive yet" >&2; exit 1; }
-"$top/analysis/validation" "$archive" -o "$top/analysis/results/validation"
+# The archive's slim copy (analysis/slim: no time series, which the table does not read) is
+# committed, so the table can be redrawn when the campaign folder is gone; it is drawn from
+# that copy only when the archive is missing.
+results=$top/analysis/results/validation
+slim=$results/archives/validation.h5
+if [[ -f $archive ]]; then
+  mkdir -p "$results/archives"
+  "$top/analysis/slim" "$archive" -o "$slim" > /dev/null
+elif [[ -f $slim ]]; then
+  echo "rebuild: no $archive: drawn from its slim copy $slim" >&2
+  archive=$slim
+else
+  echo "rebuild: no $archive yet" >&2
+  exit 1
+fi
+"$top/analysis/validation" "$archive" -o "$results"

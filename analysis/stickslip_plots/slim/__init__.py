@@ -1,0 +1,1 @@
+"""A campaign archive without its time series and snapshots, small enough to commit."""

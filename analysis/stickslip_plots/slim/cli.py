@@ -1,0 +1,95 @@
+"""stickslip-slim ARCHIVE.h5 -o SLIM.h5
+   stickslip-slim --all-done SLIM.h5     exit 0 when it holds every planned job, done; else 1
+
+A copy of a campaign archive without each run's time series and snapshots: its planned jobs,
+per-point table, constants, and every run's attributes and analysis (sticks, PDFs, statistics)
+stay. The claims, the validation table and the point tables read it as they read the archive;
+only what needs the series (time-series figures, the force's rise in sticks) does not. The slim
+copy is what a results folder commits, so its numbers can be rebuilt when the campaign folder is
+gone.
+
+The copy is written beside SLIM.h5 and moved over it only when whole, so a failed write never
+damages a slim copy already there. It is for the Python readers only: its runs' content digests
+still describe the series, so `stickslip campaign` must never be pointed at it."""
+
+import argparse
+import os
+import sys
+
+import h5py
+
+from ..plotting import announce
+from ..read.archive import ArchiveError, is_campaign, open_file
+from ..read.attributes import text
+
+DROPPED = ("series", "snapshots")
+
+
+def copy_attrs(source, target):
+    for key, value in source.attrs.items():
+        target.attrs[key] = value
+
+
+def write_slim(h5, path):
+    tmp = f"{path}.tmp{os.getpid()}"
+    try:
+        with h5py.File(tmp, "w") as out:
+            copy_attrs(h5, out)
+            out.attrs["slim_of"] = os.path.basename(h5.filename)
+            out.attrs["slim_dropped"] = ", ".join(DROPPED)
+            for name, obj in h5.items():
+                if name != "runs":
+                    h5.copy(obj, out, name)
+            runs = out.create_group("runs")
+            for job_id, run in h5.get("runs", {}).items():
+                target = runs.create_group(job_id)
+                copy_attrs(run, target)
+                for name, obj in run.items():
+                    if name not in DROPPED:
+                        h5.copy(obj, target, name)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def all_done(h5):
+    """Every job the campaign planned has a done run in the file."""
+    planned = {text(j) for j in h5["campaign/jobs/job_id"][()]}
+    done = {job_id for job_id, run in h5["runs"].items() if text(run.attrs["status"]) == "done"}
+    return planned <= done
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="slim", description=__doc__.split("\n\n")[1])
+    parser.add_argument("archive", help="a campaign archive (with --all-done: a slim copy)")
+    parser.add_argument("-o", "--output", help="the slim copy (replaced when whole)")
+    parser.add_argument("--all-done", action="store_true",
+                        help="write nothing; exit 0 when the file holds every planned job, done, else 1")
+    args = parser.parse_args(argv)
+    if args.all_done:
+        try:
+            with open_file(args.archive) as h5:
+                return 0 if is_campaign(h5) and all_done(h5) else 1
+        except ArchiveError as error:
+            print(f"slim: {error}", file=sys.stderr)
+            return 1
+    if not args.output:
+        parser.error("-o SLIM.h5 is required")
+    if os.path.abspath(args.archive) == os.path.abspath(args.output):
+        print("slim: the output would replace the archive itself", file=sys.stderr)
+        return 2
+    try:
+        with open_file(args.archive) as h5:
+            if not is_campaign(h5):
+                raise ArchiveError(f"{args.archive} is not a campaign archive (no /campaign)")
+            write_slim(h5, args.output)
+    except ArchiveError as error:
+        print(f"slim: {error}", file=sys.stderr)
+        return 2
+    announce(args.output)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
