@@ -14,7 +14,8 @@ ranks=${2:-$(nproc)}
 # bases at phi 0.7724, which three later sweeps reuse.
 sweeps=(mu_d_reduced phi_frictional_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
 results=$top/analysis/results/paper_reduced
-# Each sweep's slim copy (analysis/slim: the archive without its time series) is committed here, so the claims can be rebuilt when the campaign folder is gone.
+# Each sweep's slim copy (analysis/slim: the archive without its time series) is committed
+# here, so the claims can be rebuilt when the campaign folder is gone.
 slim=$results/archives
 mkdir -p "$dir" "$slim"
 if ! $draw_only; then
