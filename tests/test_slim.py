@@ -67,3 +67,17 @@ def test_all_done_says_whether_every_planned_job_is_done(tmp_path):
         del h5["runs"][sorted(h5["runs"])[0]]
     assert run([launcher("slim"), "--all-done", str(copy)]).returncode == 1
     assert run([launcher("slim"), "--all-done", str(tmp_path / "missing.h5")]).returncode == 1
+
+
+def test_the_validation_table_from_a_slim_copy_is_the_archives(tmp_path):
+    from test_validation import write_validation
+    archive, copy = tmp_path / "validation.h5", tmp_path / "slim" / "validation.h5"
+    write_validation(archive)
+    add_series(archive)
+    copy.parent.mkdir()
+    assert run([launcher("slim"), str(archive), "-o", str(copy)]).returncode == 0
+    for source, out in ((archive, "full"), (copy, "from_slim")):
+        r = run([launcher("validation"), str(source), "-o", str(tmp_path / out)])
+        assert r.returncode == 0, r.stderr
+    for name in ("validation_table.md", "validation.csv"):
+        assert (tmp_path / "from_slim" / name).read_text() == (tmp_path / "full" / name).read_text()
