@@ -4,9 +4,10 @@
 A copy of a campaign archive without each run's time series and snapshots: its planned jobs,
 per-point table, constants, and every run's attributes and analysis (sticks, PDFs, statistics)
 stay. The claims, the validation table and the point tables read it as they read the archive;
-only what needs the series (time-series figures, the force's rise in sticks) does not. The slim
-copy is what a results folder commits, so its numbers can be rebuilt when the campaign folder is
-gone.
+only what needs the series (time-series figures, the force's rise in sticks) does not. A
+paper-cell run of 2.5 revolutions takes about 0.9 MB of an archive and 33 kB of its slim copy,
+which is what a results folder commits, so its numbers can be rebuilt when the campaign folder
+is gone.
 
 The copy is written beside SLIM.h5 and moved over it only when whole, so a failed write never
 damages a slim copy already there. It is for the Python readers only: its runs' content digests
