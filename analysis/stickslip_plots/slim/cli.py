@@ -11,7 +11,8 @@ is gone.
 
 The copy is written beside SLIM.h5 and moved over it only when whole, so a failed write never
 damages a slim copy already there. It is for the Python readers only: its runs' content digests
-still describe the series, so `stickslip campaign` must never be pointed at it."""
+still describe the series, and `stickslip campaign` refuses to write to it (its `slim_of`
+attribute says what it is)."""
 
 import argparse
 import os
