@@ -69,26 +69,21 @@ def main(argv=None):
     parser.add_argument("--all-done", action="store_true",
                         help="write nothing; exit 0 when the file holds every planned job, done, else 1")
     args = parser.parse_args(argv)
-    if args.all_done:
-        try:
-            with open_file(args.archive) as h5:
-                return 0 if is_campaign(h5) and all_done(h5) else 1
-        except ArchiveError as error:
-            print(f"slim: {error}", file=sys.stderr)
-            return 1
-    if not args.output:
+    if not args.all_done and not args.output:
         parser.error("-o SLIM.h5 is required")
-    if os.path.abspath(args.archive) == os.path.abspath(args.output):
+    if not args.all_done and os.path.abspath(args.archive) == os.path.abspath(args.output):
         print("slim: the output would replace the archive itself", file=sys.stderr)
         return 2
     try:
         with open_file(args.archive) as h5:
+            if args.all_done:
+                return 0 if is_campaign(h5) and all_done(h5) else 1
             if not is_campaign(h5):
                 raise ArchiveError(f"{args.archive} is not a campaign archive (no /campaign)")
             write_slim(h5, args.output)
     except ArchiveError as error:
         print(f"slim: {error}", file=sys.stderr)
-        return 2
+        return 1 if args.all_done else 2
     announce(args.output)
     return 0
 
