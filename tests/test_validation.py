@@ -118,11 +118,13 @@ def velocity_pdf(seed, stuck_below_zero):
     return mass / np.diff(V_EDGES), V_EDGES
 
 
-def write_validation(path):
+def write_validation(path, seeds=(1, 2, 3, 4), constants=CONSTANTS):
     jobs = []
-    with new_file(path) as h5:
+    with new_file(path, constants) as h5:
         for name, (method, offsets) in SETTINGS.items():
             for i, seed in enumerate(range(1, 5)):
+                if seed not in seeds:
+                    continue
                 j = job(seed=seed, steps=2_000_000, **method)
                 jobs.append(j)
                 stats = dict(n_sticks=20, analysed_time=1454.4, analysed_samples=14544, few_sticks=0,
@@ -168,7 +170,7 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
 def test_chart_places_each_setting_at_its_largest_deviation_and_colours_it_by_its_bound(tmp_path):
     archive = tmp_path / "validation.h5"
     write_validation(archive)
-    comparisons, _ = read_comparisons(str(archive), PAPER_METHOD)
+    comparisons, _ = read_comparisons([str(archive)], PAPER_METHOD)
     (ref_cost, points), = chart_points(comparisons, 1.0).values()
     by_name = {p.name: p for p in points}
     assert ref_cost == pytest.approx(50.0)               # 100 s over 2000 time units
@@ -178,6 +180,33 @@ def test_chart_places_each_setting_at_its_largest_deviation_and_colours_it_by_it
     # A small mean with a wide spread: the point sits below the margin, its bar above it.
     noisy = by_name["vi30"]
     assert noisy.largest == pytest.approx(0.05) and noisy.bound > 1.0 and noisy.verdict == "inconclusive"
+
+
+@pytest.mark.integration
+def test_a_sweep_run_in_stages_reads_as_one_archive(tmp_path):
+    """Seeds 1 and 3 in one stage's archive, 2 and 4 in another's, seed 4 in both (once stopped
+    part way): the table is the one archive's, byte for byte."""
+    whole, first, second = tmp_path / "whole.h5", tmp_path / "a.h5", tmp_path / "b.h5"
+    write_validation(whole)
+    write_validation(first, seeds=(1, 3, 4))
+    write_validation(second, seeds=(2, 4))
+    for out, archives in (("one", [whole]), ("stages", [first, second])):
+        r = run([launcher("validation"), *map(str, archives), "-o", str(tmp_path / out)])
+        assert r.returncode == 0, r.stderr
+    for name in ("validation_table.md", "validation.csv"):
+        assert (tmp_path / "stages" / name).read_text() == (tmp_path / "one" / name).read_text()
+    comparisons, _ = read_comparisons([str(first), str(second)], PAPER_METHOD)
+    (point,) = comparisons.values()
+    assert {c.setting.name: len(c.done) for c in point}["vi10"] == 4
+
+
+@pytest.mark.integration
+def test_stages_made_with_other_constants_are_refused(tmp_path):
+    write_validation(tmp_path / "a.h5", seeds=(1, 2))
+    write_validation(tmp_path / "b.h5", seeds=(3, 4), constants=dict(CONSTANTS, drive_omega=0.01))
+    r = run([launcher("validation"), str(tmp_path / "a.h5"), str(tmp_path / "b.h5"), "-o", str(tmp_path / "o")])
+    assert r.returncode == 2 and "b.h5: its /constants differ" in r.stderr
+    assert not (tmp_path / "o").exists()
 
 
 @pytest.mark.integration

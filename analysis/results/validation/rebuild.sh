@@ -1,70 +1,84 @@
 #!/usr/bin/env bash
-# Rebuilds analysis/results/validation from nothing: sweeps/validation.json as one campaign
-# (resumable: the same command goes on where it stopped), its stick-slip point first, then the
-# table and figure.
+# Rebuilds analysis/results/validation from nothing: sweeps/validation.json as campaigns
+# (resumable: the same command goes on where it stopped), stage by stage, then the table and
+# figure from every stage's archive read as one.
 #   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
 #   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
-#   analysis/results/validation/rebuild.sh --stick-slip-point [CAMPAIGN_DIR [RANKS]]
-#                                            run stages 1a and 1 only, then draw
-# Stage 1 is the sweep cut to phi 0.7724, mu_d_pb 0.36 (40 of its 80 jobs, the same job ids), so
-# that one point reaches a verdict before the whole sweep's 42 core-hours (by the estimate) are spent; stage 1a
-# before it is that point's seeds 1 and 2 only (20 jobs), so that every setting has a first paired
-# reading while the last two references (about 2.8 core-hours each) still wait. Each stage extends
-# the same archive: a sweep may grow.
+# Stage 2 is the two points beside the stick-slip one (phi 0.7724 at mu_d_pb 0.05, and 0.648),
+# one archive per point and seed (5 jobs, the same job ids as the whole sweep's): a campaign
+# folder lost in between costs one stage, not the 44 core-hours of the whole, and each stage's
+# slim copy is committed. 0.648 goes first at each seed (its reference costs about half), and
+# seeds 1 and 2 of both points before 3 and 4: every setting's first paired reading first.
+# Stage 1, the stick-slip point (40 jobs; seeds 1 and 2 first, stage 1a), extends one archive,
+# validation.h5, as it did when it ran on 2026-12-18; that archive was lost, its table is kept
+# in stage1_2026-12-18/, and it runs again last.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
-whole_sweep=true
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
-[[ ${1:-} == --stick-slip-point ]] && { whole_sweep=false; shift; }
 dir=${1:-$top/../campaigns}
 ranks=${2:-$(nproc)}
 mkdir -p "$dir"
-archive=$dir/validation.h5
+stages=()
+for seed in 1 2 3 4; do
+  for point in phi0.648_mu_d0.36 phi0.7724_mu_d0.05; do stages+=(validation_2_${point}_seed$seed); done
+done
 if ! $draw_only; then
   python3 - "$top/sweeps/validation.json" "$dir" <<'PY'
 import json, sys
-sweep = json.load(open(sys.argv[1]))
-grids = []
-for g in sweep["grids"]:
-    if g["phi"] != 0.7724:
-        continue
-    g = dict(g, mu_d_pb=0.36)
-    if g not in grids:
-        grids.append(g)
-sweep["grids"] = grids
-description = sweep["description"]
-sweep["description"] = "Stage 1 of the validation: its stick-slip point only. " + description
-json.dump(sweep, open(sys.argv[2] + "/validation_stage1.json", "w"), indent=1)
-sweep["seeds"] = [1, 2]
-sweep["description"] = "Stage 1a of the validation: its stick-slip point, seeds 1 and 2. " + description
-json.dump(sweep, open(sys.argv[2] + "/validation_stage1a.json", "w"), indent=1)
+whole = json.load(open(sys.argv[1]))
+
+
+def cut(phi, mu_d_pb, seeds, name, what):
+    grids = []
+    for g in whole["grids"]:
+        if g["phi"] == phi and mu_d_pb in (g["mu_d_pb"] if isinstance(g["mu_d_pb"], list) else [g["mu_d_pb"]]):
+            g = dict(g, mu_d_pb=mu_d_pb)
+            if g not in grids:
+                grids.append(g)
+    sweep = dict(whole, grids=grids, seeds=seeds, description=what + " " + whole["description"])
+    json.dump(sweep, open(f"{sys.argv[2]}/{name}.json", "w"), indent=1)
+
+
+cut(0.7724, 0.36, [1, 2, 3, 4], "validation_stage1", "Stage 1 of the validation: its stick-slip point only.")
+cut(0.7724, 0.36, [1, 2], "validation_stage1a", "Stage 1a of the validation: its stick-slip point, seeds 1 and 2.")
+for seed in 1, 2, 3, 4:
+    for phi, mu_d_pb in (0.648, 0.36), (0.7724, 0.05):
+        cut(phi, mu_d_pb, [seed], f"validation_2_phi{phi:g}_mu_d{mu_d_pb:g}_seed{seed}",
+            f"Stage 2 of the validation: phi {phi:g}, mu_d_pb {mu_d_pb:g}, seed {seed}.")
 PY
   # A stage with nothing left to run is passed over: the archive may already hold a later one,
-  # and a sweep that shrinks is refused.
+  # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
+  # while the campaign folder holds none of it (the folder was lost after it ran).
   run_stage() {
-    local plan
-    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$1" -o "$archive" --dry-run)
+    local plan sweep=$dir/$1.json archive=$dir/$2.h5
+    if [[ ! -e $archive.runs ]] && "$top/analysis/slim" --all-done "$top/analysis/results/validation/archives/$2.h5" 2> /dev/null; then
+      echo "rebuild: $1: every job is done in its committed slim copy: not run again"
+      return 0
+    fi
+    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run)
     grep -q ' to run$' <<<"$plan" || return 0
-    "$top/cluster/run-campaign" "$1" "$archive" "$ranks"
+    "$top/cluster/run-campaign" "$sweep" "$archive" "$ranks"
   }
-  run_stage "$dir/validation_stage1a.json"
-  run_stage "$dir/validation_stage1.json"
-  ! $whole_sweep || run_stage "$top/sweeps/validation.json"
+  for stage in "${stages[@]}"; do run_stage "$stage" "$stage"; done
+  run_stage validation_stage1a validation
+  run_stage validation_stage1 validation
 fi
-# The archive's slim copy (analysis/slim: no time series, which the table does not read) is
+# Each archive's slim copy (analysis/slim: no time series, which the table does not read) is
 # committed, so the table can be redrawn when the campaign folder is gone; it is drawn from
 # that copy only when the archive is missing.
 results=$top/analysis/results/validation
-slim=$results/archives/validation.h5
-if [[ -f $archive ]]; then
-  mkdir -p "$results/archives"
-  "$top/analysis/slim" "$archive" -o "$slim" > /dev/null
-elif [[ -f $slim ]]; then
-  echo "rebuild: no $archive: drawn from its slim copy $slim" >&2
-  archive=$slim
-else
-  echo "rebuild: no $archive yet" >&2
-  exit 1
-fi
-"$top/analysis/validation" "$archive" -o "$results"
+mkdir -p "$results/archives"
+sources=()
+for name in validation "${stages[@]}"; do
+  archive=$dir/$name.h5 slim=$results/archives/$name.h5
+  if [[ -f $archive ]]; then
+    "$top/analysis/slim" "$archive" -o "$slim" > /dev/null
+    sources+=("$archive")
+  elif [[ -f $slim ]]; then
+    echo "rebuild: no $archive: drawn from its slim copy $slim" >&2
+    sources+=("$slim")
+  fi
+done
+((${#sources[@]})) || { echo "rebuild: no archive in $dir yet" >&2; exit 1; }
+"$top/analysis/validation" "${sources[@]}" -o "$results"

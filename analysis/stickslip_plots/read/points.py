@@ -105,3 +105,31 @@ def read_campaign(path):
         if not is_campaign(h5):
             raise ArchiveError(f"{path} is not a campaign archive (no /campaign)")
         return read_constants(h5), read_points(h5, read_runs(h5))
+
+
+def read_campaigns(paths):
+    """(Constants, points) of several campaign archives read as one campaign, as a sweep run in
+    stages, one archive each, is: a point stored in several pools their runs (a job stored twice
+    counts once, done if either is), and its seed-pooled table, which covers one archive's runs
+    only, is dropped. ArchiveError when the archives' constants differ."""
+    constants, merged = None, {}
+    for path in paths:
+        these, points = read_campaign(path)
+        if constants is None:
+            constants = these
+        elif these != constants:
+            raise ArchiveError(f"{path}: its /constants differ from those of {paths[0]}")
+        for point in points:
+            if point.point_id not in merged:
+                merged[point.point_id] = point
+                continue
+            into = merged[point.point_id]
+            into.table, into.pdfs = {}, {}
+            into.job_ids += [j for j in point.job_ids if j not in into.job_ids]
+            stored = {r.job_id: i for i, r in enumerate(into.runs)}
+            for run in point.runs:
+                if run.job_id not in stored:
+                    into.runs.append(run)
+                elif run.done and not into.runs[stored[run.job_id]].done:
+                    into.runs[stored[run.job_id]] = run
+    return constants, list(merged.values())

@@ -1,8 +1,9 @@
-"""stickslip-validation ARCHIVE.h5 -o OUTDIR [--margin M]
+"""stickslip-validation ARCHIVE.h5 [ARCHIVE.h5 ...] -o OUTDIR [--margin M]
 
 The validation of methods against the reference (sweeps/validation.json), from a campaign's
-archive: per point and setting, each statistic's paired deviation in noise floors with its 90%
-interval, and an equivalence verdict (stickslip_plots/validation/equivalence.py defines them).
+archive, or from the archives of its stages read as one: per point and setting, each statistic's
+paired deviation in noise floors with its 90% interval, and an equivalence verdict
+(stickslip_plots/validation/equivalence.py defines them).
 Writes validation_table.md, validation.csv, validation.png and validation_chart.png (cost
 against the largest deviation with its upper bound) into OUTDIR, printing each path."""
 
@@ -13,7 +14,7 @@ import sys
 
 from ..plotting import announce, notes_of
 from ..read.archive import ArchiveError
-from ..read.points import read_campaign
+from ..read.points import read_campaigns
 from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_reference, physics_of
 from .chart import validation_chart
 from .compare import compare_all
@@ -27,14 +28,14 @@ def label_of(physics):
     return ", ".join(f"{k} {physics[k]:g}" for k in ("phi", "mu_d_pb", "mu_s_pb"))
 
 
-def read_comparisons(path, reference_keys):
-    """({point key: [Comparison]}, {point key: label}) of a campaign archive; ArchiveError when
-    it is no campaign or holds no reference setting."""
-    constants, points = read_campaign(path)
+def read_comparisons(paths, reference_keys):
+    """({point key: [Comparison]}, {point key: label}) of campaign archives read as one;
+    ArchiveError when one is no campaign or none holds a reference setting."""
+    constants, points = read_campaigns(paths)
     settings = make_settings(points, reference_keys)
     reference = pick_reference(settings, note)
     if reference is None:
-        raise ArchiveError(f"no setting is the reference ({json.dumps(reference_keys)}) in this archive")
+        raise ArchiveError(f"no setting is the reference ({json.dumps(reference_keys)}) in {', '.join(paths)}")
     name_settings(settings, reference, reference_keys)
     comparisons = compare_all(settings, reference, constants.revolution_time)
     labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
@@ -43,7 +44,8 @@ def read_comparisons(path, reference_keys):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="validation", description=__doc__.split("\n\n")[1])
-    parser.add_argument("input", help="campaign archive (.h5)")
+    parser.add_argument("inputs", nargs="+", metavar="ARCHIVE",
+                        help="campaign archive (.h5), or the archives of a sweep's stages")
     parser.add_argument("-o", "--outdir", default=".", help="output folder (default: .)")
     parser.add_argument("--margin", type=float, default=1.0, help="equivalence margin in noise floors (default 1)")
     parser.add_argument("--reference", type=json.loads, default=PAPER_METHOD, metavar="JSON",
@@ -51,7 +53,7 @@ def main(argv=None):
                              "(default: the paper's method, %s)" % json.dumps(PAPER_METHOD))
     args = parser.parse_args(argv)
     try:
-        comparisons, labels = read_comparisons(args.input, args.reference)
+        comparisons, labels = read_comparisons(args.inputs, args.reference)
     except ArchiveError as error:
         print(f"validation: {error}", file=sys.stderr)
         return 2
