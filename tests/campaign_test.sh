@@ -387,6 +387,8 @@ heap = data.index(b"GCOL")
 with open(sys.argv[1], "r+b") as f:
     f.seek(heap + 243); f.write(bytes(512))' a.h5
   damaged=$(sha256sum < a.h5)
+  # The check's limit, 20 s, cut to 3: the stall is found the same way, without 80 s of waiting.
+  export STICKSLIP_CHECK_SECONDS=3
   local rc=0
   timeout 50 "$bin" status a.h5 > status.out 2> status.err || rc=$?
   cat status.out status.err

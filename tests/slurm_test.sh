@@ -19,7 +19,7 @@ sinfo
 
 cat > "$work/sweep.json" <<JSON
 {"name": "slurm_test", "seeds": 3,
- "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 300000, "save_interval": 20000,
+ "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 150000, "save_interval": 10000,
    "velocity_iterations": 10, "position_iterations": 5,
    "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
             "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
@@ -27,7 +27,12 @@ cat > "$work/sweep.json" <<JSON
  "analysis": {"skip_revolutions": 0.0, "min_stick_duration": 1.0}}
 JSON
 
-# 6 jobs of ~25 s on 2 ranks outlast the 1-minute limit, so the cut always comes mid-run.
+# The uninterrupted reference first, on the same 2 cores the Slurm job will have.
+echo "== reference: the same campaign, uninterrupted"
+[[ $(id -u) -eq 0 ]] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+mpirun -np 2 "$bin" campaign "$work/sweep.json" -o "$work/reference.h5" 2>&1 | tail -1
+
+# 6 jobs of ~35 s on 2 ranks outlast the 1-minute limit, so the cut always comes mid-run.
 echo "== sbatch with a 1-minute limit; USR1 40 s ahead of it"
 cd "$work"
 job=$(sbatch --parsable --ntasks=2 --time=1 --signal=B:USR1@40 --output="$work/slurm-%j.log" \
@@ -37,17 +42,14 @@ deadline=$(( $(date +%s) + 480 ))
 extended=0
 while squeue -h -j "$job" 2>/dev/null | grep -q .; do
   if (( $(date +%s) > deadline )); then echo "FAIL: job $job still queued after 8 minutes"; squeue; cat "$work"/slurm-*.log; exit 1; fi
-  # Once cut and requeued, give the next allocation room to finish (Slurm holds a requeued job
-  # about two minutes before it starts again).
-  if (( ! extended )) && grep -q "requeueing job $job" "$work/slurm-$job.log" 2>/dev/null; then
-    scontrol update JobId="$job" TimeLimit=10
+  # Once cut and requeued, give the next allocation room to finish, and let it start now:
+  # Slurm holds a requeued job about two minutes (its BeginTime) before it may start again.
+  if (( ! extended )) && grep -q "requeueing job $job" "$work/slurm-$job.log" 2>/dev/null \
+     && squeue -h -j "$job" -o %T | grep -q PENDING; then
+    scontrol update JobId="$job" TimeLimit=10 StartTime=now
     extended=1
-    # The uninterrupted reference runs while Slurm holds the requeued job.
-    echo "== reference: the same campaign, uninterrupted"
-    [[ $(id -u) -eq 0 ]] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-    mpirun -np 2 "$bin" campaign "$work/sweep.json" -o "$work/reference.h5" 2>&1 | tail -1
   fi
-  sleep 2
+  sleep 1
 done
 cat "$work/slurm-$job.log"
 

@@ -233,3 +233,15 @@ def test_a_file_that_stalls_hdf5_is_refused_after_the_limit(tmp_path, monkeypatc
     with pytest.raises(ArchiveError) as error:
         archive.open_file(str(path))
     assert "is damaged" in str(error.value) and "stalled" in str(error.value)
+
+
+def test_the_check_limit_is_taken_from_the_environment_and_a_bad_value_named(monkeypatch, capsys):
+    from stickslip_plots.read import archive
+    monkeypatch.delenv("STICKSLIP_CHECK_SECONDS", raising=False)
+    assert archive.check_seconds() == 20.0
+    monkeypatch.setenv("STICKSLIP_CHECK_SECONDS", "2.5")
+    assert archive.check_seconds() == 2.5
+    for bad in ("soon", "0", "-1", "inf", "nan"):
+        monkeypatch.setenv("STICKSLIP_CHECK_SECONDS", bad)
+        assert archive.check_seconds() == 20.0
+        assert f"STICKSLIP_CHECK_SECONDS={bad} is no positive number" in capsys.readouterr().err

@@ -32,6 +32,8 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -197,10 +199,26 @@ private:
 double CheckSecondsFor(const std::string& path) noexcept
 {
 	// 20 s, and 1 s per 5 MB: generous for a loaded shared file system, and a file wrongly called
-	// damaged costs a rerun or an archive rebuild, never data.
+	// damaged costs a rerun or an archive rebuild, never data. STICKSLIP_CHECK_SECONDS replaces
+	// the 20 s (a slower file system, or a test of a stalling file that need not wait so long).
+	static const double base = [] {
+		const char* text = std::getenv("STICKSLIP_CHECK_SECONDS");
+		if (text == nullptr)
+		{
+			return 20.0;
+		}
+		char* end = nullptr;
+		const double value = std::strtod(text, &end);
+		if (end == text || *end != '\0' || !(value > 0.0) || !std::isfinite(value))
+		{
+			std::fprintf(stderr, "stickslip: STICKSLIP_CHECK_SECONDS=%s is no positive number of seconds: 20 used\n", text);
+			return 20.0;
+		}
+		return value;
+	}();
 	std::error_code error;
 	const auto bytes = std::filesystem::file_size(path, error);
-	return 20.0 + (error ? 0.0 : double(bytes) / 5e6);
+	return base + (error ? 0.0 : double(bytes) / 5e6);
 }
 
 bool CheckerReadsWholeFile(const std::string& path, double max_seconds) noexcept

@@ -1,5 +1,6 @@
 """Opening a stickslip file, and refusing clearly one written before what a reader needs."""
 
+import math
 import os
 import subprocess
 import sys
@@ -26,8 +27,24 @@ WAIT_FOR_WRITER_SECONDS = 30.0
 
 # A damaged block can make HDF5 itself loop forever (a zeroed global heap, where variable-length
 # strings live), so a file is first read whole by a child process that is killed past a limit:
-# 20 s and 1 s per 5 MB, as the C++ tools' checker (campaign/store/h5_check_process.cpp).
-CHECK_SECONDS = 20.0
+# 20 s (STICKSLIP_CHECK_SECONDS) and 1 s per 5 MB, as the C++ tools' checker
+# (campaign/store/h5_check_process.cpp).
+def check_seconds():
+    text = os.environ.get("STICKSLIP_CHECK_SECONDS")
+    if text is None:
+        return 20.0
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (0.0 < value < math.inf):
+        print(f"stickslip: STICKSLIP_CHECK_SECONDS={text} is no positive number of seconds: 20 used",
+              file=sys.stderr)
+        return 20.0
+    return value
+
+
+CHECK_SECONDS = check_seconds()
 _READ_WHOLE = """
 import sys, h5py
 def read(name, obj):
