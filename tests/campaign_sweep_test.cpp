@@ -387,6 +387,23 @@ TEST(SweepCost, GrowsWithStepsGrainsAndVelocityIterations) {
   EXPECT_LT(EstimatedSeconds(job), 1.5 * 280.0);
 }
 
+TEST(SweepCost, MeasuredOverEstimatedWeighsTheMeasuredJobsOnly) {
+  JobDef a = JobFromJson(json::parse(R"({"phi": 0.7724, "mu_d_pb": 0.36, "mu_s_pb": 1.0, "seed": 1,
+      "steps": 100000})"));
+  JobDef b = a;
+  b.seed = 2;
+  b.steps = 300000;
+  JobDef c = a;
+  c.seed = 3;
+  EXPECT_EQ(MeasuredOverEstimated({a, b, c}, {}), 0.0);
+  // a at twice its estimate, b at its own: (2 Ea + Eb) / (Ea + Eb); c unmeasured, a zero ignored.
+  const double ea = EstimatedSeconds(a), eb = EstimatedSeconds(b);
+  const std::map<std::string, double> measured{{JobId(a), 2 * ea}, {JobId(b), eb}, {JobId(c), 0.0}};
+  EXPECT_DOUBLE_EQ(MeasuredOverEstimated({a, b, c}, measured), (2 * ea + eb) / (ea + eb));
+  EXPECT_DOUBLE_EQ(MeasuredOverEstimated({a}, measured), 2.0);
+  EXPECT_EQ(MeasuredOverEstimated({c}, measured), 0.0);
+}
+
 // --- The shipped sweep files ----------------------------------------------------------------
 
 const std::string kSweepsDir = std::string(STICKSLIP_SOURCE_DIR) + "/sweeps";

@@ -477,7 +477,9 @@ test_dry_run_runs_nothing() {
   a_md5=$(md5sum < a.h5)
   before=$(fingerprint a.h5.runs)
   "$bin" campaign sweep.json -o a.h5 --dry-run > dry2.out || fail "dry run on the reference"
-  grep -q "8 jobs, 8 stored" dry2.out || fail "dry run on the reference: $(tail -1 dry2.out)"
+  grep -q "8 jobs, 8 stored" dry2.out || fail "dry run on the reference: $(tail -2 dry2.out)"
+  grep -qE "^the 8 done runs stored here took [0-9.]+ times their estimate" dry2.out \
+    || fail "the dry run does not set the done runs' time against their estimate: $(tail -1 dry2.out)"
   [[ $(grep -c ' stored$' dry2.out) == 8 ]] || fail "dry run does not mark 8 jobs stored"
   [[ $(md5sum < a.h5) == "$a_md5" && $(fingerprint a.h5.runs) == "$before" ]] || fail "the dry run touched the campaign"
 }

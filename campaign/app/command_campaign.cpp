@@ -2,6 +2,7 @@
 // rank 0 checks everything before any work, then masters, the others work.
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <set>
 
 #include "campaign/app/commands.h"
@@ -125,6 +126,14 @@ void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored, co
   std::printf("%zu jobs, %zu stored%s; about %s of one core to run the rest\n", sweep.jobs.size(), done.size(),
               reusable.empty() ? "" : (", " + std::to_string(reusable.size()) + " to reuse").c_str(),
               FormatDuration(total).c_str());
+  // The estimate's constant was measured on another machine: the runs done here say how this
+  // one compares (1.7 times slower for the paper's cell on the 2026-12-20 machine).
+  std::map<std::string, double> measured;
+  for (const StoredRun& run : stored)
+    if (run.status == RunStatus::kDone) measured[run.job_id] = run.wall_seconds;
+  if (const double ratio = MeasuredOverEstimated(sweep.jobs, measured); ratio > 0.0)
+    std::printf("the %zu done runs stored here took %.2f times their estimate: at that speed, about %s\n",
+                measured.size(), ratio, FormatDuration(ratio * total).c_str());
 }
 
 // The campaign's JobRunner: the real run, its file stored, its lines in this rank's log.

@@ -449,4 +449,15 @@ double EstimatedSeconds(const JobDef& job) {
   return kSecondsPerJobSetup + kSecondsPerCostUnit * EstimatedCost(job);
 }
 
+double MeasuredOverEstimated(const std::vector<JobDef>& jobs, const std::map<std::string, double>& measured_seconds) {
+  double measured = 0.0, estimated = 0.0;
+  for (const JobDef& job : jobs) {
+    const auto it = measured_seconds.find(JobId(job));
+    if (it == measured_seconds.end() || !(it->second > 0.0)) continue;
+    measured += it->second;
+    estimated += EstimatedSeconds(job);
+  }
+  return estimated > 0.0 ? measured / estimated : 0.0;
+}
+
 }  // namespace ss

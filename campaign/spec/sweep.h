@@ -2,6 +2,7 @@
 // The format is documented in sweeps/README.md.
 #pragma once
 
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,5 +46,8 @@ SweepDef ReadSweepFile(const std::string& path);
 double EstimatedCost(const JobDef& job);
 // Rough single-core wall time of a job, calibrated on this project's reference runs.
 double EstimatedSeconds(const JobDef& job);
+// The measured time of the jobs that have one (a campaign's done runs, by job id) over their
+// EstimatedSeconds: how much slower (above 1) this machine runs them; 0 when none is measured.
+double MeasuredOverEstimated(const std::vector<JobDef>& jobs, const std::map<std::string, double>& measured_seconds);
 
 }  // namespace ss

@@ -45,7 +45,9 @@ std::vector<ReusableRun> FindReusableRuns(const std::vector<std::string>& job_id
     if (stored.count(id)) continue;
     for (const RunStore* source : alike) {
       const std::string path = source->PathOf(id);
-      if (!FileExists(path) || StoredRunStatus(path, id) != RunStatus::kDone) continue;
+      if (!FileExists(path)) continue;
+      const auto run = ReadStoredRun(path, id);
+      if (!run || run->status != RunStatus::kDone) continue;
       runs.push_back({id, path});
       break;
     }

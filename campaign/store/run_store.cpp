@@ -29,16 +29,17 @@ void RunStore::CreateDirectory() const {
     throw std::runtime_error(directory_ + ": " + std::strerror(errno));
 }
 
-std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::string& job_id) {
-  std::optional<RunStatus> status;
+std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::string& job_id) {
+  std::optional<StoredRun> stored;
   const bool readable = h5::IsReadableHdf5(path, [&](const h5::Group& root) {
     const std::string run_path = "runs/" + job_id;
     if (!root.Has(run_path)) return;
     const h5::Group run = root.OpenGroup(run_path);
-    if (run.HasAttr("status") && run.Has("series") && run.Has("analysis") && ContentDigestMatches(run))
-      status = ParseRunStatus(run.GetAttrString("status"));
+    if (!run.HasAttr("status") || !run.Has("series") || !run.Has("analysis") || !ContentDigestMatches(run)) return;
+    if (const auto status = ParseRunStatus(run.GetAttrString("status")))
+      stored = StoredRun{job_id, *status, run.HasAttr("wall_seconds") ? run.GetAttrDouble("wall_seconds") : 0.0};
   });
-  return readable ? status : std::nullopt;
+  return readable ? stored : std::nullopt;
 }
 
 std::vector<StoredRun> RunStore::StoredRuns() const {
@@ -46,7 +47,7 @@ std::vector<StoredRun> RunStore::StoredRuns() const {
   for (const std::string& name : NamesIn(directory_)) {
     if (name.size() != 19 || name.compare(16, 3, ".h5") != 0) continue;  // <16 hex>.h5 only
     const std::string id = name.substr(0, 16);
-    if (auto status = StoredRunStatus(PathOf(id), id)) runs.push_back({id, *status});
+    if (auto run = ReadStoredRun(PathOf(id), id)) runs.push_back(*run);
   }
   std::sort(runs.begin(), runs.end(), [](const StoredRun& a, const StoredRun& b) { return a.job_id < b.job_id; });
   return runs;

@@ -16,6 +16,7 @@ namespace ss {
 struct StoredRun {
   std::string job_id;
   RunStatus status;
+  double wall_seconds = 0.0;  // the run's time on one core, over every session it ran in
 };
 
 class RunStore {
@@ -48,7 +49,7 @@ class RunStore {
   std::string directory_;
 };
 
-// Status of a valid run file, or nothing when the file is missing, damaged or incomplete.
-std::optional<RunStatus> StoredRunStatus(const std::string& path, const std::string& job_id);
+// A valid run file's status and time, or nothing when it is missing, damaged or incomplete.
+std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::string& job_id);
 
 }  // namespace ss
