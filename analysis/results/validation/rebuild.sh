@@ -7,11 +7,11 @@
 # Stage 2 is the two points beside the stick-slip one (phi 0.7724 at mu_d_pb 0.05, and 0.648),
 # one archive per point and seed (5 jobs, the same job ids as the whole sweep's): a campaign
 # folder lost in between costs one stage, not the 44 core-hours of the whole, and each stage's
-# slim copy is committed. 0.648 goes first at each seed (2 h 55 min by --dry-run, against 3 h 29), and
-# seeds 1 and 2 of both points before 3 and 4: every setting's first paired reading first.
-# Stage 1, the stick-slip point (40 jobs; seeds 1 and 2 first, stage 1a), extends one archive,
-# validation.h5, as it did when it ran on 2026-12-18; that archive was lost, its table is kept
-# in stage1_2026-12-18/, and it runs again last.
+# slim copy is committed. 0.648 goes first at each seed (2 h 55 min by --dry-run, against
+# 3 h 29), and seeds 1 and 2 of both points before 3 and 4: every setting's first paired
+# reading first. Stage 1, the stick-slip point (40 jobs; seeds 1 and 2 first, stage 1a),
+# extends one archive, validation.h5, as it did when it ran on 2026-12-18; that archive was
+# lost, its table is kept in stage1_2026-12-18/, and it runs again last.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
