@@ -40,8 +40,9 @@ def pdf_values(pdf, kind, units):
     return pdf.centres * factor, pdf.density / factor
 
 
-def draw_pdfs(ax, points, swept, kind, units, mappable):
+def draw_pdfs(ax, points, swept, kind, units, mappable, log_force=False):
     lo, hi, positive, beyond = math.inf, -math.inf, False, []
+    smallest = math.inf
     for point in points:
         pdf = point.pdfs.get(PDF_NAME[kind])
         if pdf is None:
@@ -52,13 +53,15 @@ def draw_pdfs(ax, points, swept, kind, units, mappable):
         if nonzero.size:
             positive = True
             lo, hi = min(lo, x[nonzero[0]]), max(hi, x[nonzero[-1]])
+            smallest = min(smallest, y[nonzero].min())
         share = outside_share(point, kind)
         if share > SHOWN_OUTSIDE:
             beyond.append(f"{swept} {point.value(swept):g}: {100 * share:.0f}%")
     if beyond:
         # The density is of the samples within the range; these points have many beyond it.
-        ax.text(0.98, 0.02, "samples beyond the range:\n" + "\n".join(beyond), transform=ax.transAxes,
-                ha="right", va="bottom", fontsize=8, color="0.25")
+        # Top right, under the legend: the curves' tails run along the bottom.
+        ax.text(0.98, 0.85, "samples beyond the range:\n" + "\n".join(beyond), transform=ax.transAxes,
+                ha="right", va="top", fontsize=8, color="0.25")
         note(f"{kind} PDF: samples beyond its range (the analysis' {kind}_min/max), left out of the "
              f"density: {'; '.join(beyond)}")
     if kind == "velocity":
@@ -74,7 +77,13 @@ def draw_pdfs(ax, points, swept, kind, units, mappable):
     else:
         ax.set_xlabel(units.force_label())
         ax.set_ylabel(units.force_pdf_label())
-        ax.set_ylim(bottom=0)
+        if log_force and positive:
+            # A frictionless base's spike at zero force is 20 times the others' peaks: on a log
+            # scale all stay visible, as the paper's insets do.
+            ax.set_yscale("log")
+            ax.set_ylim(bottom=smallest / 2)
+        else:
+            ax.set_ylim(bottom=0)
         ax.set_xlim(0, 1.04 * hi if positive and hi > 0 else None)
     ax.grid(alpha=0.3, lw=0.5)
 
@@ -136,7 +145,7 @@ def pdf_friction_figure(points, swept, units, outdir, written):
                              squeeze=False, constrained_layout=True)
     mappable = colour_scale([p.value(swept) for c in found for p in c.points])
     for row, curve in zip(axes, found):
-        draw_pdfs(row[0], curve.points, swept, "force", units, mappable)
+        draw_pdfs(row[0], curve.points, swept, "force", units, mappable, log_force=True)
         draw_pdfs(row[1], curve.points, swept, "velocity", units, mappable)
         add_drive_legend(row[1])
         for ax, what in zip(row, ("spring force", "velocity")):
