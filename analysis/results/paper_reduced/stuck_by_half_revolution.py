@@ -1,0 +1,44 @@
+#!/usr/bin/env python3
+"""The stuck fraction and the share of samples near the drive speed, half revolution by half
+revolution, per run of a campaign archive (the full archive: its slim copy has no time series).
+  analysis/results/paper_reduced/stuck_by_half_revolution.py ../campaigns/mu_d_reduced.h5
+Stuck: |omega| below the stick threshold (0.04 rad/s in lab units); near the drive: within half
+the drive speed of it. Prints a markdown table, one row per run, in mu_d_pb then phi order."""
+
+import json
+import sys
+
+import h5py
+import numpy as np
+
+STICK_THRESHOLD = 0.001444   # rad per sqrt(d/g): the analysis' omega_threshold, 0.04 rad/s
+
+
+def main(path):
+    with h5py.File(path, "r") as h5:
+        omega = float(h5["constants/drive_omega"][()])
+        revolution = float(h5["constants/revolution_time"][()])
+        rows = []
+        for run in h5["runs"].values():
+            job = json.loads(run.attrs["job_json"])
+            series = run["series"]
+            turns = series["time"][()] / revolution
+            w = series["omega_intruder"][()]
+            cells = []
+            # The last sample falls just short of the last revolution's end: round, not floor.
+            for lo in np.arange(0.0, np.round(turns.max() * 2) / 2, 0.5):
+                v = w[(turns >= lo) & (turns < lo + 0.5)]
+                cells.append(f"{np.mean(np.abs(v) < STICK_THRESHOLD):.2f} / "
+                             f"{np.mean(np.abs(v - omega) < omega / 2):.2f}")
+            rows.append(((job["mu_d_pb"], job["phi"]), job, cells))
+    rows.sort(key=lambda r: r[0])
+    width = max(len(c) for _, _, c in rows)
+    halves = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(width)]
+    print("| phi | mu_d_pb | " + " | ".join(halves) + " |")
+    print("| --- | --- | " + " | ".join("---" for _ in range(width)) + " |")
+    for _, job, cells in rows:
+        print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
