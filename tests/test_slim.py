@@ -60,6 +60,16 @@ def test_all_done_says_whether_every_planned_job_is_done(tmp_path):
     copy = tmp_path / "slim.h5"
     assert run([launcher("slim"), paths[0], "-o", str(copy)]).returncode == 0
     assert run([launcher("slim"), "--all-done", str(copy)]).returncode == 0
+    # Given the job ids of a sweep grown since, one more than it planned: not done.
+    with h5py.File(copy, "r") as h5:
+        planned = [j.decode() for j in h5["campaign/jobs/job_id"][()]]
+    (tmp_path / "same.txt").write_text("\n".join(planned) + "\n")
+    (tmp_path / "grown.txt").write_text("\n".join(planned + ["0123456789abcdef"]) + "\n")
+    for name, rc in (("same.txt", 0), ("grown.txt", 1)):
+        assert run([launcher("slim"), "--all-done", str(copy), "--jobs", str(tmp_path / name)]).returncode == rc
+    (tmp_path / "empty.txt").write_text("\n")
+    r = run([launcher("slim"), "--all-done", str(copy), "--jobs", str(tmp_path / "empty.txt")])
+    assert r.returncode == 2 and "lists no job id" in r.stderr
     with h5py.File(copy, "a") as h5:
         h5["runs"][sorted(h5["runs"])[0]].attrs["status"] = "failed"
     assert run([launcher("slim"), "--all-done", str(copy)]).returncode == 1

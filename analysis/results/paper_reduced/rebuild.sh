@@ -11,7 +11,8 @@ draw_only=false
 dir=${1:-$top/../campaigns}
 ranks=${2:-$(nproc)}
 # mu_d first: its 8 points all run 2.5 revolutions (one session's work on 2 cores) and span both
-# bases at phi 0.7724, which three later sweeps reuse.
+# bases at phi 0.7724, which three later sweeps reuse; seeds 2 and 3 at mu_d_pb 0.02 and 0.05
+# (added 2026-12-20, for claim 13) run first when it resumes.
 sweeps=(mu_d_reduced phi_frictional_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
 results=$top/analysis/results/paper_reduced
 # Each sweep's slim copy (analysis/slim: the archive without its time series) is committed
@@ -23,7 +24,10 @@ if ! $draw_only; then
   # each campaign takes the runs the earlier ones already did (--reuse) instead of running them again.
   done_before=()
   for s in "${sweeps[@]}"; do
-    if [[ ! -e $dir/$s.h5.runs ]] && "$top/analysis/slim" --all-done "$slim/$s.h5" 2> /dev/null; then
+    # Done means every job of the sweep as it is now (it may have grown since its slim copy).
+    if [[ ! -e $dir/$s.h5.runs ]] && "${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$top/sweeps/$s.json" \
+         -o "$dir/$s.h5" --dry-run | grep -oE '^[0-9a-f]{16} ' \
+         | "$top/analysis/slim" --all-done "$slim/$s.h5" --jobs - 2> /dev/null; then
       echo "rebuild: $s: every job is done in $slim/$s.h5 and $dir holds none of it: not run again" \
            "(remove that slim copy to run it)"
       continue

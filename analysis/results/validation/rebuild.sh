@@ -52,11 +52,12 @@ PY
   # while the campaign folder holds none of it (the folder was lost after it ran).
   run_stage() {
     local plan sweep=$dir/$1.json archive=$dir/$2.h5
-    if [[ ! -e $archive.runs ]] && "$top/analysis/slim" --all-done "$top/analysis/results/validation/archives/$2.h5" 2> /dev/null; then
+    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run)
+    if [[ ! -e $archive.runs ]] && grep -oE '^[0-9a-f]{16} ' <<<"$plan" \
+         | "$top/analysis/slim" --all-done "$top/analysis/results/validation/archives/$2.h5" --jobs - 2> /dev/null; then
       echo "rebuild: $1: every job is done in its committed slim copy: not run again"
       return 0
     fi
-    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run)
     grep -q ' to run$' <<<"$plan" || return 0
     "$top/cluster/run-campaign" "$sweep" "$archive" "$ranks"
   }

@@ -1,5 +1,7 @@
 """stickslip-slim ARCHIVE.h5 -o SLIM.h5
-   stickslip-slim --all-done SLIM.h5     exit 0 when it holds every planned job, done; else 1
+   stickslip-slim --all-done SLIM.h5 [--jobs FILE]
+                                         exit 0 when it holds every planned job (or every job id
+                                         FILE lists, one per line; - for stdin) done; else 1
 
 A copy of a campaign archive without each run's time series and snapshots: its planned jobs,
 per-point table, constants, and every run's attributes and analysis (sticks, PDFs, statistics)
@@ -55,9 +57,9 @@ def write_slim(h5, path):
             os.remove(tmp)
 
 
-def all_done(h5):
-    """Every job the campaign planned has a done run in the file."""
-    planned = {text(j) for j in h5["campaign/jobs/job_id"][()]}
+def all_done(h5, jobs=None):
+    """Every job the campaign planned, or every one of `jobs`, has a done run in the file."""
+    planned = {text(j) for j in h5["campaign/jobs/job_id"][()]} if jobs is None else set(jobs)
     done = {job_id for job_id, run in h5["runs"].items() if text(run.attrs["status"]) == "done"}
     return planned <= done
 
@@ -68,16 +70,30 @@ def main(argv=None):
     parser.add_argument("-o", "--output", help="the slim copy (replaced when whole)")
     parser.add_argument("--all-done", action="store_true",
                         help="write nothing; exit 0 when the file holds every planned job, done, else 1")
+    parser.add_argument("--jobs", metavar="FILE",
+                        help="with --all-done: the job ids to look for, one per line (- for stdin), in "
+                             "place of the file's planned jobs: those of a sweep grown since")
     args = parser.parse_args(argv)
     if not args.all_done and not args.output:
         parser.error("-o SLIM.h5 is required")
     if not args.all_done and os.path.abspath(args.archive) == os.path.abspath(args.output):
         print("slim: the output would replace the archive itself", file=sys.stderr)
         return 2
+    jobs = None
+    if args.jobs:
+        try:
+            with (sys.stdin if args.jobs == "-" else open(args.jobs)) as f:
+                jobs = [line.strip() for line in f if line.strip()]
+        except OSError as error:
+            print(f"slim: cannot read {args.jobs}: {error}", file=sys.stderr)
+            return 2
+        if not jobs:
+            print(f"slim: {args.jobs} lists no job id", file=sys.stderr)
+            return 2
     try:
         with open_file(args.archive) as h5:
             if args.all_done:
-                return 0 if is_campaign(h5) and all_done(h5) else 1
+                return 0 if is_campaign(h5) and all_done(h5, jobs) else 1
             if not is_campaign(h5):
                 raise ArchiveError(f"{args.archive} is not a campaign archive (no /campaign)")
             write_slim(h5, args.output)
