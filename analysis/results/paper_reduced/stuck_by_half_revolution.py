@@ -3,7 +3,7 @@
 revolution, per run of a campaign archive (the full archive: its slim copy has no time series).
   analysis/results/paper_reduced/stuck_by_half_revolution.py ../campaigns/mu_d_reduced.h5
 Stuck: |omega| below the stick threshold (0.04 rad/s in lab units); near the drive: within half
-the drive speed of it. Prints a markdown table, one row per run, in mu_d_pb then phi order."""
+the drive speed of it. Prints a markdown table, one row per run, by mu_d_pb, mu_s_pb, phi, seed."""
 
 import json
 import sys
@@ -30,14 +30,15 @@ def main(path):
                 v = w[(turns >= lo) & (turns < lo + 0.5)]
                 cells.append(f"{np.mean(np.abs(v) < STICK_THRESHOLD):.2f} / "
                              f"{np.mean(np.abs(v - omega) < omega / 2):.2f}")
-            rows.append(((job["mu_d_pb"], job["phi"]), job, cells))
+            rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, cells))
     rows.sort(key=lambda r: r[0])
     width = max(len(c) for _, _, c in rows)
     halves = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(width)]
-    print("| phi | mu_d_pb | " + " | ".join(halves) + " |")
-    print("| --- | --- | " + " | ".join("---" for _ in range(width)) + " |")
+    print("| phi | mu_d_pb | mu_s_pb | seed | " + " | ".join(halves) + " |")
+    print("| --- | --- | --- | --- | " + " | ".join("---" for _ in range(width)) + " |")
     for _, job, cells in rows:
-        print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | " + " | ".join(cells) + " |")
+        print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
+              + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":
