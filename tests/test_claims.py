@@ -24,10 +24,10 @@ def spike(edges, at):
     return density / (density.sum() * np.diff(edges)[0])
 
 
-def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes, mu_s=1.0):
+def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes, mu_s=1.0, phis=PHIS):
     jobs = []
     with new_file(path) as h5:
-        for i, phi in enumerate(PHIS):
+        for i, phi in enumerate(phis):
             j = job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=1)
             jobs.append(j)
             stats = dict(n_sticks=sticks[i], analysed_time=2 * CONSTANTS["revolution_time"], few_sticks=int(sticks[i] < 20),
@@ -85,6 +85,16 @@ def test_a_creep_that_grows_with_phi_breaks_claim_8_only(tmp_path):
     v = verdicts(paper_like(tmp_path, frictional_creep=(1e-4, 1.5e-4, 2e-4, 2.5e-4, 4e-4)))
     assert v[8] == "not reproduced"
     assert v[7] == "reproduced" and v[9] == "reproduced"
+
+
+@pytest.mark.integration
+def test_the_pdf_shapes_wait_for_a_low_phi(tmp_path):
+    """Two dense frictional phi, both stick-slipping: that says nothing yet of low phi."""
+    path = tmp_path / "dense.h5"
+    write_sweep(path, 0.36, [150, 200], [1e-4] * 2, [15, 15], [22, 28], [False, False], [80.0, 130.0],
+                phis=[0.7513, 0.7724])
+    v = verdicts([str(path)])
+    assert v[3] == "no data" and v[5] == "no data"
 
 
 @pytest.mark.integration

@@ -17,6 +17,10 @@ from ..figures.point_table import number as fmt, with_error
 
 Z = 1.645
 FRICTIONAL, FRICTIONLESS = 0.36, 0.0
+# Claims 3 and 5 set the PDFs' shapes at low phi against high phi: a verdict needs a stored
+# phi at or below the first and one at or above the second (the paper's "below 0.67" of
+# claim 10, and its high packing fraction 0.7724), not just the ends of what is stored so far.
+LOW_PHI, HIGH_PHI = 0.67, 0.7724
 
 
 @dataclass
@@ -94,10 +98,20 @@ def claim_frictionless_flow(s):
     return verdict, measured, f"{sum(flowing)} of {len(points)} phi flow at the drive speed, stuck under half the time"
 
 
+def low_and_high_phi_missing(points):
+    """Why the frictional points cannot judge a low-phi against high-phi claim, or ''."""
+    if len(points) < 2:
+        return "fewer than 2 frictional phi stored"
+    if points[0].phi > LOW_PHI + 1e-9 or points[-1].phi < HIGH_PHI - 1e-9:
+        return (f"frictional phi {points[0].phi:g}-{points[-1].phi:g} stored; the claim needs one at or "
+                f"below {LOW_PHI:g} and one at or above {HIGH_PHI:g}")
+    return ""
+
+
 def claim_velocity_pdf_frictional(s):
     points = s.curve(mu_d=FRICTIONAL, mu_s=1.0)
-    if len(points) < 2:
-        return "no data", "", "fewer than 2 frictional phi stored"
+    if missing := low_and_high_phi_missing(points):
+        return "no data", "", missing
     low, high = velocity_mode(points[0], s.drive_omega)[1], velocity_mode(points[-1], s.drive_omega)[1]
     measured = f"velocity mode / drive: {modes_text(points, s.drive_omega)}"
     if low == "drive" and high == "zero":
@@ -120,8 +134,8 @@ def claim_velocity_pdf_frictionless(s):
 
 def claim_force_pdf_frictional(s):
     points = s.curve(mu_d=FRICTIONAL, mu_s=1.0)
-    if len(points) < 2:
-        return "no data", "", "fewer than 2 frictional phi stored"
+    if missing := low_and_high_phi_missing(points):
+        return "no data", "", missing
     modes = [force_mode(p) for p in points]
     measured = "force mode (m g): " + ", ".join(f"{p.phi:g}: {fmt(m[0])}" for p, m in zip(points, modes))
     low_zero, high_zero = modes[0][1], modes[-1][1]
