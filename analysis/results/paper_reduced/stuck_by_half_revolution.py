@@ -2,16 +2,15 @@
 """The stuck fraction and the share of samples near the drive speed, half revolution by half
 revolution, per run of a campaign archive (the full archive: its slim copy has no time series).
   analysis/results/paper_reduced/stuck_by_half_revolution.py ../campaigns/mu_d_reduced.h5
-Stuck: |omega| below the stick threshold (0.04 rad/s in lab units); near the drive: within half
-the drive speed of it. Prints a markdown table, one row per run, by mu_d_pb, mu_s_pb, phi, seed."""
+Stuck: |omega| below the run's own stick threshold (its analysis' omega_threshold, 0.04 rad/s
+in lab units); near the drive: within half the drive speed of it. Prints a markdown table, one
+row per run, by mu_d_pb, mu_s_pb, phi, seed."""
 
 import json
 import sys
 
 import h5py
 import numpy as np
-
-STICK_THRESHOLD = 0.001444   # rad per sqrt(d/g): the analysis' omega_threshold, 0.04 rad/s
 
 
 def main(path):
@@ -24,11 +23,12 @@ def main(path):
             series = run["series"]
             turns = series["time"][()] / revolution
             w = series["omega_intruder"][()]
+            threshold = float(run["analysis"].attrs["omega_threshold"])
             cells = []
             # The last sample falls just short of the last revolution's end: round, not floor.
             for lo in np.arange(0.0, np.round(turns.max() * 2) / 2, 0.5):
                 v = w[(turns >= lo) & (turns < lo + 0.5)]
-                cells.append(f"{np.mean(np.abs(v) < STICK_THRESHOLD):.2f} / "
+                cells.append(f"{np.mean(np.abs(v) < threshold):.2f} / "
                              f"{np.mean(np.abs(v - omega) < omega / 2):.2f}")
             rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, cells))
     rows.sort(key=lambda r: r[0])
