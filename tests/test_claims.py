@@ -9,7 +9,7 @@ import pytest
 
 from conftest import ROOT, launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, write_campaign, write_run
-from stickslip_plots.claims.points import read_sweeps
+from stickslip_plots.claims.points import read_sweeps, seed_error
 from stickslip_plots.claims.rules import evaluate, velocity_mode, weighted_slope
 
 DRIVE = CONSTANTS["drive_omega"]
@@ -24,11 +24,14 @@ def spike(edges, at):
     return density / (density.sum() * np.diff(edges)[0])
 
 
-def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes, mu_s=1.0, phis=PHIS):
+def write_sweep(path, mu_d, forces, creeps, waits, sticks, flowing, force_modes, mu_s=1.0, phis=PHIS, seeds=None):
+    """One run per phi (mu_d a number), or per mu_d_pb at one phi (mu_d a list, phis its phi)."""
     jobs = []
+    mu_ds = mu_d if isinstance(mu_d, list) else [mu_d] * len(phis)
+    phis = phis if len(phis) == len(mu_ds) else phis * len(mu_ds)
     with new_file(path) as h5:
-        for i, phi in enumerate(phis):
-            j = job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=1)
+        for i, (phi, mu_d) in enumerate(zip(phis, mu_ds)):
+            j = job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=seeds[i] if seeds else 1)
             jobs.append(j)
             stats = dict(n_sticks=sticks[i], analysed_time=2 * CONSTANTS["revolution_time"], few_sticks=int(sticks[i] < 20),
                          min_sticks_for_statistics=20, mean_force=forces[i], force_se=0.02 * forces[i],
@@ -50,8 +53,8 @@ def paper_like(tmp_path, frictional_creep=(1e-4,) * 5):
     return [str(frictional), str(frictionless)]
 
 
-def verdicts(paths):
-    return {c.number: c.verdict for c in evaluate(read_sweeps(paths))}
+def verdicts(paths, spread=None):
+    return {c.number: c.verdict for c in evaluate(read_sweeps(paths, spread))}
 
 
 def test_velocity_mode_is_read_in_drive_units():
@@ -85,6 +88,48 @@ def test_a_creep_that_grows_with_phi_breaks_claim_8_only(tmp_path):
     v = verdicts(paper_like(tmp_path, frictional_creep=(1e-4, 1.5e-4, 2e-4, 2.5e-4, 4e-4)))
     assert v[8] == "not reproduced"
     assert v[7] == "reproduced" and v[9] == "reproduced"
+
+
+MU_D_ABOVE = [0.1, 0.15, 0.25, 0.36]
+
+
+def mu_d_sweep(path, forces, seeds=None, mu_ds=MU_D_ABOVE):
+    """A mu_d sweep at phi 0.7724 in stick-slip: its force p90 is twice the given mean force."""
+    n = len(mu_ds)
+    write_sweep(path, mu_ds, forces, [1e-4] * n, [15] * n, [25] * n, [False] * n, [100.0] * n,
+                phis=[0.7724], seeds=seeds)
+    return [str(path)]
+
+
+@pytest.mark.integration
+def test_large_forces_follow_the_p90_trend_over_mu_d(tmp_path):
+    """Claim 11 on the slope of ln p90 over 0.1-0.36: p90 from 100 to 400 m g is the paper's
+    trend at a 10% spread, the reverse is against it, and a 100% spread cannot tell."""
+    rising = mu_d_sweep(tmp_path / "rising.h5", [50, 100, 150, 200])
+    falling = mu_d_sweep(tmp_path / "falling.h5", [200, 150, 100, 50])
+    assert verdicts(rising, {"force_p90": 0.1})[11] == "reproduced"
+    assert verdicts(falling, {"force_p90": 0.1})[11] == "not reproduced"
+    assert verdicts(rising, {"force_p90": 1.0})[11] == "inconclusive"
+    assert verdicts(rising)[11] == "no data"            # one seed each and no spread: no error
+
+
+@pytest.mark.integration
+def test_a_point_of_several_seeds_has_its_seed_error_floored_by_the_spread(tmp_path):
+    path = tmp_path / "seeds.h5"
+    mu_d_sweep(path, [50, 100, 150, 200, 100, 150], seeds=[1, 1, 1, 1, 2, 3], mu_ds=MU_D_ABOVE + [0.1, 0.1])
+    (point,) = [p for p in read_sweeps([str(path)]).points.values() if p.mu_d == 0.1]
+    p90s = [100.0, 200.0, 300.0]
+    assert point.errors["force_p90"] == pytest.approx(np.std(p90s, ddof=1) / np.sqrt(3))
+    (point,) = [p for p in read_sweeps([str(path)], {"force_p90": 1.0}).points.values() if p.mu_d == 0.1]
+    assert point.errors["force_p90"] == pytest.approx(1.0 * point.values["force_p90"] / np.sqrt(3))
+
+
+def test_seed_error_needs_two_seeds():
+    class Run:
+        def __init__(self, p90):
+            self.stats = {"force_p90": p90}
+    assert np.isnan(seed_error([Run(1.0)], "force_p90"))
+    assert seed_error([Run(1.0), Run(3.0), Run(np.nan)], "force_p90") == pytest.approx(1.0)
 
 
 @pytest.mark.integration

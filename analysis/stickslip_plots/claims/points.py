@@ -9,8 +9,9 @@ Error bars. A point of the reduced sweeps has one seed, so its own error bar (th
 standard error of the mean force, the spread over its sticks for creep and waiting time) leaves
 out the packing-to-packing spread. The validation measures that spread where it ran the
 reference and the default on the same 4 packings (phi 0.7724, mu_d_pb 0.36): given it
-(`spread`), a one-seed value's error is the larger of its own and that relative spread times the
-value."""
+(`spread`), a value's error is the larger of its own and that relative spread times the value
+over the square root of its seeds. A point of several seeds has its own seed-to-seed standard
+error, which the floor keeps from being trusted when a few seeds happen to agree."""
 
 import math
 from dataclasses import dataclass, field
@@ -59,6 +60,14 @@ class Sweeps:
         return sorted(chosen, key=lambda p: tuple(getattr(p, k) for k in free))
 
 
+def seed_error(runs, name):
+    """The standard error of a run statistic over the seeds (the point table stores none for the
+    percentiles); NaN below 2 seeds."""
+    x = np.array([r.stats.get(name, math.nan) for r in runs], dtype=float)
+    x = x[np.isfinite(x)]
+    return float(x.std(ddof=1) / math.sqrt(x.size)) if x.size >= 2 else math.nan
+
+
 def point_of(point, revolution_time, spread):
     done = point.done_runs
     if not done or not point.table:
@@ -68,14 +77,15 @@ def point_of(point, revolution_time, spread):
     values = {"mean_force": s.mean_force, "force_p10": s.force_p10, "force_p90": s.force_p90,
               "stuck_fraction": t.get("stuck_fraction", math.nan), "creep_velocity": s.creep,
               "waiting_time": s.waiting}
-    own = {"mean_force": s.force_err, "force_p10": math.nan, "force_p90": math.nan,
+    own = {"mean_force": s.force_err, "force_p10": seed_error(done, "force_p10"),
+           "force_p90": seed_error(done, "force_p90"),
            "stuck_fraction": t.get("stuck_fraction_se", math.nan) if len(done) > 1 else math.nan,
            "creep_velocity": s.creep_err, "waiting_time": s.waiting_err}
     errors = {}
     for name in SCALARS:
         candidates = [own[name]]
-        if len(done) == 1 and name in spread:
-            candidates.append(spread[name] * abs(values[name]))
+        if name in spread:
+            candidates.append(spread[name] * abs(values[name]) / math.sqrt(len(done)))
         candidates = [c for c in candidates if math.isfinite(c)]
         errors[name] = max(candidates) if candidates else math.nan
     job = point.job

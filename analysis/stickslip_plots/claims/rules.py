@@ -2,11 +2,11 @@
 
 Verdicts: "reproduced", "not reproduced", "inconclusive" (noise could flip it, or the points
 are too few), "no data". A difference counts only beyond 1.645 of its error (one-sided 95%); the
-errors are those of claims/points.py (a one-seed point's own, or the packing-to-packing spread
-the validation measured, whichever is larger). The PDFs' shapes have no error bar: a shape
-claim is read from the mode (the bin of highest density), and is reproduced only where the
-mode is unambiguous: at zero (below a third of the drive speed) or at the drive speed (within
-half of it either side), and for the force, near zero meaning the first two bins."""
+errors are those of claims/points.py (a point's own, or the packing-to-packing spread the
+validation measured over the root of its seeds, whichever is larger). The PDFs' shapes have no
+error bar: a shape claim is read from the mode (the bin of highest density), and is reproduced
+only where the mode is unambiguous: at zero (below a third of the drive speed) or at the drive
+speed (within half of it either side), and for the force, near zero meaning the first two bins."""
 
 import math
 from dataclasses import dataclass
@@ -246,15 +246,22 @@ def mu_d_curve(s):
 
 
 def claim_large_forces_mu_d(s):
-    points = [p for p in mu_d_curve(s) if p.mu_d >= 0.1 - 1e-9]
-    if len(points) < 2:
-        return "no data", "", "fewer than 2 mu_d_pb in 0.1-0.36"
-    lo, hi = points[0], points[-1]
-    c = compare(hi.values["force_p90"], hi.errors["force_p90"], lo.values["force_p90"], lo.errors["force_p90"])
-    measured = "p90 of the force (m g): " + ", ".join(f"{p.mu_d:g}: {with_error(p.values['force_p90'], p.errors['force_p90'])}"
-                                                   for p in points)
+    # A trend over every point in 0.1-0.36, not its two ends: the weighted slope of ln p90
+    # against mu_d_pb (positive where large forces grow less likely as mu_d_pb falls). In logs,
+    # because the p90's error is mostly relative (the packing spread): a linear fit would weigh
+    # the small values most.
+    points = [p for p in mu_d_curve(s) if p.mu_d >= 0.1 - 1e-9 and p.values["force_p90"] > 0]
+    p90 = np.array([p.values["force_p90"] for p in points])
+    slope, se = weighted_slope([p.mu_d for p in points], np.log(p90),
+                               [p.errors["force_p90"] for p in points] / p90)
+    if not math.isfinite(slope):
+        return "no data", "", "fewer than 3 mu_d_pb in 0.1-0.36 with an error on their p90"
+    measured = ("p90 of the force (m g): "
+                + ", ".join(f"{p.mu_d:g}: {with_error(p.values['force_p90'], p.errors['force_p90'])}" for p in points)
+                + f"; slope of ln p90 {with_error(slope, se)} per unit mu_d_pb")
+    c = 1 if slope > Z * se else (-1 if slope < -Z * se else 0)
     return {1: "reproduced", -1: "not reproduced", 0: "inconclusive"}[c], measured, \
-        f"p90 at mu_d_pb {hi.mu_d:g} against {lo.mu_d:g}, beyond their errors"
+        f"the slope over {len(points)} points, beyond {Z} of its error"
 
 
 def claim_zero_force_peak(s):
