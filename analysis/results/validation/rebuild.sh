@@ -19,17 +19,14 @@ draw_only=false
 dir=${1:-$top/../campaigns}
 ranks=${2:-$(nproc)}
 mkdir -p "$dir"
-stages=()
-for seed in 1 2 3 4; do
-  for point in phi0.648_mu_d0.36 phi0.7724_mu_d0.05; do stages+=(validation_2_${point}_seed$seed); done
-done
-if ! $draw_only; then
-  python3 - "$top/sweeps/validation.json" "$dir" <<'PY'
+# The stages, in the order they run: each line a stage's sweep (cut from the whole one, written
+# to $dir) and the archive it extends.
+mapfile -t stages < <(python3 - "$top/sweeps/validation.json" "$dir" <<'PY'
 import json, sys
 whole = json.load(open(sys.argv[1]))
 
 
-def cut(phi, mu_d_pb, seeds, name, what):
+def cut(phi, mu_d_pb, seeds, name, archive, what):
     grids = []
     for g in whole["grids"]:
         if g["phi"] == phi and mu_d_pb in (g["mu_d_pb"] if isinstance(g["mu_d_pb"], list) else [g["mu_d_pb"]]):
@@ -38,15 +35,19 @@ def cut(phi, mu_d_pb, seeds, name, what):
                 grids.append(g)
     sweep = dict(whole, grids=grids, seeds=seeds, description=what + " " + whole["description"])
     json.dump(sweep, open(f"{sys.argv[2]}/{name}.json", "w"), indent=1)
+    print(name, archive)
 
 
-cut(0.7724, 0.36, [1, 2, 3, 4], "validation_stage1", "Stage 1 of the validation: its stick-slip point only.")
-cut(0.7724, 0.36, [1, 2], "validation_stage1a", "Stage 1a of the validation: its stick-slip point, seeds 1 and 2.")
 for seed in 1, 2, 3, 4:
     for phi, mu_d_pb in (0.648, 0.36), (0.7724, 0.05):
-        cut(phi, mu_d_pb, [seed], f"validation_2_phi{phi:g}_mu_d{mu_d_pb:g}_seed{seed}",
-            f"Stage 2 of the validation: phi {phi:g}, mu_d_pb {mu_d_pb:g}, seed {seed}.")
+        name = f"validation_2_phi{phi:g}_mu_d{mu_d_pb:g}_seed{seed}"
+        cut(phi, mu_d_pb, [seed], name, name, f"Stage 2 of the validation: phi {phi:g}, mu_d_pb {mu_d_pb:g}, seed {seed}.")
+cut(0.7724, 0.36, [1, 2], "validation_stage1a", "validation", "Stage 1a of the validation: its stick-slip point, seeds 1 and 2.")
+cut(0.7724, 0.36, [1, 2, 3, 4], "validation_stage1", "validation", "Stage 1 of the validation: its stick-slip point only.")
 PY
+)
+((${#stages[@]})) || { echo "rebuild: no stages cut from $top/sweeps/validation.json" >&2; exit 1; }
+if ! $draw_only; then
   # A stage with nothing left to run is passed over: the archive may already hold a later one,
   # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
   # while the campaign folder holds none of it (the folder was lost after it ran).
@@ -61,9 +62,7 @@ PY
     grep -q ' to run$' <<<"$plan" || return 0
     "$top/cluster/run-campaign" "$sweep" "$archive" "$ranks"
   }
-  for stage in "${stages[@]}"; do run_stage "$stage" "$stage"; done
-  run_stage validation_stage1a validation
-  run_stage validation_stage1 validation
+  for stage in "${stages[@]}"; do run_stage $stage; done
 fi
 # Each archive's slim copy (analysis/slim: no time series, which the table does not read) is
 # committed, so the table can be redrawn when the campaign folder is gone; it is drawn from
@@ -71,7 +70,7 @@ fi
 results=$top/analysis/results/validation
 mkdir -p "$results/archives"
 sources=()
-for name in validation "${stages[@]}"; do
+for name in $(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | sort -u); do
   archive=$dir/$name.h5 slim=$results/archives/$name.h5
   if [[ -f $archive ]]; then
     "$top/analysis/slim" "$archive" -o "$slim" > /dev/null
