@@ -148,6 +148,11 @@ test_single_process_campaign() {
   # status reads the archive alone: a copy without its run folder is enough.
   cp "$ref/a.h5" alone.h5
   "$bin" status alone.h5 | grep -qE "done 8 " || fail "status of the archive alone"
+  "$bin" status alone.h5 | grep -q "the table counts" && fail "status calls a current table stale"
+  # A table written before the last run was stored (a running campaign rewrites it every 10
+  # minutes) is said to count fewer runs.
+  "$python" -c 'import sys, h5py; t = h5py.File(sys.argv[1], "r+")["campaign/table/n_done"]; t[0] -= 1' alone.h5
+  "$bin" status alone.h5 | grep -q "the table counts 7 of the 8 stored runs" || fail "status of a stale table: $("$bin" status alone.h5)"
   "$python" - "$ref/a.h5" <<'PY' || fail "archive layout"
 import json, sys, h5py
 f = h5py.File(sys.argv[1], "r")

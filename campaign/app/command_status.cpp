@@ -23,8 +23,10 @@ namespace {
 // The master holds the archive for writing while it copies one run in: well under a second.
 constexpr double kWaitForTheMasterSeconds = 30.0;
 
-// The per-point table: /campaign/table, one row per point with a stored run.
-void PrintTable(const h5::Group& table) {
+// The per-point table: /campaign/table, one row per point with a stored run. A running
+// campaign rewrites it at most every 10 minutes (Archive's table interval) and at its end, so
+// it may count fewer runs than are stored: said, lest a point look short of its seeds.
+void PrintTable(const h5::Group& table, std::size_t stored) {
   const auto column = [&](const char* name) { return table.ReadDoubles(name); };
   const auto phi = column("phi"), mu_d = column("mu_d_pb"), mu_s = column("mu_s_pb"), vi = column("velocity_iterations");
   const auto dt = column("dt"), seeds = column("n_seeds"), done = column("n_done"), bad_u = column("n_unstable");
@@ -32,6 +34,11 @@ void PrintTable(const h5::Group& table) {
   const auto stuck = column("stuck_fraction"), sticks = column("total_sticks"), wait = column("waiting_time");
   std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
               "runs", "force", "+-", "stuck", "sticks", "waiting");
+  double counted = 0;
+  for (std::size_t i = 0; i < phi.size(); ++i) counted += done[i] + bad_u[i] + bad_f[i];
+  if (counted < static_cast<double>(stored))
+    std::printf("(the table counts %.0f of the %zu stored runs: a running campaign rewrites it every 10 minutes, "
+                "and at its end)\n", counted, stored);
   for (std::size_t i = 0; i < phi.size(); ++i) {
     char runs[32];
     std::snprintf(runs, sizeof runs, "%.0f/%.0f%s", done[i], seeds[i], bad_u[i] + bad_f[i] > 0 ? "!" : "");
@@ -92,7 +99,7 @@ int StatusCommand(const std::string& path) {
   }
   std::printf("jobs %lld: done %d  failed %d  unstable %d  pending %lld\n", jobs, counts[RunStatus::kDone],
               counts[RunStatus::kFailed], counts[RunStatus::kUnstable], jobs - static_cast<long long>(stored));
-  if (root.Has("campaign/table")) PrintTable(root.OpenGroup("campaign/table"));
+  if (root.Has("campaign/table")) PrintTable(root.OpenGroup("campaign/table"), stored);
   file.Close();
   PrintInProgress(path);
   return 0;
