@@ -2,15 +2,22 @@
 """The stuck fraction and the share of samples near the drive speed, half revolution by half
 revolution, per run of a campaign archive (the full archive: its slim copy has no time series).
   analysis/results/paper_reduced/stuck_by_half_revolution.py ../campaigns/mu_d_reduced.h5
-Stuck: |omega| below the run's own stick threshold (its analysis' omega_threshold, 0.04 rad/s
-in lab units); near the drive: within half the drive speed of it. Prints a markdown table, one
-row per run, by mu_d_pb, mu_s_pb, phi, seed."""
+Stuck: the share of samples with |omega| below the run's own stick threshold (its analysis'
+omega_threshold, 0.04 rad/s in lab units), a little above the analysis' stuck fraction, which
+counts only the time in sticks that last its min_stick_duration; near the drive: within half the
+drive speed of it. Prints a markdown table, one row per run, by mu_d_pb, mu_s_pb, phi, seed;
+its last column is the window the run's analysis reads (after its skip_revolutions)."""
 
 import json
 import sys
 
 import h5py
 import numpy as np
+
+
+def share(omega_intruder, threshold, drive):
+    return (f"{np.mean(np.abs(omega_intruder) < threshold):.2f} / "
+            f"{np.mean(np.abs(omega_intruder - drive) < drive / 2):.2f}")
 
 
 def main(path):
@@ -28,12 +35,14 @@ def main(path):
             # The last sample falls just short of the last revolution's end: round, not floor.
             for lo in np.arange(0.0, np.round(turns.max() * 2) / 2, 0.5):
                 v = w[(turns >= lo) & (turns < lo + 0.5)]
-                cells.append(f"{np.mean(np.abs(v) < threshold):.2f} / "
-                             f"{np.mean(np.abs(v - omega) < omega / 2):.2f}")
+                cells.append(share(v, threshold, omega))
+            analysed = w[turns >= float(run["analysis"].attrs["skip_revolutions"])]
+            cells.append(share(analysed, threshold, omega))
             rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, cells))
     rows.sort(key=lambda r: r[0])
-    width = max(len(c) for _, _, c in rows)
-    halves = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(width)]
+    width = max(len(c) for _, _, c in rows) - 1
+    halves = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(width)] + ["analysed"]
+    width += 1
     print("| phi | mu_d_pb | mu_s_pb | seed | " + " | ".join(halves) + " |")
     print("| --- | --- | --- | --- | " + " | ".join("---" for _ in range(width)) + " |")
     for _, job, cells in rows:
