@@ -7,9 +7,10 @@
 # Stage 2 is the two points beside the stick-slip one (phi 0.7724 at mu_d_pb 0.05, and 0.648),
 # one archive per point and seed (5 jobs, the same job ids as the whole sweep's): a campaign
 # folder lost in between costs one stage, not the 44 core-hours of the whole, and each stage's
-# slim copy is committed. 0.648 goes first at each seed (2 h 55 min by --dry-run, against
-# 3 h 29), and seeds 1 and 2 of both points before 3 and 4: every setting's first paired
-# reading first. Stage 1, the stick-slip point (40 jobs; seeds 1 and 2 first, stage 1a),
+# slim copy is committed. phi 0.7724 at mu_d_pb 0.05 goes first at each seed: there the paper
+# sweep's intruder sticks where the paper's flows (claim 13), and only the reference on the same
+# packing can say whether the default method is the cause. Seeds 1 and 2 of both points run
+# before 3 and 4: every setting's first paired reading first. Stage 1, the stick-slip point (40 jobs; seeds 1 and 2 first, stage 1a),
 # extends one archive, validation.h5, as it did when it ran on 2026-12-18; that archive was
 # lost, its table is kept in stage1_2026-12-18/, and it runs again last.
 set -euo pipefail
@@ -39,7 +40,7 @@ def cut(phi, mu_d_pb, seeds, name, archive, what):
 
 
 for seed in 1, 2, 3, 4:
-    for phi, mu_d_pb in (0.648, 0.36), (0.7724, 0.05):
+    for phi, mu_d_pb in (0.7724, 0.05), (0.648, 0.36):
         name = f"validation_2_phi{phi:g}_mu_d{mu_d_pb:g}_seed{seed}"
         cut(phi, mu_d_pb, [seed], name, name, f"Stage 2 of the validation: phi {phi:g}, mu_d_pb {mu_d_pb:g}, seed {seed}.")
 cut(0.7724, 0.36, [1, 2], "validation_stage1a", "validation", "Stage 1a of the validation: its stick-slip point, seeds 1 and 2.")
