@@ -40,6 +40,12 @@ def compare(a, ea, b, eb):
     return 1 if a - b > Z * e else (-1 if b - a > Z * e else 0)
 
 
+def separation(x, y, name):
+    """How many combined errors x's value lies above y's."""
+    e = math.hypot(x.errors[name], y.errors[name])
+    return (x.values[name] - y.values[name]) / e if e > 0 else math.nan
+
+
 def velocity_mode(point, drive):
     """The velocity PDF's mode over the drive speed, and 'zero', 'drive' or 'between'."""
     pdf = point.velocity_pdf
@@ -294,8 +300,10 @@ def claim_transition(s):
         return "no data", "", "mu_d_pb 0.36, 0.1 and 0.02 needed"
     parts, steep = [], []
     for name in ("creep_velocity", "waiting_time"):
-        ratios = [x.values[name] / y.values[name] if y.values[name] else math.nan for x, y in ((b, a), (c, b))]
-        parts.append(f"{name.replace('_', ' ')}: x{fmt(ratios[0], 2)} from 0.36 to 0.1, x{fmt(ratios[1], 2)} from 0.1 to 0.02")
+        steps = [(x.values[name] / y.values[name] if y.values[name] else math.nan, separation(x, y, name))
+                 for x, y in ((b, a), (c, b))]
+        parts.append(f"{name.replace('_', ' ')}: x{fmt(steps[0][0], 2)} from 0.36 to 0.1 ({fmt(steps[0][1], 2)} combined "
+                     f"errors), x{fmt(steps[1][0], 2)} from 0.1 to 0.02 ({fmt(steps[1][1], 2)})")
         steep.append(compare(c.values[name], c.errors[name], b.values[name], b.errors[name]) == 1
                      and abs(compare(b.values[name], b.errors[name], a.values[name], a.errors[name])) == 0)
     verdict = "reproduced" if all(steep) else "inconclusive"
