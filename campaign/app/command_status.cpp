@@ -32,13 +32,13 @@ void PrintTable(const h5::Group& table, std::size_t stored) {
   const auto dt = column("dt"), seeds = column("n_seeds"), done = column("n_done"), bad_u = column("n_unstable");
   const auto bad_f = column("n_failed"), force = column("mean_force"), force_se = column("mean_force_se");
   const auto stuck = column("stuck_fraction"), sticks = column("total_sticks"), wait = column("waiting_time");
-  std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
-              "runs", "force", "+-", "stuck", "sticks", "waiting");
   double counted = 0;
   for (std::size_t i = 0; i < phi.size(); ++i) counted += done[i] + bad_u[i] + bad_f[i];
   if (counted < static_cast<double>(stored))
     std::printf("(the table counts %.0f of the %zu stored runs: a running campaign rewrites it every 10 minutes, "
                 "and at its end)\n", counted, stored);
+  std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
+              "runs", "force", "+-", "stuck", "sticks", "waiting");
   for (std::size_t i = 0; i < phi.size(); ++i) {
     char runs[32];
     std::snprintf(runs, sizeof runs, "%.0f/%.0f%s", done[i], seeds[i], bad_u[i] + bad_f[i] > 0 ? "!" : "");

@@ -40,11 +40,10 @@ def main(path):
             cells.append(share(analysed, threshold, omega))
             rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, cells))
     rows.sort(key=lambda r: r[0])
-    width = max(len(c) for _, _, c in rows) - 1
-    halves = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(width)] + ["analysed"]
-    width += 1
-    print("| phi | mu_d_pb | mu_s_pb | seed | " + " | ".join(halves) + " |")
-    print("| --- | --- | --- | --- | " + " | ".join("---" for _ in range(width)) + " |")
+    halves = max(len(c) for _, _, c in rows) - 1
+    columns = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(halves)] + ["analysed"]
+    print("| phi | mu_d_pb | mu_s_pb | seed | " + " | ".join(columns) + " |")
+    print("| --- | --- | --- | --- | " + " | ".join("---" for _ in columns) + " |")
     for _, job, cells in rows:
         print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
               + " | ".join(cells) + " |")

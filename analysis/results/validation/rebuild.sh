@@ -10,9 +10,10 @@
 # slim copy is committed. phi 0.7724 at mu_d_pb 0.05 goes first at each seed: there the paper
 # sweep's intruder sticks where the paper's flows (claim 13), and only the reference on the same
 # packing can say whether the default method is the cause. Seeds 1 and 2 of both points run
-# before 3 and 4: every setting's first paired reading first. Stage 1, the stick-slip point (40 jobs; seeds 1 and 2 first, stage 1a),
-# extends one archive, validation.h5, as it did when it ran on 2026-12-18; that archive was
-# lost, its table is kept in stage1_2026-12-18/, and it runs again last.
+# before 3 and 4: every setting's first paired reading first. Stage 1, the stick-slip point (40
+# jobs; seeds 1 and 2 first, stage 1a), extends one archive, validation.h5, as it did when it
+# ran on 2026-12-18; that archive was lost, its table is kept in stage1_2026-12-18/, and it runs
+# again last.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
