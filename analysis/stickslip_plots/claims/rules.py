@@ -32,18 +32,18 @@ class Claim:
     why: str
 
 
-def compare(a, ea, b, eb):
-    """+1 when a > b beyond Z combined errors, -1 when below, 0 otherwise (or no error)."""
+def separation(a, ea, b, eb):
+    """How many combined errors a lies above b; NaN without an error."""
     e = math.hypot(ea, eb)
     if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(e) and e > 0):
-        return 0
-    return 1 if a - b > Z * e else (-1 if b - a > Z * e else 0)
+        return math.nan
+    return (a - b) / e
 
 
-def separation(x, y, name):
-    """How many combined errors x's value lies above y's."""
-    e = math.hypot(x.errors[name], y.errors[name])
-    return (x.values[name] - y.values[name]) / e if e > 0 else math.nan
+def compare(a, ea, b, eb):
+    """+1 when a > b beyond Z combined errors, -1 when below, 0 otherwise (or no error)."""
+    z = separation(a, ea, b, eb)
+    return 1 if z > Z else (-1 if z < -Z else 0)
 
 
 def velocity_mode(point, drive):
@@ -300,7 +300,8 @@ def claim_transition(s):
         return "no data", "", "mu_d_pb 0.36, 0.1 and 0.02 needed"
     parts, steep = [], []
     for name in ("creep_velocity", "waiting_time"):
-        steps = [(x.values[name] / y.values[name] if y.values[name] else math.nan, separation(x, y, name))
+        steps = [(x.values[name] / y.values[name] if y.values[name] else math.nan,
+                  separation(x.values[name], x.errors[name], y.values[name], y.errors[name]))
                  for x, y in ((b, a), (c, b))]
         parts.append(f"{name.replace('_', ' ')}: x{fmt(steps[0][0], 2)} from 0.36 to 0.1 ({fmt(steps[0][1], 2)} combined "
                      f"errors), x{fmt(steps[1][0], 2)} from 0.1 to 0.02 ({fmt(steps[1][1], 2)})")
