@@ -45,6 +45,7 @@ for s in "${sweeps[@]}"; do
   "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
   "$top/analysis/slim" "$dir/$s.h5" -o "$slim/$s.h5" > /dev/null
   /usr/bin/python3 "$results/stuck_by_half_revolution.py" "$dir/$s.h5" > "$out/stuck_by_half_revolution.md"
+  /usr/bin/python3 "$results/slip_ringdown.py" "$dir/$s.h5" > "$out/slip_ringdown.md"
   echo "rebuild: $out"
 done
 # The claims, from every archive there is, else its committed slim copy; a one-seed point's

@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""How fast the grains come to rest after a slip, per run of a campaign archive or run file (the
+full archive: its slim copy has no time series).
+  analysis/results/paper_reduced/slip_ringdown.py ../campaigns/mu_d_reduced.h5
+Between two consecutive sticks of the run's analysis, the ring-down of the grains' kinetic energy
+(stickslip_plots/stats/slip_ringdown.py), set beside the gap between the sticks and 1/mu_d_pb,
+the time the base alone takes to stop a grain sliding at sqrt(g d). Prints a markdown table, one
+row per run, by mu_d_pb, mu_s_pb, phi, seed."""
+
+import json
+import pathlib
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2]))
+from stickslip_plots.stats.slip_ringdown import slip_ringdowns  # noqa: E402
+
+
+def quartiles(x):
+    q1, q2, q3 = np.percentile(x, [25, 50, 75])
+    return f"{q2:.1f} [{q1:.1f}, {q3:.1f}]"
+
+
+def main(path):
+    rows = []
+    with h5py.File(path, "r") as h5:
+        for run in h5["runs"].values():
+            job = json.loads(run.attrs["job_json"])
+            series = run["series"]
+            r = slip_ringdowns(series["time"][()], series["kinetic_energy"][()],
+                               run["analysis/sticks"][()])
+            rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, r))
+    rows.sort(key=lambda row: row[0])
+    print("| phi | mu_d_pb | mu_s_pb | seed | gaps | ring-down, median [quartiles] | "
+          "gap between sticks | peak kinetic energy (m g d) | 1/mu_d_pb |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for _, job, r in rows:
+        cells = ([quartiles(r[:, 0]), quartiles(r[:, 1]), f"{np.median(r[:, 2]):.3g}"] if len(r)
+                 else ["-", "-", "-"])
+        base = f"{1 / job['mu_d_pb']:.1f}" if job["mu_d_pb"] > 0 else "-"
+        print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
+              f"{len(r)} | " + " | ".join(cells) + f" | {base} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
