@@ -4,14 +4,15 @@ quickly come to rest after a slip event").
 
 Between two consecutive sticks (a slip and what follows it) the grains' kinetic energy peaks;
 its ring-down is the time from that peak until it first falls below a tenth of it. A gap whose
-energy never falls that far rings down until the next stick."""
+energy never falls that far rings down until the next stick. What the intruder does in the gap
+is its share of samples within half the drive speed of it: the paper's intermittent flow."""
 
 import numpy as np
 
 
-def slip_ringdowns(time, kinetic_energy, sticks):
-    """Rows (ring-down time, gap length, peak kinetic energy), one per gap between consecutive
-    sticks [start, end] holding at least 2 samples."""
+def slip_ringdowns(time, kinetic_energy, omega_intruder, drive_omega, sticks):
+    """Rows (ring-down time, gap length, peak kinetic energy, share near the drive speed), one per
+    gap between consecutive sticks [start, end] holding at least 2 samples."""
     rows = []
     sticks = np.asarray(sticks, dtype=float).reshape(-1, 2)
     for gap_start, gap_end in zip(sticks[:-1, 1], sticks[1:, 0]):
@@ -22,5 +23,6 @@ def slip_ringdowns(time, kinetic_energy, sticks):
         peak = int(np.argmax(k))
         below = np.nonzero(k[peak:] < k[peak] / 10)[0]
         end = t[peak + below[0]] if len(below) else gap_end
-        rows.append((end - t[peak], gap_end - gap_start, k[peak]))
-    return np.array(rows, dtype=float).reshape(-1, 3)
+        near_drive = np.mean(np.abs(omega_intruder[inside] - drive_omega) < drive_omega / 2)
+        rows.append((end - t[peak], gap_end - gap_start, k[peak], near_drive))
+    return np.array(rows, dtype=float).reshape(-1, 4)
