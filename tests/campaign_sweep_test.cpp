@@ -8,6 +8,7 @@
 #include <set>
 
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/parameter_point.h"
 #include "campaign/spec/sweep.h"
 
 namespace ss {
@@ -546,6 +547,25 @@ TEST(SweepFiles, ThePapersSweepsPinEveryMethodSetting) {
     const nlohmann::json sweep = nlohmann::json::parse(in);
     for (const std::string& key : method_keys) EXPECT_TRUE(sweep["defaults"].contains(key)) << key;
   }
+}
+
+// status prints phi, mu and the iterations itself; the label names whatever else differs.
+TEST(PointDifferences, NameOnlyTheKeysThatDifferBeyondTheShownOnes) {
+  const std::vector<json> points = {
+      json::parse(R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "fixed"})"),
+      json::parse(R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 0, "intruder_spin": "fixed"})"),
+      json::parse(R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "free"})"),
+      json::parse(R"({"phi": 0.648, "velocity_iterations": 10, "save_interval": 100000, "intruder_spin": "fixed"})")};
+  EXPECT_EQ(PointDifferences(points, {"phi", "velocity_iterations"}),
+            (std::vector<std::string>{"intruder_spin=fixed save_interval=100000",
+                                      "intruder_spin=fixed save_interval=0",
+                                      "intruder_spin=free save_interval=100000",
+                                      "intruder_spin=fixed save_interval=100000"}));
+  // Points that differ only in shown keys get no label; a key one point lacks reads "-".
+  EXPECT_EQ(PointDifferences({points[0], points[3]}, {"phi", "velocity_iterations"}),
+            (std::vector<std::string>{"", ""}));
+  EXPECT_EQ(PointDifferences({json::parse(R"({"a": 1})"), json::parse(R"({})")}, {}),
+            (std::vector<std::string>{"a=1", "a=-"}));
 }
 
 }  // namespace

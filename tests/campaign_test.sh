@@ -153,6 +153,12 @@ test_single_process_campaign() {
   # minutes) is said to count fewer runs.
   "$python" -c 'import sys, h5py; t = h5py.File(sys.argv[1], "r+")["campaign/table/n_done"]; t[0] -= 1' alone.h5
   "$bin" status alone.h5 | grep -q "the table counts 7 of the 8 stored runs" || fail "status of a stale table: $("$bin" status alone.h5)"
+  # Points apart in what the table's columns do not show (a save interval) say so at the row's end.
+  "$python" -c 'import json, sys, h5py
+t = h5py.File(sys.argv[1], "r+")["campaign/table/point_json"]; p = json.loads(t[1]); p["save_interval"] = 0; t[1] = json.dumps(p)' alone.h5
+  "$bin" status alone.h5 > status.out
+  [[ $(grep -cE '^ *0\.7000 .*  save_interval=(0|100000)$' status.out) == 4 ]] || fail "status does not name the save interval: $(cat status.out)"
+  grep -qE '^ *0\.7000 .*  save_interval=0$' status.out || fail "status does not name the changed save interval: $(cat status.out)"
   "$python" - "$ref/a.h5" <<'PY' || fail "archive layout"
 import json, sys, h5py
 f = h5py.File(sys.argv[1], "r")

@@ -2,6 +2,7 @@
 // folder is beside it, whether a campaign is running on it and how far each unfinished job with
 // a checkpoint has got. Safe while a campaign runs: it only reads, and waits out the master's
 // brief writes (HDF5's file lock).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -9,6 +10,7 @@
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
 #include "campaign/app/progress_line.h"
+#include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/campaign_lock.h"
@@ -37,13 +39,20 @@ void PrintTable(const h5::Group& table, std::size_t stored) {
   if (counted < static_cast<double>(stored))
     std::printf("(the table counts %.0f of the %zu stored runs: a running campaign rewrites it every 10 minutes, "
                 "and at its end)\n", counted, stored);
-  std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
-              "runs", "force", "+-", "stuck", "sticks", "waiting");
+  // Whatever else sets points apart (a save interval, the intruder's spin) ends the row.
+  std::vector<nlohmann::json> points;
+  for (const std::string& text : table.ReadStrings("point_json")) points.push_back(nlohmann::json::parse(text));
+  const std::vector<std::string> method =
+      PointDifferences(points, {"phi", "mu_d_pb", "mu_s_pb", "dt", "velocity_iterations"});
+  const bool labelled = std::any_of(method.begin(), method.end(), [](const std::string& m) { return !m.empty(); });
+  std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s%s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
+              "runs", "force", "+-", "stuck", "sticks", "waiting", labelled ? "  also" : "");
   for (std::size_t i = 0; i < phi.size(); ++i) {
     char runs[32];
     std::snprintf(runs, sizeof runs, "%.0f/%.0f%s", done[i], seeds[i], bad_u[i] + bad_f[i] > 0 ? "!" : "");
-    std::printf("%7.4f %7.3f %7.3f %7.4f %5.0f %9s %10.3f %9.3f %8.3f %7.0f %9.2f\n", phi[i], mu_d[i], mu_s[i],
-                dt[i], vi[i], runs, force[i], force_se[i], stuck[i], sticks[i], wait[i]);
+    std::printf("%7.4f %7.3f %7.3f %7.4f %5.0f %9s %10.3f %9.3f %8.3f %7.0f %9.2f%s%s\n", phi[i], mu_d[i], mu_s[i],
+                dt[i], vi[i], runs, force[i], force_se[i], stuck[i], sticks[i], wait[i], method[i].empty() ? "" : "  ",
+                method[i].c_str());
   }
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,5 +15,12 @@ namespace ss {
 nlohmann::json PointJson(const JobDef& job);
 // 16 hex digits: FNV-1a 64 of PointJson(job).dump(), as JobId is of the whole job.
 std::string PointId(const JobDef& job);
+
+// Per point, what sets it apart from the others beyond the keys in `shown`: "key=value" (a string
+// unquoted) for each top-level key whose value is not the same at every point, in key order, joined by spaces;
+// empty where nothing else differs. Two validation settings at one (phi, mu, dt, iterations),
+// e.g. "save_interval=0" and "intruder_spin=free", would otherwise print as identical rows.
+std::vector<std::string> PointDifferences(const std::vector<nlohmann::json>& points,
+                                          const std::vector<std::string>& shown);
 
 }  // namespace ss
