@@ -749,6 +749,26 @@ test_stop_signal_saves_and_resumes() {
   done
 }
 
+# The local launcher leaves its ranks free to run on any core: mpirun's default binding would put
+# rank 0 of every campaign on core 0, so two campaigns side by side would share one core.
+test_local_launcher_leaves_ranks_unbound() {
+  tiny_sweep long.json "0.5" "1" 400000 "0.2"
+  sed -i 's/"snapshot_interval": 5000,/"snapshot_interval": 5000, "save_interval": 2000,/' long.json
+  STICKSLIP_BIN=$bin setsid "$here/../cluster/run-campaign" long.json a.h5 1 > run.log 2>&1 &
+  pid=$!
+  echo $pid >> "$sessions_file"
+  # Read once the rank has started its job, past MPI_Init: on a loaded machine mpirun took
+  # minutes to get there (bound to one core meanwhile), so the wait is long.
+  local i
+  for i in $(seq 3000); do grep -q "running 1" run.log && break; sleep 0.1; done
+  rank=$(pgrep -f -- "^$bin campaign long.json") || fail "no campaign rank running: $(cat run.log)"
+  grep Cpus_allowed_list /proc/$rank/status
+  [[ $(grep Cpus_allowed_list /proc/$rank/status) == "$(grep Cpus_allowed_list /proc/self/status)" ]] \
+    || fail "the rank is bound to fewer cores than it may use"
+  kill -TERM $pid
+  wait $pid || true
+}
+
 # A second signal quits at once, even with the next save point far away, and damages nothing:
 # every stored run file stays valid, and the resumed campaign equals the reference.
 test_second_signal_quits_at_once() {
@@ -789,7 +809,8 @@ tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences
        test_reanalysed_archive_equals_a_campaign_under_those_settings
-       test_stop_signal_saves_and_resumes test_second_signal_quits_at_once)
+       test_stop_signal_saves_and_resumes test_second_signal_quits_at_once
+       test_local_launcher_leaves_ranks_unbound)
 (($#)) && tests=("$@")
 
 start=$SECONDS
