@@ -6,7 +6,7 @@ Between two consecutive sticks of the run's analysis, the ring-down of the grain
 (stickslip_plots/stats/slip_ringdown.py), set beside the gap between the sticks, the share of
 the gaps' samples with the intruder within half the drive speed of it, and 1/mu_d_pb, the time
 the base alone takes to stop a grain sliding at sqrt(g d). Prints a markdown table, one
-row per run, by mu_d_pb, mu_s_pb, phi, seed."""
+row per run, by mu_d_pb, mu_s_pb, phi, seed, with the job id's first 8 digits."""
 
 import json
 import pathlib
@@ -33,19 +33,19 @@ def main(path):
             series = run["series"]
             r = slip_ringdowns(series["time"][()], series["kinetic_energy"][()],
                                series["omega_intruder"][()], drive, run["analysis/sticks"][()])
-            rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, r))
+            rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"], run.name), job, r))
     rows.sort(key=lambda row: row[0])
     print("| phi | mu_d_pb | mu_s_pb | seed | gaps | ring-down, median [quartiles] | "
           "gap between sticks | peak kinetic energy (m g d) | in the gaps near the drive speed | "
-          "1/mu_d_pb |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for _, job, r in rows:
+          "1/mu_d_pb | job |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for key, job, r in rows:
         # The gaps' share near the drive speed, over all their samples: weighted by gap length.
         cells = ([quartiles(r[:, 0]), quartiles(r[:, 1]), f"{np.median(r[:, 2]):.3g}",
                   f"{np.average(r[:, 3], weights=r[:, 1]):.2f}"] if len(r) else ["-"] * 4)
         base = f"{1 / job['mu_d_pb']:.1f}" if job["mu_d_pb"] > 0 else "-"
         print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
-              f"{len(r)} | " + " | ".join(cells) + f" | {base} |")
+              f"{len(r)} | " + " | ".join(cells) + f" | {base} | {key[-1].split('/')[-1][:8]} |")
 
 
 if __name__ == "__main__":

@@ -6,7 +6,8 @@ Stuck: the share of samples with |omega| below the run's own stick threshold (it
 omega_threshold, 0.04 rad/s in lab units), a little above the analysis' stuck fraction, which
 counts only the time in sticks that last its min_stick_duration; near the drive: within half the
 drive speed of it. Prints a markdown table, one row per run, by mu_d_pb, mu_s_pb, phi, seed;
-its last column is the window the run's analysis reads (after its skip_revolutions)."""
+its last columns are the window the run's analysis reads (after its skip_revolutions) and the
+job id's first 8 digits, which tell apart the settings of one point."""
 
 import json
 import sys
@@ -38,10 +39,11 @@ def main(path):
                 cells.append(share(v, threshold, omega))
             analysed = w[turns >= float(run["analysis"].attrs["skip_revolutions"])]
             cells.append(share(analysed, threshold, omega))
-            rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"]), job, cells))
+            rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"], run.name), job,
+                         cells + [run.name.split("/")[-1][:8]]))
     rows.sort(key=lambda r: r[0])
-    halves = max(len(c) for _, _, c in rows) - 1
-    columns = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(halves)] + ["analysed"]
+    halves = max(len(c) for _, _, c in rows) - 2
+    columns = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(halves)] + ["analysed", "job"]
     print("| phi | mu_d_pb | mu_s_pb | seed | " + " | ".join(columns) + " |")
     print("| --- | --- | --- | --- | " + " | ".join("---" for _ in columns) + " |")
     for _, job, cells in rows:
