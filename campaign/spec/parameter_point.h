@@ -17,9 +17,10 @@ nlohmann::json PointJson(const JobDef& job);
 std::string PointId(const JobDef& job);
 
 // Per point, what sets it apart from the others beyond the keys in `shown`: "key=value" (a string
-// unquoted) for each top-level key whose value is not the same at every point, in key order, joined by spaces;
-// empty where nothing else differs. Two validation settings at one (phi, mu, dt, iterations),
-// e.g. "save_interval=0" and "intruder_spin=free", would otherwise print as identical rows.
+// unquoted) for each top-level key whose value is not the same at every point, in key order,
+// joined by spaces; empty where nothing else differs. Two validation settings at one (phi, mu,
+// dt, iterations), e.g. "save_interval=0" and "intruder_spin=free", would otherwise print as
+// identical rows.
 std::vector<std::string> PointDifferences(const std::vector<nlohmann::json>& points,
                                           const std::vector<std::string>& shown);
 
