@@ -305,8 +305,9 @@ def claim_transition(s):
                  for x, y in ((b, a), (c, b))]
         parts.append(f"{name.replace('_', ' ')}: x{fmt(steps[0][0], 2)} from 0.36 to 0.1 ({fmt(steps[0][1], 2)} combined "
                      f"errors), x{fmt(steps[1][0], 2)} from 0.1 to 0.02 ({fmt(steps[1][1], 2)})")
-        steep.append(compare(c.values[name], c.errors[name], b.values[name], b.errors[name]) == 1
-                     and abs(compare(b.values[name], b.errors[name], a.values[name], a.errors[name])) == 0)
+        # compare's rule on the separations just taken: a rise beyond Z below 0.1, none above
+        # (NaN, no error, counts as none, as in compare).
+        steep.append(steps[1][1] > Z and not abs(steps[0][1]) > Z)
     verdict = "reproduced" if all(steep) else "inconclusive"
     return verdict, "; ".join(parts), "little change above 0.1, a rise beyond the errors below it"
 
