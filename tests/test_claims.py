@@ -203,3 +203,20 @@ def test_the_frictionless_reading_that_flows_matches_better(tmp_path):
     stuck = tmp_path / "mu_s0.h5"        # a reading under which the intruder sticks at every phi
     write_sweep(stuck, 0.0, [50] * 5, [1e-5] * 5, [20] * 5, [30] * 5, [False] * 5, [100.0] * 5, mu_s=0.0)
     assert verdicts(paths + [str(stuck)])[19] == "mu_s_pb 1.0 matches better"
+
+
+@pytest.mark.integration
+def test_the_mean_force_on_one_base_is_judged_only_against_the_paper(tmp_path):
+    """Claim 7 with the frictional phi sweep alone: a force rising with phi cannot be reproduced
+    yet (the frictionless base is missing), a falling one is against the paper already."""
+    def frictional(name, forces):
+        path = tmp_path / name
+        write_sweep(path, 0.36, forces, [1e-4] * 5, [15] * 5, [25] * 5, [False] * 5, [100.0] * 5)
+        return [str(path)]
+    claims = {c.number: c for c in evaluate(read_sweeps(frictional("rising.h5", [20, 40, 60, 80, 200])))}
+    assert claims[7].verdict == "inconclusive" and "frictional" in claims[7].measured
+    assert verdicts(frictional("falling.h5", [200, 80, 60, 40, 20]))[7] == "not reproduced"
+    two = tmp_path / "two.h5"
+    write_sweep(two, 0.36, [150, 200], [1e-4] * 2, [15, 15], [22, 28], [False, False], [80.0, 130.0],
+                phis=[0.7513, 0.7724])
+    assert verdicts([str(two)])[7] == "no data"

@@ -170,9 +170,17 @@ def trend(points, name):
 
 def claim_mean_force(s):
     fr, fl = s.curve(mu_d=FRICTIONAL, mu_s=1.0), s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
-    if len(fr) < 3 or len(fl) < 3:
-        return "no data", "", "fewer than 3 phi on a base"
-    (a, ea), (b, eb) = trend(fr, "mean_force"), trend(fl, "mean_force")
+    if len(fr) < 3:
+        return "no data", "", f"{len(fr)} frictional phi stored; 3 needed"
+    a, ea = trend(fr, "mean_force")
+    if len(fl) < 3:
+        # One base's trend already says something: a frictional force that falls with phi is
+        # against the paper whatever the other base does.
+        measured = f"slope against phi (m g per unit phi): frictional {with_error(a, ea)}"
+        if a < -Z * ea:
+            return "not reproduced", measured, "falls with phi on the frictional base"
+        return "inconclusive", measured, f"{len(fl)} frictionless phi stored; 3 needed"
+    b, eb = trend(fl, "mean_force")
     shared = [(p, q) for p in fr for q in fl if math.isclose(p.phi, q.phi)]
     higher = [compare(p.values["mean_force"], p.errors["mean_force"], q.values["mean_force"], q.errors["mean_force"])
               for p, q in shared]
