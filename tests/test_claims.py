@@ -10,7 +10,7 @@ import pytest
 from conftest import ROOT, launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, write_campaign, write_run
 from stickslip_plots.claims.points import read_sweeps, seed_error
-from stickslip_plots.claims.rules import evaluate, velocity_mode, weighted_slope
+from stickslip_plots.claims.rules import evaluate, log_trend, velocity_mode, weighted_slope
 
 DRIVE = CONSTANTS["drive_omega"]
 PHIS = [0.648, 0.6691, 0.6899, 0.7104, 0.7724]
@@ -72,6 +72,19 @@ def test_velocity_mode_is_read_in_drive_units():
 def test_weighted_slope_of_a_line_is_exact():
     slope, se = weighted_slope([0, 1, 2, 3], [1, 3, 5, 7], [1, 1, 1, 1])
     assert slope == pytest.approx(2.0) and se == pytest.approx(1 / np.sqrt(5.0))
+
+
+def test_a_trend_is_fitted_in_logs_with_relative_errors():
+    """A force growing as exp(40 phi) with a 50% error on every point has slope 40 in ln F, and
+    every point weighs alike (a linear fit would follow the small forces); a zero is dropped."""
+    class P:
+        def __init__(self, phi, force):
+            self.phi, self.values, self.errors = phi, {"mean_force": force}, {"mean_force": 0.5 * force}
+    phis = [0.70, 0.72, 0.74, 0.76]
+    points = [P(phi, 3.0 * np.exp(40 * phi)) for phi in phis] + [P(0.78, 0.0)]
+    slope, se = log_trend(points, "mean_force")
+    assert slope == pytest.approx(40.0)
+    assert se == pytest.approx(0.5 / np.sqrt(np.sum((np.array(phis) - np.mean(phis)) ** 2)))
 
 
 @pytest.mark.integration

@@ -163,29 +163,34 @@ def claim_force_pdf_frictionless(s):
     return verdict, measured, f"{n} of {len(points)} phi peak in the first two force bins"
 
 
-def trend(points, name):
-    return weighted_slope([p.phi for p in points], [p.values[name] for p in points],
-                          [p.errors[name] for p in points])
+def log_trend(points, name, key="phi"):
+    """The weighted slope of ln(value) against key, and its error. In logs, because a point's
+    error is mostly relative (the packing spread): a linear fit would weigh the small values
+    most, and one jammed run would set the trend."""
+    points = [p for p in points if p.values[name] > 0]
+    v = np.array([p.values[name] for p in points])
+    return weighted_slope([getattr(p, key) for p in points], np.log(v),
+                          np.array([p.errors[name] for p in points]) / v)
 
 
 def claim_mean_force(s):
     fr, fl = s.curve(mu_d=FRICTIONAL, mu_s=1.0), s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
     if len(fr) < 3:
         return "no data", "", f"{len(fr)} frictional phi stored; 3 needed"
-    a, ea = trend(fr, "mean_force")
+    a, ea = log_trend(fr, "mean_force")
     if len(fl) < 3:
         # One base's trend already says something: a frictional force that falls with phi is
         # against the paper whatever the other base does.
-        measured = f"slope against phi (m g per unit phi): frictional {with_error(a, ea)}"
+        measured = f"slope of ln F against phi: frictional {with_error(a, ea)}"
         if a < -Z * ea:
             return "not reproduced", measured, "falls with phi on the frictional base"
         return "inconclusive", measured, f"{len(fl)} frictionless phi stored; 3 needed"
-    b, eb = trend(fl, "mean_force")
+    b, eb = log_trend(fl, "mean_force")
     shared = [(p, q) for p in fr for q in fl if math.isclose(p.phi, q.phi)]
     higher = [compare(p.values["mean_force"], p.errors["mean_force"], q.values["mean_force"], q.errors["mean_force"])
               for p, q in shared]
     ratio = ", ".join(f"{p.phi:g}: {fmt(p.values['mean_force'] / q.values['mean_force'], 2)}" for p, q in shared)
-    measured = (f"slope against phi (m g per unit phi): frictional {with_error(a, ea)}, frictionless {with_error(b, eb)}; "
+    measured = (f"slope of ln F against phi: frictional {with_error(a, ea)}, frictionless {with_error(b, eb)}; "
                 f"frictional / frictionless: {ratio}")
     grows = a > Z * ea and b > Z * eb
     if grows and shared and all(h == 1 for h in higher):
@@ -204,14 +209,13 @@ def claim_creep(s):
     fl = [p for p in s.curve(mu_d=FRICTIONLESS, mu_s=1.0) if p.sticks > 0]
     if len(fr) < 3:
         return "no data", "", f"{len(fr)} frictional phi with 20 sticks or more; 3 needed"
-    slope, se = trend(fr, "creep_velocity")
-    mean = float(np.mean([p.values["creep_velocity"] for p in fr]))
+    slope, se = log_trend(fr, "creep_velocity")
     span = fr[-1].phi - fr[0].phi
     shared = [(q, p) for q in fl for p in fr if math.isclose(p.phi, q.phi)]
     larger = [compare(q.values["creep_velocity"], q.errors["creep_velocity"],
                       p.values["creep_velocity"], p.errors["creep_velocity"]) for q, p in shared]
-    measured = (f"frictional: change over phi {fmt(fr[0].phi)}-{fmt(fr[-1].phi)} {with_error(slope * span / mean, se * span / mean)} "
-                f"of the mean creep {fmt(mean)}; frictionless / frictional at "
+    measured = (f"frictional: ln creep changes by {with_error(slope * span, se * span)} over phi {fmt(fr[0].phi)}-{fmt(fr[-1].phi)}; "
+                f"frictionless / frictional at "
                 + (", ".join(f"{q.phi:g}: {fmt(q.values['creep_velocity'] / p.values['creep_velocity'], 2)}"
                              for q, p in shared) or "no phi with sticks on both"))
     flat = abs(slope) <= Z * se
@@ -260,14 +264,10 @@ def mu_d_curve(s):
 
 
 def claim_large_forces_mu_d(s):
-    # A trend over every point in 0.1-0.36, not its two ends: the weighted slope of ln p90
-    # against mu_d_pb (positive where large forces grow less likely as mu_d_pb falls). In logs,
-    # because the p90's error is mostly relative (the packing spread): a linear fit would weigh
-    # the small values most.
+    # A trend over every point in 0.1-0.36, not its two ends: the slope of ln p90 against
+    # mu_d_pb (positive where large forces grow less likely as mu_d_pb falls).
     points = [p for p in mu_d_curve(s) if p.mu_d >= 0.1 - 1e-9 and p.values["force_p90"] > 0]
-    p90 = np.array([p.values["force_p90"] for p in points])
-    slope, se = weighted_slope([p.mu_d for p in points], np.log(p90),
-                               [p.errors["force_p90"] for p in points] / p90)
+    slope, se = log_trend(points, "force_p90", key="mu_d")
     if not math.isfinite(slope):
         return "no data", "", "fewer than 3 mu_d_pb in 0.1-0.36 with an error on their p90"
     measured = ("p90 of the force (m g): "
