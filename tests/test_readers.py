@@ -148,15 +148,16 @@ def test_l1_distance_and_its_seed_to_seed_spread():
 
 def test_a_curve_holds_points_sharing_every_other_key(tmp_path):
     jobs = [job(phi=phi, velocity_iterations=vi, n_large=int(phi * 100))
-            for phi in (0.70, 0.75) for vi in (5, 100)]
+            for phi in (0.70, 0.75) for vi in (5, 100)] + [job(phi=0.80, velocity_iterations=5, steps=50000)]
     with new_file(tmp_path / "a.h5") as h5:
         for x in jobs:
             write_run(h5, x, **analysed(10.0, [1, 0, 0, 0]))
     with h5py.File(tmp_path / "a.h5", "r") as h5:
         points = read_points(h5, read_runs(h5))
     found = curves(points, "phi")
-    # Two curves, one per method; the grain counts, which follow phi, do not split them.
-    assert sorted(len(c.points) for c in found) == [2, 2]
+    # Two curves, one per method; neither the grain counts, which follow phi, nor a longer run
+    # splits them.
+    assert sorted(len(c.points) for c in found) == [2, 3]
     assert varying_keys(found) == ["velocity_iterations"]
 
 

@@ -1,6 +1,7 @@
 """Which points make a curve: those sharing every job key but the swept one.
 
-The grain counts n_large, n_small follow phi, so they are not held fixed along a curve."""
+The grain counts n_large, n_small follow phi, and steps is how long a point was measured, not
+what (the densest phi runs longer to count its sticks), so none of them is held fixed."""
 
 import json
 from dataclasses import dataclass
@@ -8,7 +9,7 @@ from dataclasses import dataclass
 from . import note
 
 PHYSICS = ("phi", "mu_d_pb", "mu_s_pb")
-FOLLOW_PHI = ("n_large", "n_small")
+NOT_FIXED = ("n_large", "n_small", "steps")
 SYMBOL = {"phi": r"$\phi$", "mu_d_pb": r"$\mu_{\rm d}^{\rm pb}$",
           "mu_s_pb": r"$\mu_{\rm s}^{\rm pb}$"}
 FILE_NAME = {"phi": "phi", "mu_d_pb": "mu_d", "mu_s_pb": "mu_s"}
@@ -31,7 +32,7 @@ def curves(points, swept):
     """Groups of points sharing everything but `swept`, each with >= 2 values of it."""
     groups = {}
     for point in points:
-        fixed = {k: v for k, v in point.job.items() if k != swept and k not in FOLLOW_PHI}
+        fixed = {k: v for k, v in point.job.items() if k != swept and k not in NOT_FIXED}
         key = json.dumps(fixed, sort_keys=True)
         groups.setdefault(key, Curve(fixed, [])).points.append(point)
     out = []
