@@ -233,3 +233,54 @@ def test_the_mean_force_on_one_base_is_judged_only_against_the_paper(tmp_path):
     write_sweep(two, 0.36, [150, 200], [1e-4] * 2, [15, 15], [22, 28], [False, False], [80.0, 130.0],
                 phis=[0.7513, 0.7724])
     assert verdicts([str(two)])[7] == "no data"
+
+
+MU_S = [0.36, 0.55, 0.7, 1.0]
+
+
+def mu_s_sweep(tmp_path, forces):
+    """A mu_s sweep at phi 0.7724, one archive per mu_s_pb: on the frictional base (25 sticks)
+    the given mean forces, on the frictionless one (3 sticks, so no creep or waiting trend) a
+    tenth of them; the force p90 is twice the mean."""
+    paths = []
+    for mu_s, force in zip(MU_S, forces):
+        path = tmp_path / f"mu_s{mu_s}.h5"
+        write_sweep(path, [0.0, 0.36], [0.1 * force, force], [3e-4, 1e-4], [np.nan, 15], [3, 25],
+                    [True, False], [2.0, 100.0], mu_s=mu_s, phis=[0.7724])
+        paths.append(str(path))
+    return paths
+
+
+SPREAD_50 = {"mean_force": 0.5, "force_p90": 0.5, "creep_velocity": 0.5, "waiting_time": 0.5}
+
+
+@pytest.mark.integration
+def test_a_marginal_mu_s_needs_its_effect_bounded_not_just_unseen(tmp_path):
+    """Claim 15: flat values with 2-5% errors bound the change far under a factor 2 (reproduced);
+    the same values at the 50% packing spread of one seed leave it unbounded (inconclusive); a
+    force that triples over the range changes beyond its errors (not reproduced)."""
+    (tmp_path / "flat").mkdir(), (tmp_path / "rising").mkdir()
+    flat = mu_s_sweep(tmp_path / "flat", [100.0] * 4)
+    assert verdicts(flat)[15] == "reproduced"
+    assert verdicts(flat, SPREAD_50)[15] == "inconclusive"
+    assert verdicts(mu_s_sweep(tmp_path / "rising", [100.0, 150.0, 200.0, 300.0]))[15] == "not reproduced"
+
+
+@pytest.mark.integration
+def test_strong_forces_follow_the_p90_trend_over_mu_s_on_both_bases(tmp_path):
+    """Claim 17 on the slope of ln p90 over every mu_s_pb: rising on both bases beyond a 10%
+    spread is the paper's; falling is against it; with one base missing it cannot be reproduced."""
+    spread = {"force_p90": 0.1}
+    (tmp_path / "up").mkdir(), (tmp_path / "down").mkdir()
+    up = mu_s_sweep(tmp_path / "up", [100.0, 150.0, 200.0, 300.0])
+    assert verdicts(up, spread)[17] == "reproduced"
+    assert verdicts(mu_s_sweep(tmp_path / "down", [300.0, 200.0, 150.0, 100.0]), spread)[17] == "not reproduced"
+    assert verdicts(up[:2], spread)[17] == "no data"          # 2 mu_s_pb: no trend
+
+
+@pytest.mark.integration
+def test_a_flat_creep_within_wide_errors_does_not_reproduce_claim_8(tmp_path):
+    """Claim 8 asks for the creep bounded, not merely within its errors: at a 100% spread per
+    point a flat creep is inconclusive."""
+    v = verdicts(paper_like(tmp_path), {"creep_velocity": 1.0})
+    assert v[8] == "inconclusive"

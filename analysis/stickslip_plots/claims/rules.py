@@ -3,10 +3,12 @@
 Verdicts: "reproduced", "not reproduced", "inconclusive" (noise could flip it, or the points
 are too few), "no data". A difference counts only beyond 1.645 of its error (one-sided 95%); the
 errors are those of claims/points.py (a point's own, or the packing-to-packing spread the
-validation measured over the root of its seeds, whichever is larger). The PDFs' shapes have no
-error bar: a shape claim is read from the mode (the bin of highest density), and is reproduced
-only where the mode is unambiguous: at zero (below a third of the drive speed) or at the drive
-speed (within half of it either side), and for the force, near zero meaning the first two bins."""
+validation measured over the root of its seeds, whichever is larger). A claim of no effect
+(claims 8 and 15) needs more than no difference: the effect's 90% interval must stay under a
+factor of 2 (`flatness`). The PDFs' shapes have no error bar: a shape claim is read from the
+mode (the bin of highest density), and is reproduced only where the mode is unambiguous: at
+zero (below a third of the drive speed) or at the drive speed (within half of it either side),
+and for the force, near zero meaning the first two bins."""
 
 import math
 from dataclasses import dataclass
@@ -173,6 +175,23 @@ def log_trend(points, name, key="phi"):
                           np.array([p.errors[name] for p in points]) / v)
 
 
+# A claim of no effect ("independent of phi", "a marginal role") is reproduced only where the
+# data bound the effect, not merely where they fail to show one: the change of ln(value) over
+# the range, plus Z of its error (the 90% interval's far end), stays under a factor FLAT_FACTOR.
+FLAT_FACTOR = 2.0
+
+
+def flatness(slope, se, span):
+    """'changes' (beyond Z errors), 'flat' (bounded under FLAT_FACTOR), 'unbounded' (within its
+    errors, which reach past FLAT_FACTOR), or 'unknown' (no trend)."""
+    change, error = abs(slope * span), se * span
+    if not (math.isfinite(change) and math.isfinite(error)):
+        return "unknown"
+    if change > Z * error:
+        return "changes"
+    return "flat" if change + Z * error < math.log(FLAT_FACTOR) else "unbounded"
+
+
 def claim_mean_force(s):
     fr, fl = s.curve(mu_d=FRICTIONAL, mu_s=1.0), s.curve(mu_d=FRICTIONLESS, mu_s=1.0)
     if len(fr) < 3:
@@ -218,9 +237,12 @@ def claim_creep(s):
                 f"frictionless / frictional at "
                 + (", ".join(f"{q.phi:g}: {fmt(q.values['creep_velocity'] / p.values['creep_velocity'], 2)}"
                              for q, p in shared) or "no phi with sticks on both"))
-    flat = abs(slope) <= Z * se
-    if not flat:
+    flat = flatness(slope, se, span)
+    if flat == "changes":
         return "not reproduced", measured, "the frictional creep changes with phi beyond its error"
+    if flat != "flat":
+        return "inconclusive", measured, (f"the frictional creep is flat within its error, which does not bound "
+                                          f"the change under a factor {FLAT_FACTOR:g}")
     if shared and all(l == 1 for l in larger):
         return "reproduced", measured, "flat within its error on the frictional base; larger on the frictionless one"
     return "inconclusive", measured, "flat within its error; the frictionless comparison is missing or within errors"
@@ -325,19 +347,27 @@ def mu_s_curves(s):
 
 
 def claim_mu_s_marginal(s):
-    curves = mu_s_curves(s)
-    if any(len(c) < 2 for c in curves.values()):
-        return "no data", "", "fewer than 2 mu_s_pb at a mu_d_pb"
-    parts, changed = [], 0
-    for mu_d, points in curves.items():
-        lo, hi = points[0], points[-1]
+    # The trend of ln(value) over every stored mu_s_pb, not its two ends; creep and waiting time
+    # only from points with the paper's 20 sticks (at mu_d_pb 0 the paper's own have fewer).
+    parts, kinds = [], []
+    for mu_d, points in mu_s_curves(s).items():
         for name in ("mean_force", "creep_velocity", "waiting_time"):
-            c = compare(hi.values[name], hi.errors[name], lo.values[name], lo.errors[name])
-            changed += c != 0
-            parts.append(f"mu_d {mu_d:g} {name.replace('_', ' ')} {with_error(lo.values[name], lo.errors[name])} -> "
-                         f"{with_error(hi.values[name], hi.errors[name])}")
-    verdict = "reproduced" if changed == 0 else "not reproduced"
-    return verdict, "; ".join(parts), f"{changed} of 6 change beyond their errors from the lowest mu_s_pb to 1.0"
+            used = points if name == "mean_force" else with_sticks(points)
+            slope, se = log_trend(used, name, key="mu_s")
+            if not math.isfinite(slope):
+                continue
+            span = used[-1].mu_s - used[0].mu_s
+            kinds.append(flatness(slope, se, span))
+            parts.append(f"mu_d {mu_d:g} {name.replace('_', ' ')}: ln changes by {with_error(slope * span, se * span)} "
+                         f"over mu_s_pb {used[0].mu_s:g}-{used[-1].mu_s:g} ({len(used)} points)")
+    if not kinds:
+        return "no data", "", "fewer than 3 mu_s_pb with a value and an error at either mu_d_pb"
+    changed = kinds.count("changes")
+    why = (f"{changed} of {len(kinds)} trends change beyond their errors, {kinds.count('flat')} are bounded under "
+           f"a factor {FLAT_FACTOR:g} over the range")
+    if changed:
+        return "not reproduced", "; ".join(parts), why
+    return ("reproduced" if all(k == "flat" for k in kinds) else "inconclusive"), "; ".join(parts), why
 
 
 def claim_force_spread_mu_s(s):
@@ -362,17 +392,18 @@ def claim_force_spread_mu_s(s):
 def claim_strong_forces_mu_s(s):
     parts, verdicts = [], []
     for mu_d, points in mu_s_curves(s).items():
-        if len(points) < 2:
+        slope, se = log_trend(points, "force_p90", key="mu_s")
+        if not math.isfinite(slope):
             continue
-        lo, hi = points[0], points[-1]
-        verdicts.append(compare(hi.values["force_p90"], hi.errors["force_p90"], lo.values["force_p90"], lo.errors["force_p90"]))
+        verdicts.append(1 if slope > Z * se else (-1 if slope < -Z * se else 0))
         parts.append(f"mu_d {mu_d:g}: p90 " + ", ".join(f"{p.mu_s:g}: {fmt(p.values['force_p90'])}" for p in points)
+                     + f", slope of ln p90 {with_error(slope, se)} per unit mu_s_pb"
                      + "; velocity mode / drive " + modes_text(points, s.drive_omega, "mu_s"))
     if not verdicts:
-        return "no data", "", "fewer than 2 mu_s_pb at both mu_d_pb"
-    verdict = ("reproduced" if all(v == 1 for v in verdicts) else
+        return "no data", "", "fewer than 3 mu_s_pb with a p90 error at either mu_d_pb"
+    verdict = ("reproduced" if len(verdicts) == 2 and all(v == 1 for v in verdicts) else
                "not reproduced" if any(v == -1 for v in verdicts) else "inconclusive")
-    return verdict, "; ".join(parts), "p90 at mu_s_pb 1.0 against the lowest, beyond their errors"
+    return verdict, "; ".join(parts), f"the slope of ln p90 over mu_s_pb on {len(verdicts)} of 2 bases, beyond {Z} of its error"
 
 
 def claim_events(s):
