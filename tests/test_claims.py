@@ -279,6 +279,16 @@ def test_strong_forces_follow_the_p90_trend_over_mu_s_on_both_bases(tmp_path):
 
 
 @pytest.mark.integration
+def test_a_regime_that_changes_with_mu_s_breaks_claim_17(tmp_path):
+    """The paper's main peaks stay where they are over mu_s_pb: a frictional base whose intruder
+    flows at the lowest mu_s_pb and sticks above it is against claim 17, however the p90 runs."""
+    paths = mu_s_sweep(tmp_path, [100.0, 150.0, 200.0, 300.0])
+    write_sweep(paths[0], [0.0, 0.36], [10.0, 100.0], [3e-4, 1e-4], [np.nan, 15], [3, 25], [True, True],
+                [2.0, 100.0], mu_s=MU_S[0], phis=[0.7724])
+    assert verdicts(paths, {"force_p90": 0.1})[17] == "not reproduced"
+
+
+@pytest.mark.integration
 def test_a_flat_creep_within_wide_errors_does_not_reproduce_claim_8(tmp_path):
     """Claim 8 asks for the creep bounded, not merely within its errors: at a 100% spread per
     point a flat creep is inconclusive."""

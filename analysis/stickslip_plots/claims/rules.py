@@ -390,20 +390,26 @@ def claim_force_spread_mu_s(s):
 
 
 def claim_strong_forces_mu_s(s):
-    parts, verdicts = [], []
+    # Both halves of the paper's sentence: strong forces grow with mu_s_pb on both bases, and
+    # "the main peaks in the force and velocity distributions remain unaltered" (each base keeps
+    # one velocity-mode class, zero or the drive speed, over its mu_s_pb).
+    parts, verdicts, kept = [], [], []
     for mu_d, points in mu_s_curves(s).items():
         slope, se = log_trend(points, "force_p90", key="mu_s")
         if not math.isfinite(slope):
             continue
         verdicts.append(1 if slope > Z * se else (-1 if slope < -Z * se else 0))
+        kept.append(len({velocity_mode(p, s.drive_omega)[1] for p in points}) == 1)
         parts.append(f"mu_d {mu_d:g}: p90 " + ", ".join(f"{p.mu_s:g}: {fmt(p.values['force_p90'])}" for p in points)
                      + f", slope of ln p90 {with_error(slope, se)} per unit mu_s_pb"
                      + "; velocity mode / drive " + modes_text(points, s.drive_omega, "mu_s"))
     if not verdicts:
         return "no data", "", "fewer than 3 mu_s_pb with a p90 error at either mu_d_pb"
-    verdict = ("reproduced" if len(verdicts) == 2 and all(v == 1 for v in verdicts) else
-               "not reproduced" if any(v == -1 for v in verdicts) else "inconclusive")
-    return verdict, "; ".join(parts), f"the slope of ln p90 over mu_s_pb on {len(verdicts)} of 2 bases, beyond {Z} of its error"
+    why = (f"the slope of ln p90 over mu_s_pb on {len(verdicts)} of 2 bases, beyond {Z} of its error; "
+           f"the velocity mode's class kept on {sum(kept)} of {len(kept)}")
+    if any(v == -1 for v in verdicts) or not all(kept):
+        return "not reproduced", "; ".join(parts), why
+    return ("reproduced" if len(verdicts) == 2 and all(v == 1 for v in verdicts) else "inconclusive"), "; ".join(parts), why
 
 
 def claim_events(s):
