@@ -242,6 +242,7 @@ def mu_s_sweep(tmp_path, forces):
     """A mu_s sweep at phi 0.7724, one archive per mu_s_pb: on the frictional base (25 sticks)
     the given mean forces, on the frictionless one (3 sticks, so no creep or waiting trend) a
     tenth of them; the force p90 is twice the mean."""
+    tmp_path.mkdir(exist_ok=True)
     paths = []
     for mu_s, force in zip(MU_S, forces):
         path = tmp_path / f"mu_s{mu_s}.h5"
@@ -259,7 +260,6 @@ def test_a_marginal_mu_s_needs_its_effect_bounded_not_just_unseen(tmp_path):
     """Claim 15: flat values with 2-5% errors bound the change far under a factor 2 (reproduced);
     the same values at the 50% packing spread of one seed leave it unbounded (inconclusive); a
     force that triples over the range changes beyond its errors (not reproduced)."""
-    (tmp_path / "flat").mkdir(), (tmp_path / "rising").mkdir()
     flat = mu_s_sweep(tmp_path / "flat", [100.0] * 4)
     assert verdicts(flat)[15] == "reproduced"
     assert verdicts(flat, SPREAD_50)[15] == "inconclusive"
@@ -271,7 +271,6 @@ def test_strong_forces_follow_the_p90_trend_over_mu_s_on_both_bases(tmp_path):
     """Claim 17 on the slope of ln p90 over every mu_s_pb: rising on both bases beyond a 10%
     spread is the paper's; falling is against it; with one base missing it cannot be reproduced."""
     spread = {"force_p90": 0.1}
-    (tmp_path / "up").mkdir(), (tmp_path / "down").mkdir()
     up = mu_s_sweep(tmp_path / "up", [100.0, 150.0, 200.0, 300.0])
     assert verdicts(up, spread)[17] == "reproduced"
     assert verdicts(mu_s_sweep(tmp_path / "down", [300.0, 200.0, 150.0, 100.0]), spread)[17] == "not reproduced"
