@@ -79,6 +79,11 @@ def weighted_slope(x, y, e):
     return slope, float(1.0 / math.sqrt(sxx))
 
 
+def trend_sign(slope, se):
+    """+1 for a slope above zero beyond Z of its error, -1 below, 0 otherwise."""
+    return 1 if slope > Z * se else (-1 if slope < -Z * se else 0)
+
+
 def modes_text(points, drive, key="phi"):
     return ", ".join(f"{getattr(p, key):g}: {fmt(velocity_mode(p, drive)[0], 2)}" for p in points)
 
@@ -295,7 +300,7 @@ def claim_large_forces_mu_d(s):
     measured = ("p90 of the force (m g): "
                 + ", ".join(f"{p.mu_d:g}: {with_error(p.values['force_p90'], p.errors['force_p90'])}" for p in points)
                 + f"; slope of ln p90 {with_error(slope, se)} per unit mu_d_pb")
-    c = 1 if slope > Z * se else (-1 if slope < -Z * se else 0)
+    c = trend_sign(slope, se)
     return {1: "reproduced", -1: "not reproduced", 0: "inconclusive"}[c], measured, \
         f"the slope over {len(points)} points, beyond {Z} of its error"
 
@@ -398,7 +403,7 @@ def claim_strong_forces_mu_s(s):
         slope, se = log_trend(points, "force_p90", key="mu_s")
         if not math.isfinite(slope):
             continue
-        verdicts.append(1 if slope > Z * se else (-1 if slope < -Z * se else 0))
+        verdicts.append(trend_sign(slope, se))
         kept.append(len({velocity_mode(p, s.drive_omega)[1] for p in points}) == 1)
         parts.append(f"mu_d {mu_d:g}: p90 " + ", ".join(f"{p.mu_s:g}: {fmt(p.values['force_p90'])}" for p in points)
                      + f", slope of ln p90 {with_error(slope, se)} per unit mu_s_pb"
