@@ -446,7 +446,9 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
   const std::map<std::string, std::size_t> jobs = {
       {"phi_frictional", 14 * 3},
       {"phi_frictional_reduced", 8 + 2 * 3},  // seeds 2-4 at 0.648 and 0.6691
-      {"phi_frictionless", 14 * 3}, {"phi_frictionless_reduced", 8}, {"phi_frictionless_mu_s0", 3},
+      {"phi_frictionless", 14 * 3},
+      {"phi_frictionless_reduced", 8 + 3},  // seeds 2-4 at 0.7724
+      {"phi_frictionless_mu_s0", 3},
       {"mu_d", 14 * 3},           {"mu_d_reduced", 8 + 2 * 2},  // seeds 2 and 3 at 0.02 and 0.05
       {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
       {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420},

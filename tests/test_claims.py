@@ -188,6 +188,29 @@ def test_packing_spread_pools_the_reference_and_the_default_only(tmp_path):
 
 
 @pytest.mark.integration
+def test_the_frictionless_base_takes_its_own_spread_where_it_has_seeds(tmp_path):
+    """Seeds 2-4 beside seed 1 at phi 0.7724 on mu_d_pb 0 (mean forces 20, 16, 24, 20: relative
+    residuals 0, -0.2, 0.2, 0 over 3 degrees of freedom) set the floor of every frictionless
+    point; the frictional base keeps the validation's; a lone seed per point measures nothing."""
+    (frictional, frictionless) = paper_like(tmp_path)
+    seeded = tmp_path / "fl_seeds.h5"
+    phis = PHIS + [0.7724] * 3
+    write_sweep(seeded, 0.0, [5, 6, 7, 8, 20, 16, 24, 20], [5e-4] * 8, [np.nan] * 8, [0] * 8, [True] * 8,
+                [2.0] * 8, phis=phis, seeds=[1] * 5 + [2, 3, 4])
+    validation = {"mean_force": 0.5}
+    sweeps = read_sweeps([frictional, str(seeded)], validation)
+    assert sweeps.frictionless_spread["mean_force"] == pytest.approx(np.sqrt(0.08 / 3))
+    assert sweeps.frictionless_seeds == [(0.7724, 1.0, 4)]
+    lone = sweeps.points[(0.648, 0.0, 1.0)]
+    assert lone.errors["mean_force"] == pytest.approx(np.sqrt(0.08 / 3) * 5)
+    assert sweeps.points[(0.648, 0.36, 1.0)].errors["mean_force"] == pytest.approx(0.5 * 20)
+    assert not read_sweeps([frictional, frictionless], validation).frictionless_spread
+    r = run([launcher("claims"), frictional, str(seeded), "-o", str(tmp_path / "out")])
+    assert r.returncode == 0, r.stderr
+    assert "(phi 0.7724, mu_s_pb 1, 4 seeds; relative: mean force 16%" in (tmp_path / "out" / "claims.md").read_text()
+
+
+@pytest.mark.integration
 def test_claims_takes_the_spread_from_json_and_refuses_a_bad_one(tmp_path):
     paths = paper_like(tmp_path)
     good = tmp_path / "spread.json"

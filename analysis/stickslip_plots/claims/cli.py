@@ -3,7 +3,8 @@
 The paper's claims (Carlevaro et al. 2020, Secs. IV-V), each measured on the points of the
 given campaign archives and judged by a stated rule (stickslip_plots/claims/rules.py). Writes
 claims.md into OUTDIR and prints its path. With --validation, a one-seed point's error bar is at
-least the packing-to-packing spread that the validation's reference and default runs show."""
+least the packing-to-packing spread that the validation's reference and default runs show; on
+the frictionless base, where the archives hold points of 3 seeds or more, that base's own."""
 
 import argparse
 import json
@@ -24,6 +25,8 @@ def write_claims(path, claims, sweeps, sources):
     for c in claims:
         counts[c.verdict] = counts.get(c.verdict, 0) + 1
     spread = ", ".join(f"{NAMES[k]} {100 * v:.0f}%" for k, v in sweeps.spread.items())
+    frictionless = ", ".join(f"{NAMES[k]} {100 * v:.0f}%" for k, v in sweeps.frictionless_spread.items())
+    where = ", ".join(f"phi {phi:g}, mu_s_pb {mu_s:g}, {n} seeds" for phi, mu_s, n in sweeps.frictionless_seeds)
     lines = ["# The paper's claims, measured", "",
              f"From {len(sweeps.points)} points of " + ", ".join(f"`{os.path.basename(s)}`" for s in sources) + ". "
              + ", ".join(f"{n} {v}" for v, n in sorted(counts.items())) + ".", "",
@@ -31,6 +34,8 @@ def write_claims(path, claims, sweeps, sources):
                                f"spread of the validation's reference and default at phi 0.7724, mu_d_pb 0.36 (relative: {spread})."
                                if spread else "each point's own (no --validation: the packing-to-packing "
                                               "spread is not included, and the force percentiles have none)."),
+             *([f"On the frictionless base (mu_d_pb 0) the floor is that base's own spread, pooled over its "
+                f"points of 3 seeds or more ({where}; relative: {frictionless})."] if frictionless else []),
              "A difference counts beyond 1.645 combined errors; the rules are in "
              "`analysis/stickslip_plots/claims/rules.py`.", "",
              "| # | claim | measured | verdict | by the rule |", "|---|---|---|---|---|"]

@@ -11,7 +11,13 @@ out the packing-to-packing spread. The validation measures that spread where it 
 reference and the default on the same 4 packings (phi 0.7724, mu_d_pb 0.36): given it
 (`spread`), a value's error is the larger of its own and that relative spread times the value
 over the square root of its seeds. A point of several seeds has its own seed-to-seed standard
-error, which the floor keeps from being trusted when a few seeds happen to agree."""
+error, which the floor keeps from being trusted when a few seeds happen to agree.
+
+A stick-slip point's spread need not be a flowing intruder's: where the sweeps themselves hold
+frictionless-base points (mu_d_pb 0) of 3 seeds or more, their pooled seed-to-seed spread is
+the floor of every frictionless-base point instead (`frictionless_spread`), statistic by
+statistic; a statistic they leave unmeasured keeps the validation's. (Decided on 2026-12-21,
+before the frictionless phi sweep's results and its seeds 2-4 at phi 0.7724.)"""
 
 import math
 from dataclasses import dataclass, field
@@ -51,6 +57,11 @@ class Sweeps:
     points: dict = field(default_factory=dict)    # physics key -> PhysicsPoint
     drive_omega: float = math.nan                 # rad per sqrt(d/g)
     spread: dict = field(default_factory=dict)    # statistic -> relative seed-to-seed spread
+    frictionless_spread: dict = field(default_factory=dict)   # the same, measured on mu_d_pb 0
+    frictionless_seeds: list = field(default_factory=list)    # (phi, mu_s, seeds) it comes from
+
+    def spread_of(self, mu_d):
+        return {**self.spread, **self.frictionless_spread} if mu_d == 0 else self.spread
 
     def curve(self, **fixed):
         """The points holding `fixed` (phi, mu_d, mu_s), sorted by the one that varies."""
@@ -114,6 +125,14 @@ def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
         if all(job.get(k) == v for k, v in SPREAD_COMMON.items()) and any(
                 all(job.get(k) == v for k, v in m.items()) for m in SPREAD_METHODS):
             groups.append([r for r in point.done_runs if r.stats])
+    return relative_spread(groups)
+
+
+def relative_spread(groups):
+    """{statistic: relative seed-to-seed standard deviation} of groups of runs of one physics
+    and method each: each run's value over its group's mean, the squared residuals pooled over
+    the groups, over n minus the number of groups. A statistic under 2 degrees of freedom is
+    left out."""
     spread = {}
     for name in SCALARS:
         residuals, dof = [], 0
@@ -130,14 +149,17 @@ def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
 
 def read_sweeps(paths, spread=None):
     sweeps = Sweeps(spread=spread or {})
+    kept = {}   # physics key -> (PhysicsPoint without a floor, campaign point, revolution time)
     for path in paths:
         constants, points = read_campaign(path)
         sweeps.drive_omega = constants.drive_omega
         for point in points:
-            p = point_of(point, constants.revolution_time, sweeps.spread)
-            if p is None:
-                continue
-            kept = sweeps.points.get(p.key)
-            if kept is None or p.revolutions > kept.revolutions:
-                sweeps.points[p.key] = p
+            p = point_of(point, constants.revolution_time, {})
+            if p is not None and (p.key not in kept or p.revolutions > kept[p.key][0].revolutions):
+                kept[p.key] = (p, point, constants.revolution_time)
+    seeded = [(p, point) for p, point, _ in kept.values() if p.mu_d == 0 and len(point.done_runs) >= 3]
+    sweeps.frictionless_spread = relative_spread([[r for r in point.done_runs if r.stats] for _, point in seeded])
+    sweeps.frictionless_seeds = sorted((p.phi, p.mu_s, len(point.done_runs)) for p, point in seeded)
+    for key, (p, point, revolution_time) in kept.items():
+        sweeps.points[key] = point_of(point, revolution_time, sweeps.spread_of(p.mu_d))
     return sweeps
