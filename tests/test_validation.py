@@ -3,11 +3,15 @@ and analysis/validation end to end on a synthetic validation campaign."""
 
 import csv
 import math
+import os
+import signal
+import subprocess
+import time
 
 import numpy as np
 import pytest
 
-from conftest import launcher, run
+from conftest import ROOT, launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, png_ok, write_campaign, write_run
 from stickslip_plots.method.settings import PAPER_METHOD
 from stickslip_plots.stats.pdf import Pdf, merge_band
@@ -17,6 +21,7 @@ from stickslip_plots.validation.equivalence import (Deviation, paired_scalar, po
                                                    t95)
 
 EDGES = np.linspace(0.0, 1.0, 11)
+REBUILD = os.path.join(ROOT, "analysis/results/validation/rebuild.sh")
 
 
 def pdf(weights):
@@ -222,3 +227,68 @@ def test_validation_refuses_an_archive_without_a_reference(tmp_path):
     r = run([launcher("validation"), str(archive), "-o", str(tmp_path / "o"),
              "--reference", '{"velocity_iterations": 5}'])
     assert r.returncode == 0, r.stderr
+
+
+def fake_stickslip(tmp_path, fail_stage="", seconds=0.5):
+    """A stand-in for the binary under cluster/run-campaign: its dry run plans one job to run,
+    its campaign logs when it starts and ends (or is asked to stop: exit 3) to tmp_path/log."""
+    log = tmp_path / "log"
+    fake = tmp_path / "stickslip"
+    fake.write_text(f"""#!/bin/bash
+sweep=$(basename "$2" .json) archive=$(basename "$4" .h5)
+if [[ ${{5:-}} == --dry-run ]]; then echo "0123456789abcdef  0.7724  to run"; exit 0; fi
+echo "start $archive $sweep $(date +%s.%N)" >> {log}
+trap 'echo "stop $archive $sweep $(date +%s.%N)" >> {log}; exit 3' USR1
+sleep {seconds} & wait $!
+echo "end $archive $sweep $(date +%s.%N)" >> {log}
+[[ $sweep == "{fail_stage}" ]] && exit 3
+exit 0
+""")
+    fake.chmod(0o755)
+    return dict(os.environ, STICKSLIP_BIN=str(fake)), log
+
+
+def read_log(log):
+    return [line.split() for line in log.read_text().splitlines()] if log.exists() else []
+
+
+@pytest.mark.integration
+def test_rebuild_runs_two_lanes_and_never_two_campaigns_on_one_archive(tmp_path):
+    """Two lanes of one rank each take the archives in turn: every stage runs once, stages 1a
+    and 1 (one archive) in order, both lanes at once; the last stage's stop (exit 3) ends the
+    command before it draws anything."""
+    env, log = fake_stickslip(tmp_path, fail_stage="validation_stage1")
+    r = run([REBUILD, str(tmp_path / "campaigns"), "2", "2"], env=env)
+    assert r.returncode == 3, r.stderr
+    events = read_log(log)
+    starts = [(e[1], e[2]) for e in events if e[0] == "start"]
+    assert len(starts) == 10 and len(set(starts)) == 10
+    assert sum(a.startswith("validation_2_") for a, _ in starts) == 8
+    running, most = {}, 0
+    for kind, archive, stage, _ in sorted(events, key=lambda e: float(e[3])):
+        if kind == "start":
+            assert archive not in running, f"two campaigns on {archive}"
+            running[archive] = stage
+        else:
+            del running[archive]
+        most = max(most, len(running))
+    assert most == 2
+    order = [s for a, s in starts if a == "validation"]
+    assert order == ["validation_stage1a", "validation_stage1"]
+    r = run([REBUILD, str(tmp_path / "campaigns"), "2", "3"], env=env)
+    assert r.returncode == 2 and "LANES (3) must divide RANKS (2)" in r.stderr
+
+
+@pytest.mark.integration
+def test_rebuild_stops_every_lane_on_sigterm_and_starts_nothing_more(tmp_path):
+    env, log = fake_stickslip(tmp_path, seconds=60)
+    p = subprocess.Popen([REBUILD, str(tmp_path / "campaigns"), "2", "2"], env=env,
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while sum(e[0] == "start" for e in read_log(log)) < 2 and time.time() < deadline:
+        time.sleep(0.2)
+    p.send_signal(signal.SIGTERM)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 3, err
+    events = read_log(log)
+    assert [e[0] for e in events].count("start") == 2 and [e[0] for e in events].count("stop") == 2

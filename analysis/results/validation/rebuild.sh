@@ -2,8 +2,11 @@
 # Rebuilds analysis/results/validation from nothing: sweeps/validation.json as campaigns
 # (resumable: the same command goes on where it stopped), stage by stage, then the table and
 # figure from every stage's archive read as one.
-#   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
-#   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
+#   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS [LANES]]]   run, then draw
+#   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]        draw what is stored
+# LANES (default 1) runs that many archives' stages at once, each on RANKS / LANES ranks. A
+# stage's reference takes about 60% of its core-time, so a stage on 2 ranks leaves one idle for
+# its last hour; 2 lanes of 1 rank each keep both busy until the last stage.
 # Stage 2 is the two points beside the stick-slip one (phi 0.7724 at mu_d_pb 0.05, and 0.648),
 # one archive per point and seed (5 jobs, the same job ids as the whole sweep's): a campaign
 # folder lost in between costs one stage, not the 44 core-hours of the whole, and each stage's
@@ -20,6 +23,9 @@ draw_only=false
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
 dir=${1:-$top/../campaigns}
 ranks=${2:-$(nproc)}
+lanes=${3:-1}
+[[ $lanes =~ ^[1-9][0-9]*$ ]] && ((ranks % lanes == 0)) \
+  || { echo "rebuild: LANES ($lanes) must divide RANKS ($ranks)" >&2; exit 2; }
 mkdir -p "$dir"
 # The stages, in the order they run: each line a stage's sweep (cut from the whole one, written
 # to $dir) and the archive it extends.
@@ -54,17 +60,54 @@ if ! $draw_only; then
   # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
   # while the campaign folder holds none of it (the folder was lost after it ran).
   run_stage() {
-    local plan sweep=$dir/$1.json archive=$dir/$2.h5
-    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run)
+    local plan rc sweep=$dir/$1.json archive=$dir/$2.h5
+    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run) || return
     if [[ ! -e $archive.runs ]] && grep -oE '^[0-9a-f]{16} ' <<<"$plan" \
          | "$top/analysis/slim" --all-done "$top/analysis/results/validation/archives/$2.h5" --jobs - 2> /dev/null; then
       echo "rebuild: $1: every job is done in its committed slim copy: not run again"
       return 0
     fi
     grep -q ' to run$' <<<"$plan" || return 0
-    "$top/cluster/run-campaign" "$sweep" "$archive" "$ranks"
+    "$top/cluster/run-campaign" "$sweep" "$archive" "$((ranks / lanes))" &
+    local pid=$!
+    echo $pid > "$taken/$2.pid"
+    wait $pid && rc=0 || rc=$?
+    rm -f "$taken/$2.pid"
+    return $rc
   }
-  for stage in "${stages[@]}"; do run_stage $stage; done
+  # Each lane takes the next archive no lane has taken and runs its stages in order (stages 1a
+  # and 1 extend one archive: never two campaigns on it at once), until none is left or a
+  # campaign stops. Ctrl-C or SIGTERM asks every running campaign to save and stop (exit 3: the
+  # same command resumes); lanes in the background would not see Ctrl-C themselves.
+  taken=$(mktemp -d)
+  trap 'rm -rf "$taken"' EXIT
+  stop() {
+    touch "$taken/stop"
+    for f in "$taken"/*.pid; do [[ -e $f ]] && kill -USR1 "$(< "$f")" 2> /dev/null; done
+  }
+  trap stop INT TERM USR1
+  lane() {
+    local name stage
+    for name in $(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | awk '!seen[$0]++'); do
+      mkdir "$taken/$name" 2> /dev/null || continue
+      for stage in "${stages[@]}"; do
+        [[ ${stage#* } == "$name" ]] || continue
+        [[ -e $taken/stop ]] && return 3
+        run_stage $stage || return
+      done
+    done
+  }
+  pids=()
+  for ((i = 0; i < lanes; i++)); do lane & pids+=($!); done
+  rc=0
+  for pid in "${pids[@]}"; do
+    while :; do  # a trapped signal ends `wait` early: wait again until the lane is gone
+      wait "$pid" && status=0 || status=$?
+      kill -0 "$pid" 2> /dev/null || break
+    done
+    ((status == 0)) || rc=$status
+  done
+  ((rc == 0)) || exit "$rc"
 fi
 # Each archive's slim copy (analysis/slim: no time series, which the table does not read) is
 # committed, so the table can be redrawn when the campaign folder is gone; it is drawn from
