@@ -719,16 +719,33 @@ test_stop_signal_saves_and_resumes() {
   sed -i 's/"snapshot_interval": 5000,/"snapshot_interval": 5000, "save_interval": 2000,/' long.json
   mpi_campaign ref.log long.json -o ref.h5 || fail "the uninterrupted campaign: $(tail -5 ref.log)"
   local how rc
-  for how in single mpirun; do
+  for how in single mpirun launcher; do
     if [[ $how == single ]]; then
       setsid "$bin" campaign long.json -o $how.h5 --checkpoint-seconds 0.2 > $how-stop.log 2>&1 &
-    else
+    elif [[ $how == mpirun ]]; then
       setsid "${mpirun[@]}" "$bin" campaign long.json -o $how.h5 --checkpoint-seconds 0.2 > $how-stop.log 2>&1 &
+    else
+      # The local launcher as a terminal starts it: a session of its own whose process group
+      # a Ctrl-C signals whole, SIGINT not ignored (bash ignores it in what it puts in the
+      # background, so python starts it). mpirun must not see that SIGINT: it would kill the
+      # ranks a second later instead of letting them save.
+      STICKSLIP_BIN=$bin "$python" -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.setsid()
+open(sys.argv[1], "w").write(str(os.getpid()))
+os.execv(sys.argv[2], sys.argv[2:])' launcher.pid "$here/../cluster/run-campaign" long.json $how.h5 1 \
+        --checkpoint-seconds 0.2 > $how-stop.log 2>&1 &
     fi
     pid=$!
     echo $pid >> "$sessions_file"
     wait_for "$how.h5.runs/*.checkpoint.h5" $pid || fail "$how: no checkpoint file appeared: $(ls $how.h5.runs)"
-    if [[ $how == single ]]; then kill -TERM $pid; else kill -USR1 $pid; fi
+    case $how in
+      single) kill -TERM $pid ;;
+      mpirun) kill -USR1 $pid ;;
+      launcher)  # the whole process group, as a terminal's Ctrl-C; python became the launcher
+        [[ $(< launcher.pid) == "$pid" ]] || fail "launcher: started as $(< launcher.pid), not $pid"
+        kill -INT -- -$pid ;;
+    esac
     if wait $pid; then rc=0; else rc=$?; fi
     : > "$sessions_file"
     echo "--- $how, stopped:"; grep -v ' progress \[' $how-stop.log | head -12
