@@ -192,7 +192,7 @@ def test_the_frictionless_base_takes_its_own_spread_where_it_has_seeds(tmp_path)
     """Seeds 2-4 beside seed 1 at phi 0.7724 on mu_d_pb 0 (mean forces 20, 16, 24, 20: relative
     residuals 0, -0.2, 0.2, 0 over 3 degrees of freedom) set the floor of every frictionless
     point; the frictional base keeps the validation's; a lone seed per point measures nothing."""
-    (frictional, frictionless) = paper_like(tmp_path)
+    frictional, frictionless = paper_like(tmp_path)
     seeded = tmp_path / "fl_seeds.h5"
     phis = PHIS + [0.7724] * 3
     write_sweep(seeded, 0.0, [5, 6, 7, 8, 20, 16, 24, 20], [5e-4] * 8, [np.nan] * 8, [0] * 8, [True] * 8,
