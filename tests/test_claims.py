@@ -242,6 +242,17 @@ def test_the_frictionless_reading_that_flows_matches_better(tmp_path):
 
 
 @pytest.mark.integration
+def test_a_reading_is_not_favoured_for_sticking_where_the_other_never_did(tmp_path):
+    """Where the paper's reading never sticks it has no creep to compare: a reading that flows as
+    well but sticks once there must not win that phi on the creep check alone."""
+    paths = paper_like(tmp_path)
+    twin = tmp_path / "mu_s0.h5"         # flows like mu_s_pb 1.0, with one stick at the low phi
+    write_sweep(twin, 0.0, [5, 6, 7, 8, 20], [5e-4] * 5, [np.nan, np.nan, np.nan, 90, 100],
+                [1, 1, 1, 3, 5], [True] * 5, [2.0] * 5, mu_s=0.0)
+    assert verdicts(paths + [str(twin)])[19] == "both alike"
+
+
+@pytest.mark.integration
 def test_the_mean_force_on_one_base_is_judged_only_against_the_paper(tmp_path):
     """Claim 7 with the frictional phi sweep alone: a force rising with phi cannot be reproduced
     yet (the frictionless base is missing), a falling one is against the paper already."""

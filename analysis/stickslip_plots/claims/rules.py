@@ -430,7 +430,9 @@ def claim_events(s):
 
 def frictionless_reading(s):
     """Which reading of the frictionless base matches claims 2, 4 and 6 and the creep half of 8,
-    phi by phi where both readings ran: mu_s_pb 1.0 (the paper's Table II) or 0 (no base at all)."""
+    phi by phi where both readings ran: mu_s_pb 1.0 (the paper's Table II) or 0 (no base at all).
+    Both readings take the same checks at a phi: the creep one only where both have sticks (a
+    reading whose intruder never stuck has no creep, and must not lose a check for it)."""
     base = {p.key[0]: p for p in s.curve(mu_d=FRICTIONAL, mu_s=1.0)}
     held, parts = {1.0: 0, 0.0: 0}, []
     zero = {p.key[0]: p for p in s.curve(mu_d=FRICTIONLESS, mu_s=0.0)}
@@ -439,10 +441,11 @@ def frictionless_reading(s):
     if not phis:
         return "no data", "", "no phi run under both readings"
     for phi in phis:
+        creep_checked = phi in base and base[phi].sticks > 0 and one[phi].sticks > 0 and zero[phi].sticks > 0
         for mu_s, p in ((1.0, one[phi]), (0.0, zero[phi])):
             mode, kind = velocity_mode(p, s.drive_omega)
             checks = [kind == "drive" and p.values["stuck_fraction"] < 0.5, force_mode(p)[1]]
-            if phi in base and p.sticks > 0 and base[phi].sticks > 0:
+            if creep_checked:
                 checks.append(compare(p.values["creep_velocity"], p.errors["creep_velocity"],
                                       base[phi].values["creep_velocity"], base[phi].errors["creep_velocity"]) == 1)
             held[mu_s] += sum(checks)
