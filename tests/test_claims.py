@@ -246,7 +246,7 @@ def test_a_reading_is_not_favoured_for_sticking_where_the_other_never_did(tmp_pa
     """Where the paper's reading never sticks it has no creep to compare: a reading that flows as
     well but sticks once there must not win that phi on the creep check alone."""
     paths = paper_like(tmp_path)
-    twin = tmp_path / "mu_s0.h5"         # flows like mu_s_pb 1.0, with one stick at the low phi
+    twin = tmp_path / "mu_s0.h5"         # flows like mu_s_pb 1.0, with a stick at each of the 3 low phi
     write_sweep(twin, 0.0, [5, 6, 7, 8, 20], [5e-4] * 5, [np.nan, np.nan, np.nan, 90, 100],
                 [1, 1, 1, 3, 5], [True] * 5, [2.0] * 5, mu_s=0.0)
     assert verdicts(paths + [str(twin)])[19] == "both alike"
