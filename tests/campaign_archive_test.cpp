@@ -194,6 +194,34 @@ TEST_F(ArchiveTest, AnArchiveWhoseRunsCannotBeAnalysedIsRebuilt) {
   EXPECT_EQ(file.Root().OpenGroup(series).ReadDoubles("time").size(), 41u);
 }
 
+// A run reused from a slim copy has no series: the table is built from its stored analysis,
+// which must read back as the analysis of its series did.
+TEST_F(ArchiveTest, AStoredAnalysisReadsBackAsTheSeriesAnalysis) {
+  const RunStatistics analysed = Store(sweep_.jobs[0]);
+  h5::File file = h5::File::OpenReadOnly(store_.PathOf(JobId(sweep_.jobs[0])));
+  const RunStatistics read = ReadAnalysis(file.Root().OpenGroup("runs/" + JobId(sweep_.jobs[0])));
+  const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
+  EXPECT_EQ(read.n_sticks, analysed.n_sticks);
+  for (auto member : {&RunStatistics::mean_force, &RunStatistics::force_se, &RunStatistics::force_p10,
+                      &RunStatistics::force_p90, &RunStatistics::creep_velocity, &RunStatistics::waiting_time,
+                      &RunStatistics::creep_velocity_se, &RunStatistics::waiting_time_se,
+                      &RunStatistics::stuck_fraction, &RunStatistics::analysed_time})
+    EXPECT_TRUE(same(read.*member, analysed.*member));
+  EXPECT_EQ(read.force_se_converged, analysed.force_se_converged);
+  EXPECT_EQ(read.few_sticks, analysed.few_sticks);
+  EXPECT_EQ(read.analysed_samples, analysed.analysed_samples);
+  ASSERT_EQ(read.sticks.size(), analysed.sticks.size());
+  for (std::size_t i = 0; i < read.sticks.size(); ++i) {
+    EXPECT_EQ(read.sticks[i].t_begin, analysed.sticks[i].t_begin);
+    EXPECT_EQ(read.sticks[i].t_end, analysed.sticks[i].t_end);
+  }
+  for (const auto& [r, a] : {std::pair{&read.velocity_pdf, &analysed.velocity_pdf}, {&read.force_pdf, &analysed.force_pdf}}) {
+    EXPECT_EQ(r->edges, a->edges);
+    EXPECT_EQ(r->density, a->density);
+    EXPECT_TRUE(same(r->outside_fraction, a->outside_fraction));
+  }
+}
+
 // The constants are what the figures convert to lab units with: one changed in the archive is
 // found at the next start, and the archive rebuilt with this build's.
 TEST_F(ArchiveTest, AnArchiveWhoseConstantsChangedIsRebuilt) {

@@ -525,6 +525,63 @@ test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched() {
   [[ ! -e d.h5 && ! -e d.h5.runs ]] || fail "the refused campaign created files"
 }
 
+test_reuse_takes_done_runs_from_a_slim_copy_when_the_run_folder_is_gone() {
+  # The scratch folder lost, its slim copy committed: the campaign runs only what it lacks.
+  "$here/../analysis/slim" "$ref/a.h5" -o slim.h5 > /dev/null || fail "analysis/slim failed"
+  slim_md5=$(md5sum < slim.h5)
+  tiny_sweep b.json "0.8, 1.0"
+  comm -12 <(dry_run_ids "$ref/sweep.json") <(dry_run_ids b.json) > shared.ids
+  "$bin" campaign b.json -o b.h5 --reuse slim.h5 --dry-run > dry.out 2> dry.err || fail "dry run: $(cat dry.err)"
+  grep -q "8 jobs, 0 stored, 4 to reuse" dry.out || fail "dry run with a slim --reuse: $(tail -1 dry.out)"
+  grep -q "is a slim copy: its 4 run(s) come without their time series" dry.err || fail "no note: $(cat dry.err)"
+  campaign b.log b.json -o b.h5 --reuse slim.h5 || fail "campaign with a slim --reuse: $(tail -20 b.log)"
+  assert_to_run b.log 4
+  [[ $(md5sum < slim.h5) == "$slim_md5" ]] || fail "the slim copy changed"
+  "$bin" status b.h5 | grep -qE "jobs 8: done 8 " || fail "status: $("$bin" status b.h5)"
+  # The reused runs carry the reference's analysis and the mark; their points' table rows are the
+  # reference's (the table is built from the stored analysis, there being no series).
+  "$python" - "$ref/a.h5" b.h5 shared.ids <<'PY' || fail "the reused runs or their table rows"
+import sys, h5py, numpy as np
+ref, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+shared = open(sys.argv[3]).read().split()
+for job in shared:
+    run = b["runs"][job]
+    assert "series" not in run and run.attrs["series_dropped"] == "slim.h5", dict(run.attrs)
+    for key, value in ref["runs"][job]["analysis"].attrs.items():
+        assert np.array_equal(run["analysis"].attrs[key], value, equal_nan=True), (job, key)
+    assert np.array_equal(run["analysis/force_pdf"][()], ref["runs"][job]["analysis/force_pdf"][()])
+def rows(f):
+    t = f["campaign/table"]
+    points = [p.decode() if isinstance(p, bytes) else p for p in t["point_id"][()]]
+    return {p: i for i, p in enumerate(points)}, t
+(rr, rt), (br, bt) = rows(ref), rows(b)
+both = set(rr) & set(br)
+assert len(both) == 2, both
+for name in ("mean_force", "stuck_fraction", "velocity_pdf", "force_pdf"):
+    for p in both:
+        assert np.allclose(rt[name][rr[p]], bt[name][br[p]], equal_nan=True), (name, p)
+PY
+  # A rerun finds every run file valid; the archive, removed, is rebuilt from them.
+  campaign again.log b.json -o b.h5 --reuse slim.h5 || fail "rerun: $(tail -5 again.log)"
+  assert_to_run again.log 0
+  rm b.h5
+  campaign rebuilt.log b.json -o b.h5 || fail "rebuild without the archive: $(tail -5 rebuilt.log)"
+  assert_to_run rebuilt.log 0
+  "$bin" status b.h5 | grep -qE "jobs 8: done 8 " || fail "status after the rebuild"
+  # Re-analysis has no series to work on: refused before anything is written.
+  if "$bin" analyze b.h5 -o c.h5 --min-stick-duration 0.7 > an.log 2>&1; then fail "a run without series was analysed"; fi
+  grep -q "have no series to analyse again" an.log || fail "the refusal does not say why: $(cat an.log)"
+  [[ ! -e c.h5 ]] || fail "the refused analysis wrote c.h5"
+  # An archive copied without its run folder gives its runs whole, series included.
+  cp "$ref/a.h5" lone.h5
+  campaign lone.log b.json -o d.h5 --reuse lone.h5 || fail "campaign with an archive-file --reuse: $(tail -5 lone.log)"
+  assert_to_run lone.log 4
+  while read -r id; do
+    "$python" -c 'import sys, h5py; r = h5py.File(sys.argv[1], "r")["runs"][sys.argv[2]]; assert "series" in r and "series_dropped" not in r.attrs' \
+      d.h5.runs/$id.h5 "$id" || fail "run $id from the lone archive lacks its series"
+  done < shared.ids
+}
+
 test_unstable_jobs_recorded_and_retried() {
   # One point whose overlap limit no run can meet: its jobs end "unstable" at the first check.
   tiny_sweep sweep.json "0.5" "1, 2" 3000 "0.2"
@@ -823,6 +880,7 @@ tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_
        test_damaged_run_file_rerun
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
        test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched
+       test_reuse_takes_done_runs_from_a_slim_copy_when_the_run_folder_is_gone
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences
        test_reanalysed_archive_equals_a_campaign_under_those_settings

@@ -40,6 +40,11 @@ int AnalyzeCommand(const std::string& path, const std::string& out_path, const n
     Log("stickslip analyze: " + path + " holds no runs");
     return 1;
   }
+  if (const auto slim = RunsWithoutSeries(path); !slim.empty()) {
+    Log("stickslip analyze: " + path + ": " + std::to_string(slim.size()) + " run(s) have no series to analyse again"
+        " (the first: " + slim.front() + "; taken from a slim copy, or a slim copy itself); nothing was written");
+    return 1;
+  }
   const bool in_campaign = kind == StoredFile::kArchive || std::filesystem::path(path).parent_path().extension() == ".runs";
   if (out_path.empty() && in_campaign) {
     Log("stickslip analyze: " + path + " belongs to a campaign and follows its sweep's analysis "

@@ -27,28 +27,6 @@ namespace {
 
 using json = nlohmann::json;
 
-bool IsCampaignArchive(const std::string& path) {
-  if (!h5::IsReadableHdf5(path)) return false;
-  try {
-    h5::File file = h5::File::OpenReadOnly(path);
-    const h5::Group root = file.Root();
-    return root.Has("runs") && root.Has("campaign") && root.OpenGroup("campaign").HasAttr("sweep_json");
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-// A slim copy (analysis/slim) keeps an archive's analysis without its series, for committing:
-// a campaign rebuilding it from run files would destroy what it alone may still hold.
-bool IsSlimCopy(const std::string& path) {
-  if (!h5::IsReadableHdf5(path)) return false;
-  try {
-    return h5::File::OpenReadOnly(path).Root().HasAttr("slim_of");
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 // The sweep the stored runs belong to (ARCHIVE.runs/sweep.json), its file named if damaged.
 SweepDef StoredSweep(const RunStore& store, const std::string& text) {
   try {
@@ -101,7 +79,7 @@ std::set<std::string> IdsOf(const std::vector<StoredRun>& runs) {
 
 // The sweep's jobs that the --reuse campaigns already did, their notes logged.
 std::vector<ReusableRun> Reusable(const SweepDef& sweep, const std::vector<StoredRun>& stored,
-                                  const std::vector<RunStore>& sources) {
+                                  const std::vector<ReuseSource>& sources) {
   std::vector<std::string> notes;
   auto runs = FindReusableRuns(JobIds(sweep), IdsOf(stored), sources, sweep.analysis, notes);
   for (const std::string& note : notes) Log("--reuse: " + note);
@@ -168,7 +146,7 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
     return 1;
   }
   RunStore store(archive_path + ".runs");
-  const std::vector<RunStore> sources = ReuseSources(o.reuse);
+  const std::vector<ReuseSource> sources = ReuseSources(o.reuse);
   if (o.dry_run) {
     const auto stored = store.StoredRuns();
     PrintDryRun(sweep, stored, Reusable(sweep, stored, sources));

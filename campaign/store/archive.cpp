@@ -52,7 +52,7 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
 
 void Archive::RememberStatistics(const std::string& job_id, const h5::Group& run) {
   status_[job_id] = ParseRunStatus(run.GetAttrString("status")).value_or(RunStatus::kFailed);
-  stats_[job_id] = AnalyzeSeries(run, sweep_.analysis);
+  stats_[job_id] = run.Has("series") ? AnalyzeSeries(run, sweep_.analysis) : ReadAnalysis(run);
 }
 
 std::string Archive::RunsHash() const { return PointTableRunsHash(status_); }
@@ -194,27 +194,55 @@ void Archive::Update(double wait_seconds, const std::function<void(h5::Group& ro
   }
 }
 
+bool IsCampaignArchive(const std::string& path) {
+  if (!h5::IsReadableHdf5(path)) return false;
+  try {
+    h5::File file = h5::File::OpenReadOnly(path);
+    const h5::Group root = file.Root();
+    return root.Has("runs") && root.Has("campaign") && root.OpenGroup("campaign").HasAttr("sweep_json");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+bool IsSlimCopy(const std::string& path) {
+  if (!h5::IsReadableHdf5(path)) return false;
+  try {
+    return h5::File::OpenReadOnly(path).Root().HasAttr("slim_of");
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const RunStore& store,
+                       const std::string& slim_copy) {
+  const std::string path = store.PathOf(job_id);
+  const std::string temporary = TemporaryPathFor(path);
+  WriteOrRemove(path, temporary, [&] {
+    h5::File run_file = h5::File::Create(temporary);
+    h5::Group run_root = run_file.Root();
+    WriteFileHeader(run_root);
+    run_root.CreateGroup("runs").CopyFrom(runs, job_id);
+    if (!slim_copy.empty()) {
+      // The slim copy kept the digest of the run with its series, which no longer matches.
+      h5::Group run = run_root.OpenGroup("runs/" + job_id);
+      run.SetAttr(kSeriesDropped, slim_copy);
+      WriteContentDigest(run);
+    }
+    run_file.Close();
+    CommitFile(temporary, path);
+  });
+}
+
 std::size_t ImportArchive(const std::string& archive_path, const RunStore& store) {
   h5::File file = h5::File::OpenReadOnly(archive_path);
   const h5::Group root = file.Root();
   store.CreateDirectory();
-  std::size_t imported = 0;
   const h5::Group runs = root.OpenGroup("runs");
-  for (const std::string& id : runs.Children()) {
-    const std::string path = store.PathOf(id);
-    const std::string temporary = TemporaryPathFor(path);
-    WriteOrRemove(path, temporary, [&] {
-      h5::File run_file = h5::File::Create(temporary);
-      h5::Group run_root = run_file.Root();
-      WriteFileHeader(run_root);
-      run_root.CreateGroup("runs").CopyFrom(runs, id);
-      run_file.Close();
-      CommitFile(temporary, path);
-    });
-    ++imported;
-  }
+  const std::vector<std::string> ids = runs.Children();
+  for (const std::string& id : ids) ImportArchivedRun(runs, id, store);
   store.WriteSweepText(root.OpenGroup("campaign").GetAttrString("sweep_json"));
-  return imported;
+  return ids.size();
 }
 
 void Archive::WriteCampaignGroup(h5::Group& root) {

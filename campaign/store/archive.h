@@ -33,6 +33,18 @@
 
 namespace ss {
 
+// Whether the file is a campaign's archive (it has /runs and /campaign with its sweep text), and
+// whether it is a slim copy of one (analysis/slim: the runs without their series, for committing;
+// a campaign rebuilding it from run files would destroy what it alone may still hold).
+bool IsCampaignArchive(const std::string& path);
+bool IsSlimCopy(const std::string& path);
+
+// Writes the archived run `job_id` of `runs` (an archive's /runs group) as the store's run file,
+// whole or not at all. From a slim copy (`slim_copy` names it), the run is marked kSeriesDropped
+// and its content digest is written anew.
+void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const RunStore& store,
+                       const std::string& slim_copy = "");
+
 // Recovers a run store from an archive alone (copied without its run folder): every run becomes
 // its own run file again and the campaign's sweep text is restored. Returns the runs imported.
 std::size_t ImportArchive(const std::string& archive_path, const RunStore& store);

@@ -38,6 +38,15 @@ AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& ch
   return def;
 }
 
+std::vector<std::string> RunsWithoutSeries(const std::string& path) {
+  h5::File file = h5::File::OpenReadOnly(path);
+  const h5::Group runs = file.Root().OpenGroup("runs");
+  std::vector<std::string> ids;
+  for (const std::string& id : runs.Children())
+    if (!runs.OpenGroup(id).Has("series")) ids.push_back(id);
+  return ids;
+}
+
 std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def) {
   h5::File file = h5::File::OpenReadWrite(path);
   h5::Group root = file.Root();

@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,10 @@ StoredFile KindOfStoredFile(const std::string& path);
 // The settings a re-analysis of the file uses: an archive's sweep's analysis block, a run file's
 // defaults, with `changes` (analysis keys and values) applied. Throws naming any bad key or value.
 AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes);
+
+// The runs in the file that have no series to analyse again (taken from a slim copy: run_file.h,
+// kSeriesDropped).
+std::vector<std::string> RunsWithoutSeries(const std::string& path);
 
 // Every run in the file at `path` analysed again under `def`, in place. In an archive, the sweep
 // text's analysis block and the point table follow, so the file says what it holds. Returns the

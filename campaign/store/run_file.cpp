@@ -179,6 +179,31 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   a.SetAttr("force_outside_fraction", st.force_pdf.outside_fraction);
 }
 
+RunStatistics ReadAnalysis(const h5::Group& run) {
+  const h5::Group a = run.OpenGroup("analysis");
+  RunStatistics st;
+  st.n_sticks = static_cast<int>(a.GetAttrInt("n_sticks"));
+  st.mean_force = a.GetAttrDouble("mean_force");
+  st.force_se = a.GetAttrDouble("force_se");
+  st.force_se_converged = a.GetAttrInt("force_se_converged") != 0;
+  st.force_p10 = a.GetAttrDouble("force_p10");
+  st.force_p90 = a.GetAttrDouble("force_p90");
+  st.creep_velocity = a.GetAttrDouble("creep_velocity");
+  st.waiting_time = a.GetAttrDouble("waiting_time");
+  st.creep_velocity_se = a.GetAttrDouble("creep_velocity_se");
+  st.waiting_time_se = a.GetAttrDouble("waiting_time_se");
+  st.stuck_fraction = a.GetAttrDouble("stuck_fraction");
+  st.few_sticks = a.GetAttrInt("few_sticks") != 0;
+  st.analysed_time = a.GetAttrDouble("analysed_time");
+  st.analysed_samples = static_cast<std::size_t>(a.GetAttrInt("analysed_samples"));
+  const std::vector<double> sticks = a.ReadDoubles("sticks");
+  for (std::size_t i = 0; i + 1 < sticks.size(); i += 2) st.sticks.push_back({0, 0, sticks[i], sticks[i + 1]});
+  st.velocity_pdf = {a.ReadDoubles("velocity_pdf_edges"), a.ReadDoubles("velocity_pdf"),
+                     a.GetAttrDouble("velocity_outside_fraction")};
+  st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"), a.GetAttrDouble("force_outside_fraction")};
+  return st;
+}
+
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
   h5::Group series = run.OpenGroup("series");
   return AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"),

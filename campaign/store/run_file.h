@@ -39,6 +39,14 @@ Snapshots ReadSnapshotsGroup(const h5::Group& parent);
 
 // Replaces the run's analysis/ group with these statistics.
 void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef& def);
+// The statistics the run's analysis/ group holds, as WriteAnalysis wrote them; its sticks by time
+// only (their sample indices are not stored). For a run without its series.
+RunStatistics ReadAnalysis(const h5::Group& run);
+
+// The attribute of a run that came from a slim copy (analysis/slim) without its series and
+// snapshots: it names the copy. Such a run is done, with its analysis, but cannot be analysed
+// again.
+constexpr const char* kSeriesDropped = "series_dropped";
 
 // A run's own checksum, its attribute content_digest: the ContentDigest of its group (all but the
 // digest itself), written last. Why: HDF5's default file format checksums nothing, so a run file

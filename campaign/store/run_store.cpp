@@ -35,7 +35,8 @@ std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::strin
     const std::string run_path = "runs/" + job_id;
     if (!root.Has(run_path)) return;
     const h5::Group run = root.OpenGroup(run_path);
-    if (!run.HasAttr("status") || !run.Has("series") || !run.Has("analysis") || !ContentDigestMatches(run)) return;
+    const bool series = run.Has("series") || run.HasAttr(kSeriesDropped);
+    if (!run.HasAttr("status") || !series || !run.Has("analysis") || !ContentDigestMatches(run)) return;
     if (const auto status = ParseRunStatus(run.GetAttrString("status")))
       stored = StoredRun{job_id, *status, run.HasAttr("wall_seconds") ? run.GetAttrDouble("wall_seconds") : 0.0};
   });

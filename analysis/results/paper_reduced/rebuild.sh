@@ -32,7 +32,11 @@ if ! $draw_only; then
            "(remove that slim copy to run it)"
       continue
     fi
-    "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks" "${done_before[@]}"
+    # Its slim copy last: the done runs only it still holds (the campaign folder lost) are not run
+    # again; they come without their series (stickslip campaign --reuse).
+    from_slim=()
+    [[ -f $slim/$s.h5 ]] && from_slim=(--reuse "$slim/$s.h5")
+    "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks" "${done_before[@]}" "${from_slim[@]}"
     done_before+=(--reuse "$dir/$s.h5")
   done
 fi

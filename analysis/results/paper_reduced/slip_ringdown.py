@@ -25,11 +25,14 @@ def quartiles(x):
 
 
 def main(path):
-    rows = []
+    rows, without_series = [], []
     with h5py.File(path, "r") as h5:
         drive = float(h5["constants/drive_omega"][()])
         for run in h5["runs"].values():
             job = json.loads(run.attrs["job_json"])
+            if "series" not in run:  # taken from a slim copy (series_dropped)
+                without_series.append(run.name.split("/")[-1])
+                continue
             series = run["series"]
             r = slip_ringdowns(series["time"][()], series["kinetic_energy"][()],
                                series["omega_intruder"][()], drive, run["analysis/sticks"][()])
@@ -46,6 +49,10 @@ def main(path):
         base = f"{1 / job['mu_d_pb']:.1f}" if job["mu_d_pb"] > 0 else "-"
         print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
               f"{len(r)} | " + " | ".join(cells) + f" | {base} | {key[-1].split('/')[-1][:8]} |")
+    if without_series:
+        print(f"\nWithout their time series (taken from a slim copy), so not in the table: "
+              f"{len(without_series)} run(s), {', '.join(sorted(without_series))}. The table drawn "
+              "while their series existed is in this file's git history.")
 
 
 if __name__ == "__main__":

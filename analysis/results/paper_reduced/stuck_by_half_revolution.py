@@ -25,9 +25,12 @@ def main(path):
     with h5py.File(path, "r") as h5:
         omega = float(h5["constants/drive_omega"][()])
         revolution = float(h5["constants/revolution_time"][()])
-        rows = []
+        rows, without_series = [], []
         for run in h5["runs"].values():
             job = json.loads(run.attrs["job_json"])
+            if "series" not in run:  # taken from a slim copy (series_dropped)
+                without_series.append(run.name.split("/")[-1])
+                continue
             series = run["series"]
             turns = series["time"][()] / revolution
             w = series["omega_intruder"][()]
@@ -42,13 +45,17 @@ def main(path):
             rows.append(((job["mu_d_pb"], job["mu_s_pb"], job["phi"], job["seed"], run.name), job,
                          cells + [run.name.split("/")[-1][:8]]))
     rows.sort(key=lambda r: r[0])
-    halves = max(len(c) for _, _, c in rows) - 2
+    halves = max((len(c) for _, _, c in rows), default=2) - 2
     columns = [f"{i / 2:g}-{i / 2 + 0.5:g}" for i in range(halves)] + ["analysed", "job"]
     print("| phi | mu_d_pb | mu_s_pb | seed | " + " | ".join(columns) + " |")
     print("| --- | --- | --- | --- | " + " | ".join("---" for _ in columns) + " |")
     for _, job, cells in rows:
         print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
               + " | ".join(cells) + " |")
+    if without_series:
+        print(f"\nWithout their time series (taken from a slim copy), so not in the table: "
+              f"{len(without_series)} run(s), {', '.join(sorted(without_series))}. The table drawn "
+              "while their series existed is in this file's git history.")
 
 
 if __name__ == "__main__":
