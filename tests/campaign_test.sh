@@ -823,6 +823,35 @@ os.execv(sys.argv[2], sys.argv[2:])' launcher.pid "$here/../cluster/run-campaign
   done
 }
 
+# A campaign resumed on fewer ranks runs its checkpointed jobs before new ones: seed 3's
+# checkpoint, saved by a campaign of seed 3 alone (the same job), waits behind nothing.
+test_checkpointed_jobs_run_first() {
+  local sweep
+  for sweep in long last; do
+    tiny_sweep $sweep.json "0.5" "$([[ $sweep == long ]] && echo "1, 2, 3" || echo 3)" 30000 "0.2"
+    sed -i 's/"snapshot_interval": 5000,/"snapshot_interval": 5000, "save_interval": 2000,/' $sweep.json
+  done
+  setsid "$bin" campaign last.json -o last.h5 --checkpoint-seconds 0.2 > last.log 2>&1 &
+  pid=$!
+  echo $pid >> "$sessions_file"
+  wait_for "last.h5.runs/*.checkpoint.h5" $pid || fail "no checkpoint file appeared: $(cat last.log)"
+  kill -TERM $pid
+  local rc=0
+  wait $pid || rc=$?
+  : > "$sessions_file"
+  [[ $rc == 3 ]] || fail "the stop gave exit code $rc, expected 3"
+  checkpoint=$(ls last.h5.runs/*.checkpoint.h5)
+  id=$(basename "$checkpoint" .checkpoint.h5)
+  dry_run_ids long.json | grep -qx "$id" || fail "seed 3's job $id is not a job of the 3-seed sweep"
+  mkdir a.h5.runs
+  cp "$checkpoint" a.h5.runs/
+  campaign a.log long.json -o a.h5 || fail "the campaign: $(tail -5 a.log)"
+  grep -q "3 to run on 1 rank(s), 1 from a checkpoint first" a.log || fail "no word of it: $(grep 'to run' a.log)"
+  first=$(grep -m1 ' progress \[' a.log)
+  [[ $first == *" ${id:0:6} "* ]] || fail "the first job run is not the checkpointed ${id:0:6}: $first"
+  grep -q "resuming from the checkpoint" a.log || fail "it did not resume from the checkpoint"
+}
+
 # The local launcher leaves its ranks free to run on any core: mpirun's default binding would put
 # rank 0 of every campaign on core 0, so two campaigns side by side would share one core.
 test_local_launcher_leaves_ranks_unbound() {
@@ -884,7 +913,7 @@ tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_
        test_unstable_jobs_recorded_and_retried test_mpirun_with_more_ranks_than_jobs
        test_archive_without_run_folder_not_discarded test_compare_archives_detects_differences
        test_reanalysed_archive_equals_a_campaign_under_those_settings
-       test_stop_signal_saves_and_resumes test_second_signal_quits_at_once
+       test_stop_signal_saves_and_resumes test_checkpointed_jobs_run_first test_second_signal_quits_at_once
        test_local_launcher_leaves_ranks_unbound)
 (($#)) && tests=("$@")
 

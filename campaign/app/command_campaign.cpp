@@ -209,9 +209,15 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   std::vector<JobDef> pending;
   for (const JobDef& job : sweep.jobs)
     if (!stored.count(JobId(job))) pending.push_back(job);
+  // Jobs with a checkpoint first: resumed on fewer ranks than it stopped with, a campaign would
+  // otherwise leave their saved work waiting behind new jobs until its end.
+  const auto checkpointed = std::stable_partition(pending.begin(), pending.end(), [&](const JobDef& job) {
+    return FileExists(store.CheckpointPathOf(JobId(job)));
+  });
   Log("campaign " + sweep.name + ": " + std::to_string(sweep.jobs.size()) + " jobs, " +
       std::to_string(stored.size()) + " stored, " + std::to_string(pending.size()) + " to run on " +
-      std::to_string(transport.size()) + " rank(s)");
+      std::to_string(transport.size()) + " rank(s), " + std::to_string(checkpointed - pending.begin()) +
+      " from a checkpoint first");
 
   std::size_t failed = 0;
   SchedulerEvents events;
