@@ -59,16 +59,19 @@ if ! $draw_only; then
   # A stage with nothing left to run is passed over: the archive may already hold a later one,
   # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
   # while the campaign folder holds none of it (the folder was lost after it ran).
+  # A stage whose archive is lost takes the done runs its slim copy holds (--reuse), not run again.
   run_stage() {
-    local plan rc sweep=$dir/$1.json archive=$dir/$2.h5
-    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run) || return
+    local plan rc sweep=$dir/$1.json archive=$dir/$2.h5 slim=$top/analysis/results/validation/archives/$2.h5
+    local from_slim=()
+    [[ -f $slim ]] && from_slim=(--reuse "$slim")
+    plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run "${from_slim[@]}") || return
     if [[ ! -e $archive.runs ]] && grep -oE '^[0-9a-f]{16} ' <<<"$plan" \
-         | "$top/analysis/slim" --all-done "$top/analysis/results/validation/archives/$2.h5" --jobs - 2> /dev/null; then
+         | "$top/analysis/slim" --all-done "$slim" --jobs - 2> /dev/null; then
       echo "rebuild: $1: every job is done in its committed slim copy: not run again"
       return 0
     fi
     grep -q ' to run$' <<<"$plan" || return 0
-    "$top/cluster/run-campaign" "$sweep" "$archive" "$((ranks / lanes))" &
+    "$top/cluster/run-campaign" "$sweep" "$archive" "$((ranks / lanes))" "${from_slim[@]}" &
     local pid=$!
     echo $pid > "$taken/$2.pid"
     wait $pid && rc=0 || rc=$?
