@@ -235,6 +235,31 @@ def test_campaign_writes_each_points_numbers_and_what_stands_behind_them(files, 
     assert md.count("\n") == len(rows) + 2 and "revolutions analysed" in md
 
 
+def test_a_slim_copy_keeps_the_force_rise_its_series_gave(files, tmp_path):
+    """The rise needs the series: the slim copy keeps it per run, so the points' table drawn
+    from the copy (or from a campaign that reused its runs) is the archive's; a copy without
+    it (an older one) leaves the rise out and says so."""
+    slim = str(tmp_path / "slim.h5")
+    assert run([launcher("slim"), files["campaign"], "-o", slim]).returncode == 0
+    tables = {}
+    for name, source in (("full", files["campaign"]), ("slim", slim)):
+        proc = run([FIGURES, source, "-o", str(tmp_path / name)])
+        assert proc.returncode == 0, proc.stderr
+        with open(tmp_path / name / "points.csv") as f:
+            tables[name] = list(csv.DictReader(f))
+    assert any(not math.isnan(float(r["stick_rise"])) for r in tables["full"])
+    assert tables["slim"] == tables["full"]
+    with h5py.File(slim, "a") as h5:
+        for group in h5["runs"].values():
+            if "stick_rise" in group:
+                del group["stick_rise"]
+    proc = run([FIGURES, slim, "-o", str(tmp_path / "older")])
+    assert proc.returncode == 0, proc.stderr
+    assert "have neither series nor the rises a slim copy keeps" in proc.stderr
+    with open(tmp_path / "older" / "points.csv") as f:
+        assert all(math.isnan(float(r["stick_rise"])) for r in csv.DictReader(f))
+
+
 def test_launcher_uses_debian_python_when_another_comes_first(files, tmp_path, bad_python_env):
     ids = files["campaign_ids"]
     proc = run([FIGURES, files["campaign"], "-o", str(tmp_path), "--run", ids[0]],

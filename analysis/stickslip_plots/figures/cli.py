@@ -26,12 +26,12 @@ from ..read.archive import ArchiveError, is_campaign, open_file
 from ..read.constants import read_constants
 from ..read.points import read_points
 from ..read.runs import read_runs
+from ..read.stick_rise import run_stick_rises
 from . import note
 from .pdfs import pdf_friction_figure, pdf_phi_figure
 from .point_table import write_point_table
 from .summaries import summary_figure
-from ..stats.stick_rise import stick_rises
-from .timeseries import CAP, choose_runs, read_series, timeseries_figure
+from .timeseries import CAP, choose_runs, timeseries_figure
 from .units import Units
 
 
@@ -66,17 +66,17 @@ def note_undrawn(runs):
 
 
 def point_rises(h5, point, constants):
-    """(slope ratios, R^2) over the sticks of the point's done runs."""
-    ratios, r2 = [], []
+    """(slope ratios, R^2) over the sticks of the point's done runs, and how many runs had
+    neither series nor kept rises."""
+    ratios, r2, unknown = [], [], 0
     for run in point.done_runs:
-        data = read_series(h5["runs"][run.job_id])
-        if data is None or run.sticks is None:
+        rises = run_stick_rises(h5["runs"][run.job_id], constants)
+        if rises is None:
+            unknown += 1
             continue
-        stuck_rate = constants.spring_constant * constants.drive_omega / run.job["cell"]["intruder_orbit_radius"]
-        a, b = stick_rises(data["time"][0], data["spring_force"][0], run.sticks, stuck_rate)
-        ratios.extend(a)
-        r2.extend(b)
-    return ratios, r2
+        ratios.extend(rises[0])
+        r2.extend(rises[1])
+    return ratios, r2, unknown
 
 
 def draw(h5, args, written):
@@ -107,6 +107,11 @@ def draw(h5, args, written):
              "campaign rewrites it every 10 minutes and when its session ends")
     if pooled:
         rises = {p.point_id: point_rises(h5, p, constants) for p in pooled}
+        unknown = sum(n for _, _, n in rises.values())
+        if unknown:
+            note(f"{unknown} done run(s) have neither series nor the rises a slim copy keeps "
+                 "(taken from an older slim copy): the force rise in sticks leaves them out")
+        rises = {p: (a, b) for p, (a, b, _) in rises.items()}
         write_point_table(pooled, units, units.revolution_time, rises, args.outdir, written)
     if not is_campaign(h5):
         note("a run file is one parameter point only: no PDF or summary figure (each needs a "

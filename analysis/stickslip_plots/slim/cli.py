@@ -5,26 +5,30 @@
 
 A copy of a campaign archive without each run's time series and snapshots: its planned jobs,
 per-point table, constants, and every run's attributes and analysis (sticks, PDFs, statistics)
-stay. The claims, the validation table and the point tables read it as they read the archive;
-only what needs the series (time-series figures, the force's rise in sticks) does not. A
-paper-cell run of 2.5 revolutions takes about 0.9 MB of an archive and 33 kB of its slim copy,
+stay, with each run's force rise in its sticks (read/stick_rise.py), which needs the series.
+The claims, the validation table and the point tables read it as they read the archive; only
+what needs the series (time-series figures, the per-run tables of the results folders) does not.
+A paper-cell run of 2.5 revolutions takes about 0.9 MB of an archive and 33 kB of its slim copy,
 which is what a results folder commits, so its numbers can be rebuilt when the campaign folder
 is gone.
 
 The copy is written beside SLIM.h5 and moved over it only when whole, so a failed write never
-damages a slim copy already there. It is for the Python readers only: its runs' content digests
-still describe the series, and `stickslip campaign` refuses to write to it (its `slim_of`
-attribute says what it is)."""
+damages a slim copy already there. Its runs' content digests still describe the series, and
+`stickslip campaign` refuses to write to it (its `slim_of` attribute says what it is); a
+campaign whose folder is gone takes its done runs with `--reuse SLIM.h5`, without series."""
 
 import argparse
 import os
 import sys
 
 import h5py
+import numpy as np
 
 from ..plotting import announce
 from ..read.archive import ArchiveError, is_campaign, open_file
 from ..read.attributes import text
+from ..read.constants import read_constants
+from ..read.stick_rise import KEPT, run_stick_rises
 
 DROPPED = ("series", "snapshots")
 
@@ -45,12 +49,19 @@ def write_slim(h5, path):
                 if name != "runs":
                     h5.copy(obj, out, name)
             runs = out.create_group("runs")
+            constants = read_constants(h5)
             for job_id, run in h5.get("runs", {}).items():
                 target = runs.create_group(job_id)
                 copy_attrs(run, target)
                 for name, obj in run.items():
                     if name not in DROPPED:
                         h5.copy(obj, target, name)
+                # What the points' tables read from the series, kept (a run reused from an
+                # older slim copy has neither).
+                rises = run_stick_rises(run, constants) if KEPT not in run else None
+                if rises is not None:
+                    kept = target.create_dataset(KEPT, data=np.column_stack(rises).reshape(-1, 2))
+                    kept.attrs["columns"] = "slope / (K omega / r), R^2: per stick, from the series"
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
