@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "campaign/exec/in_process_transport.h"
@@ -52,7 +53,8 @@ struct Record {
 struct Campaign {
   explicit Campaign(int ranks) : network(ranks) {}
 
-  std::size_t Run(const std::vector<JobDef>& jobs, const ScheduleDef& def, const JobRunner& run) {
+  std::size_t Run(const std::vector<JobDef>& jobs, const ScheduleDef& def, const JobRunner& run,
+                  const std::set<std::string>& first = {}) {
     std::vector<std::thread> workers;
     for (int r = 1; r < network.rank(0).size(); ++r)
       workers.emplace_back([&, r] { RunWorker(network.rank(r), run); });
@@ -62,7 +64,7 @@ struct Campaign {
     events.fault = [&](int rank, const std::string& id, const std::string& why) { faults.push_back({rank, id, why}); };
     std::size_t unfinished = 0;
     try {
-      unfinished = RunMaster(network.rank(0), jobs, def, run, events);
+      unfinished = RunMaster(network.rank(0), jobs, def, run, events, first);
     } catch (const std::runtime_error& e) {
       thrown = e.what();
       // What MPI_Abort does in a campaign: every worker stops, whatever it was waiting for.
@@ -106,6 +108,26 @@ TEST(SchedulerTest, OneRankRunsEveryJobOnceLongestFirst) {
   for (const JobDef& job : jobs) EXPECT_EQ(times[JobId(job)], 1) << JobId(job);
   EXPECT_EQ(campaign.last_progress.done, jobs.size());
   EXPECT_EQ(campaign.last_progress.pending, 0u);
+}
+
+// Saved work goes first, however short: resumed on fewer ranks, a campaign would otherwise leave
+// it waiting to its end.
+TEST(SchedulerTest, JobsWithACheckpointRunBeforeTheOthersEachGroupLongestFirst) {
+  const std::vector<JobDef> jobs = Jobs(5);
+  std::vector<JobDef> by_cost = jobs;
+  std::sort(by_cost.begin(), by_cost.end(), [](const JobDef& a, const JobDef& b) { return EstimatedCost(a) < EstimatedCost(b); });
+  ASSERT_LT(EstimatedCost(by_cost[1]), EstimatedCost(by_cost[2]));
+  const std::set<std::string> first = {JobId(by_cost[0]), JobId(by_cost[1])};  // the two shortest
+  Record record;
+  Campaign campaign(1);
+  campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef& def, int rank, auto&) {
+    record.Start(job, def, rank);
+    return std::optional<RunStatus>(RunStatus::kDone);
+  }, first);
+  ASSERT_EQ(record.started.size(), jobs.size());
+  EXPECT_EQ(record.started[0].first, JobId(by_cost[1]));
+  EXPECT_EQ(record.started[1].first, JobId(by_cost[0]));
+  EXPECT_EQ(record.started[2].first, JobId(by_cost[4]));
 }
 
 TEST(SchedulerTest, WorkersRunJobsWithTheMastersSettings) {

@@ -209,14 +209,12 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   std::vector<JobDef> pending;
   for (const JobDef& job : sweep.jobs)
     if (!stored.count(JobId(job))) pending.push_back(job);
-  // Jobs with a checkpoint first: resumed on fewer ranks than it stopped with, a campaign would
-  // otherwise leave their saved work waiting behind new jobs until its end.
-  const auto checkpointed = std::stable_partition(pending.begin(), pending.end(), [&](const JobDef& job) {
-    return FileExists(store.CheckpointPathOf(JobId(job)));
-  });
+  std::set<std::string> checkpointed;  // run first (RunMaster)
+  for (const JobDef& job : pending)
+    if (FileExists(store.CheckpointPathOf(JobId(job)))) checkpointed.insert(JobId(job));
   Log("campaign " + sweep.name + ": " + std::to_string(sweep.jobs.size()) + " jobs, " +
       std::to_string(stored.size()) + " stored, " + std::to_string(pending.size()) + " to run on " +
-      std::to_string(transport.size()) + " rank(s), " + std::to_string(checkpointed - pending.begin()) +
+      std::to_string(transport.size()) + " rank(s), " + std::to_string(checkpointed.size()) +
       " from a checkpoint first");
 
   std::size_t failed = 0;
@@ -239,7 +237,7 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
-      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events);
+      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events, checkpointed);
   if (const std::string note = archive.Complete(); !note.empty()) Log(note);
   if (unfinished > 0) {
     Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +

@@ -32,11 +32,14 @@ std::pair<std::string, std::string> SplitId(const std::string& text) {
 }  // namespace
 
 std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_in, const ScheduleDef& def,
-                      const JobRunner& run, const SchedulerEvents& events) {
+                      const JobRunner& run, const SchedulerEvents& events, const std::set<std::string>& first) {
   std::vector<JobDef> pending = pending_in;
-  // Longest first, so the campaign does not end waiting on one long job.
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const JobDef& a, const JobDef& b) { return EstimatedCost(a) > EstimatedCost(b); });
+  // Longest first, so the campaign does not end waiting on one long job; but saved work first:
+  // resumed on fewer ranks than it stopped with, a campaign would leave it waiting to its end.
+  std::stable_sort(pending.begin(), pending.end(), [&](const JobDef& a, const JobDef& b) {
+    const bool a_first = first.count(JobId(a)) > 0, b_first = first.count(JobId(b)) > 0;
+    return a_first != b_first ? a_first : EstimatedCost(a) > EstimatedCost(b);
+  });
   std::deque<JobDef> queue(pending.begin(), pending.end());
   std::map<std::string, double> cost_of;
   double cost_total = 0.0, cost_done = 0.0;

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -49,9 +50,10 @@ struct SchedulerEvents {
 
 // Rank 0: runs `pending` over every rank (itself included) and returns when all are stored, or,
 // after a stop request, once every running job has saved its checkpoint. Returns the number of
-// jobs left unfinished.
+// jobs left unfinished. The jobs of `first` (those with a checkpoint) go out before the others,
+// each group longest first.
 std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending, const ScheduleDef& def,
-                      const JobRunner& run, const SchedulerEvents& events);
+                      const JobRunner& run, const SchedulerEvents& events, const std::set<std::string>& first = {});
 // Ranks > 0: run what the master sends until it says stop, or until a job cannot be stored
 // (the master is told and ends the campaign).
 void RunWorker(Transport& transport, const JobRunner& run);
