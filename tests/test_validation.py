@@ -257,7 +257,9 @@ def test_rebuild_runs_two_lanes_and_never_two_campaigns_on_one_archive(tmp_path)
     """Two lanes of one rank each take the archives in turn: every stage runs once, stages 1a
     and 1 (one archive) in order, both lanes at once; the last stage's stop (exit 3) ends the
     command before it draws anything."""
-    env, log = fake_stickslip(tmp_path, fail_stage="validation_stage1")
+    # Each stage's checks (a dry run, a Python call) take a second or more on a loaded machine:
+    # a stage of 3 s still overlaps the other lane's.
+    env, log = fake_stickslip(tmp_path, fail_stage="validation_stage1", seconds=3)
     r = run([REBUILD, str(tmp_path / "campaigns"), "2", "2"], env=env)
     assert r.returncode == 3, r.stderr
     events = read_log(log)
