@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <utility>
 
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
@@ -146,22 +147,32 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, con
   return run;
 }
 
+namespace {
+
+// The statistics stored as attributes of analysis/, each named once, so that writing and reading
+// them back cannot drift apart.
+const std::pair<const char*, double RunStatistics::*> kStoredStatistics[] = {
+    {"mean_force", &RunStatistics::mean_force},
+    {"force_se", &RunStatistics::force_se},
+    {"force_p10", &RunStatistics::force_p10},
+    {"force_p90", &RunStatistics::force_p90},
+    {"creep_velocity", &RunStatistics::creep_velocity},
+    {"waiting_time", &RunStatistics::waiting_time},
+    {"creep_velocity_se", &RunStatistics::creep_velocity_se},
+    {"waiting_time_se", &RunStatistics::waiting_time_se},
+    {"stuck_fraction", &RunStatistics::stuck_fraction},
+    {"analysed_time", &RunStatistics::analysed_time},
+};
+
+}  // namespace
+
 void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& def) {
   if (run.Has("analysis")) run.Remove("analysis");
   h5::Group a = run.CreateGroup("analysis");
   a.SetAttr("n_sticks", st.n_sticks);
-  a.SetAttr("mean_force", st.mean_force);
-  a.SetAttr("force_se", st.force_se);
+  for (const auto& [name, member] : kStoredStatistics) a.SetAttr(name, st.*member);
   a.SetAttr("force_se_converged", st.force_se_converged ? 1 : 0);
-  a.SetAttr("force_p10", st.force_p10);
-  a.SetAttr("force_p90", st.force_p90);
-  a.SetAttr("creep_velocity", st.creep_velocity);
-  a.SetAttr("waiting_time", st.waiting_time);
-  a.SetAttr("creep_velocity_se", st.creep_velocity_se);
-  a.SetAttr("waiting_time_se", st.waiting_time_se);
-  a.SetAttr("stuck_fraction", st.stuck_fraction);
   a.SetAttr("few_sticks", st.few_sticks ? 1 : 0);
-  a.SetAttr("analysed_time", st.analysed_time);
   a.SetAttr("analysed_samples", static_cast<std::int64_t>(st.analysed_samples));
   a.SetAttr("omega_threshold", def.omega_threshold);
   a.SetAttr("min_stick_duration", def.min_stick_duration);
@@ -183,18 +194,9 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
   const h5::Group a = run.OpenGroup("analysis");
   RunStatistics st;
   st.n_sticks = static_cast<int>(a.GetAttrInt("n_sticks"));
-  st.mean_force = a.GetAttrDouble("mean_force");
-  st.force_se = a.GetAttrDouble("force_se");
+  for (const auto& [name, member] : kStoredStatistics) st.*member = a.GetAttrDouble(name);
   st.force_se_converged = a.GetAttrInt("force_se_converged") != 0;
-  st.force_p10 = a.GetAttrDouble("force_p10");
-  st.force_p90 = a.GetAttrDouble("force_p90");
-  st.creep_velocity = a.GetAttrDouble("creep_velocity");
-  st.waiting_time = a.GetAttrDouble("waiting_time");
-  st.creep_velocity_se = a.GetAttrDouble("creep_velocity_se");
-  st.waiting_time_se = a.GetAttrDouble("waiting_time_se");
-  st.stuck_fraction = a.GetAttrDouble("stuck_fraction");
   st.few_sticks = a.GetAttrInt("few_sticks") != 0;
-  st.analysed_time = a.GetAttrDouble("analysed_time");
   st.analysed_samples = static_cast<std::size_t>(a.GetAttrInt("analysed_samples"));
   const std::vector<double> sticks = a.ReadDoubles("sticks");
   for (std::size_t i = 0; i + 1 < sticks.size(); i += 2) st.sticks.push_back({0, 0, sticks[i], sticks[i + 1]});
