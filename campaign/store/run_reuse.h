@@ -29,7 +29,7 @@ struct ReuseSource {
 
 struct ReusableRun {
   std::string job_id;
-  const ReuseSource* source;
+  const ReuseSource* source;  // one of the sources FindReusableRuns was given
 };
 
 // Each archive's run folder (ARCHIVE.runs with its sweep.json), else the archive file itself when

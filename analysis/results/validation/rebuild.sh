@@ -58,8 +58,8 @@ PY
 if ! $draw_only; then
   # A stage with nothing left to run is passed over: the archive may already hold a later one,
   # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
-  # while the campaign folder holds none of it (the folder was lost after it ran).
-  # A stage whose archive is lost takes the done runs its slim copy holds (--reuse), not run again.
+  # while the campaign folder holds none of it (the folder was lost after it ran); one only partly
+  # done there takes the done runs its slim copy holds (--reuse) instead of running them again.
   run_stage() {
     local plan rc sweep=$dir/$1.json archive=$dir/$2.h5 slim=$top/analysis/results/validation/archives/$2.h5
     local from_slim=()
