@@ -140,3 +140,14 @@ def test_a_run_without_snapshots_is_a_clear_error(tmp_path):
     proc = run([MOVIE, str(tmp_path / "run.h5"), "-o", str(tmp_path / "out")])
     assert proc.returncode == 2 and "no snapshots" in proc.stderr
     assert "snapshot_interval > 0" in proc.stderr and "Traceback" not in proc.stderr
+
+
+@pytest.mark.integration
+def test_a_run_reused_from_a_slim_copy_is_a_clear_error(tmp_path):
+    with new_file(tmp_path / "run.h5") as h5:
+        group = h5["runs"][write_run(h5, job(), analysis=dict(n_sticks=0))]
+        del group["series"]
+        group.attrs["series_dropped"] = "phi.h5"
+    proc = run([MOVIE, str(tmp_path / "run.h5"), "-o", str(tmp_path / "out")])
+    assert proc.returncode == 2 and "came from a slim copy" in proc.stderr
+    assert "Traceback" not in proc.stderr

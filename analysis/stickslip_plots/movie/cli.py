@@ -64,6 +64,9 @@ def make(args):
         job_id = pick_run(h5, args.run)
         group = h5["runs"][job_id]
         run = read_run(job_id, group)
+        if "series_dropped" in group.attrs or "slim_of" in h5.attrs:
+            raise ArchiveError(f"run {job_id} came from a slim copy, without its series and "
+                               f"snapshots: run the job again for a movie")
         if "snapshots" not in group:
             raise ArchiveError(f"run {job_id} has no snapshots: run the job with "
                                f"snapshot_interval > 0")
