@@ -23,9 +23,8 @@ std::set<std::string> DoneRunsIn(const ReuseSource& source) {
     const h5::Group runs = root.OpenGroup("runs");
     for (const std::string& id : runs.Children()) {
       const h5::Group run = runs.OpenGroup(id);
-      if (!run.HasAttr("status") || run.GetAttrString("status") != ToString(RunStatus::kDone) || !run.Has("analysis"))
-        continue;
-      if (source.slim || (run.Has("series") && ContentDigestMatches(run))) done.insert(id);
+      const bool whole = source.slim ? run.HasAttr("status") && run.Has("analysis") : RunGroupIsWhole(run);
+      if (whole && run.GetAttrString("status") == ToString(RunStatus::kDone)) done.insert(id);
     }
   });
   return done;

@@ -29,14 +29,18 @@ void RunStore::CreateDirectory() const {
     throw std::runtime_error(directory_ + ": " + std::strerror(errno));
 }
 
+bool RunGroupIsWhole(const h5::Group& run) {
+  const bool series = run.Has("series") || run.HasAttr(kSeriesDropped);
+  return run.HasAttr("status") && series && run.Has("analysis") && ContentDigestMatches(run);
+}
+
 std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::string& job_id) {
   std::optional<StoredRun> stored;
   const bool readable = h5::IsReadableHdf5(path, [&](const h5::Group& root) {
     const std::string run_path = "runs/" + job_id;
     if (!root.Has(run_path)) return;
     const h5::Group run = root.OpenGroup(run_path);
-    const bool series = run.Has("series") || run.HasAttr(kSeriesDropped);
-    if (!run.HasAttr("status") || !series || !run.Has("analysis") || !ContentDigestMatches(run)) return;
+    if (!RunGroupIsWhole(run)) return;
     if (const auto status = ParseRunStatus(run.GetAttrString("status")))
       stored = StoredRun{job_id, *status, run.HasAttr("wall_seconds") ? run.GetAttrDouble("wall_seconds") : 0.0};
   });

@@ -49,6 +49,10 @@ class RunStore {
   std::string directory_;
 };
 
+// Whether a run group is whole: its status, its series (or the mark of a slim copy's run), its
+// analysis, and a content digest that matches.
+bool RunGroupIsWhole(const h5::Group& run);
+
 // A valid run file's status and time, or nothing when it is missing, damaged or incomplete.
 std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::string& job_id);
 
