@@ -8,7 +8,6 @@ the gaps' samples with the intruder within half the drive speed of it, and 1/mu_
 the base alone takes to stop a grain sliding at sqrt(g d). Prints a markdown table, one
 row per run, by mu_d_pb, mu_s_pb, phi, seed, with the job id's first 8 digits."""
 
-import json
 import pathlib
 import sys
 
@@ -16,6 +15,7 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2]))
+from stickslip_plots.read.series import runs_with_series, without_series_note  # noqa: E402
 from stickslip_plots.stats.slip_ringdown import slip_ringdowns  # noqa: E402
 
 
@@ -25,14 +25,11 @@ def quartiles(x):
 
 
 def main(path):
-    rows, without_series = [], []
+    rows = []
     with h5py.File(path, "r") as h5:
         drive = float(h5["constants/drive_omega"][()])
-        for run in h5["runs"].values():
-            job = json.loads(run.attrs["job_json"])
-            if "series" not in run:  # taken from a slim copy (series_dropped)
-                without_series.append(run.name.split("/")[-1])
-                continue
+        runs, without_series = runs_with_series(h5)
+        for run, job in runs:
             series = run["series"]
             r = slip_ringdowns(series["time"][()], series["kinetic_energy"][()],
                                series["omega_intruder"][()], drive, run["analysis/sticks"][()])
@@ -50,9 +47,7 @@ def main(path):
         print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
               f"{len(r)} | " + " | ".join(cells) + f" | {base} | {key[-1].split('/')[-1][:8]} |")
     if without_series:
-        print(f"\nWithout their time series (taken from a slim copy), so not in the table: "
-              f"{len(without_series)} run(s), {', '.join(sorted(without_series))}. The table drawn "
-              "while their series existed is in this file's git history.")
+        print(without_series_note(without_series))
 
 
 if __name__ == "__main__":

@@ -9,11 +9,14 @@ drive speed of it. Prints a markdown table, one row per run, by mu_d_pb, mu_s_pb
 its last columns are the window the run's analysis reads (after its skip_revolutions) and the
 job id's first 8 digits, which tell apart the settings of one point."""
 
-import json
+import pathlib
 import sys
 
 import h5py
 import numpy as np
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2]))
+from stickslip_plots.read.series import runs_with_series, without_series_note  # noqa: E402
 
 
 def share(omega_intruder, threshold, drive):
@@ -25,12 +28,9 @@ def main(path):
     with h5py.File(path, "r") as h5:
         omega = float(h5["constants/drive_omega"][()])
         revolution = float(h5["constants/revolution_time"][()])
-        rows, without_series = [], []
-        for run in h5["runs"].values():
-            job = json.loads(run.attrs["job_json"])
-            if "series" not in run:  # taken from a slim copy (series_dropped)
-                without_series.append(run.name.split("/")[-1])
-                continue
+        rows = []
+        runs, without_series = runs_with_series(h5)
+        for run, job in runs:
             series = run["series"]
             turns = series["time"][()] / revolution
             w = series["omega_intruder"][()]
@@ -53,9 +53,7 @@ def main(path):
         print(f"| {job['phi']:g} | {job['mu_d_pb']:g} | {job['mu_s_pb']:g} | {job['seed']} | "
               + " | ".join(cells) + " |")
     if without_series:
-        print(f"\nWithout their time series (taken from a slim copy), so not in the table: "
-              f"{len(without_series)} run(s), {', '.join(sorted(without_series))}. The table drawn "
-              "while their series existed is in this file's git history.")
+        print(without_series_note(without_series))
 
 
 if __name__ == "__main__":
