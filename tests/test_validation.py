@@ -282,6 +282,20 @@ def test_rebuild_runs_two_lanes_and_never_two_campaigns_on_one_archive(tmp_path)
 
 
 @pytest.mark.integration
+def test_rebuild_runs_phi_0648s_four_seeds_before_the_rest_of_phi_07724(tmp_path):
+    """One lane takes the archives in the order rebuild.sh states: a phi 0.648 stage fits a
+    session, so the point's four seeds come right after the first stage."""
+    env, log = fake_stickslip(tmp_path, seconds=0.1)
+    r = run([REBUILD, str(tmp_path / "campaigns"), "1", "1"], env=env)
+    assert r.returncode != 2, r.stderr
+    stages = [e[2] for e in read_log(log) if e[0] == "start"]
+    assert stages == (["validation_2_phi0.7724_mu_d0.05_seed1"]
+                      + [f"validation_2_phi0.648_mu_d0.36_seed{s}" for s in (1, 2, 3, 4)]
+                      + [f"validation_2_phi0.7724_mu_d0.05_seed{s}" for s in (2, 3, 4)]
+                      + ["validation_stage1a", "validation_stage1"])
+
+
+@pytest.mark.integration
 def test_rebuild_stops_every_lane_on_sigterm_and_starts_nothing_more(tmp_path):
     env, log = fake_stickslip(tmp_path, seconds=60)
     p = subprocess.Popen([REBUILD, str(tmp_path / "campaigns"), "2", "2"], env=env,

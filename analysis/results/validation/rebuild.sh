@@ -10,10 +10,12 @@
 # Stage 2 is the two points beside the stick-slip one (phi 0.7724 at mu_d_pb 0.05, and 0.648),
 # one archive per point and seed (5 jobs, the same job ids as the whole sweep's): a campaign
 # folder lost in between costs one stage, not the 44 core-hours of the whole, and each stage's
-# slim copy is committed. phi 0.7724 at mu_d_pb 0.05 goes first at each seed: there the paper
-# sweep's intruder sticks where the paper's flows (claim 13), and only the reference on the same
-# packing can say whether the default method is the cause. Seeds 1 and 2 of both points run
-# before 3 and 4: every setting's first paired reading first. Stage 1, the stick-slip point (40
+# slim copy is committed. phi 0.7724 at mu_d_pb 0.05, seed 1, went first: there the paper
+# sweep's intruder sticks where the paper's flows (claim 13), and the reference on the same
+# packing sticks too, so the default method is not the cause. phi 0.648's four seeds come next:
+# one such stage fits a session on 2 cores (about 80 min), a phi 0.7724 one does not (its
+# reference alone takes over 2 h), and four of them give the point its verdict; then phi 0.7724's
+# seeds 2-4. Stage 1, the stick-slip point (40
 # jobs; seeds 1 and 2 first, stage 1a), extends one archive, validation.h5, as it did when it
 # ran on 2026-12-18; that archive was lost, its table is kept in stage1_2026-12-18/, and it runs
 # again last.
@@ -46,10 +48,10 @@ def cut(phi, mu_d_pb, seeds, name, archive, what):
     print(name, archive)
 
 
-for seed in 1, 2, 3, 4:
-    for phi, mu_d_pb in (0.7724, 0.05), (0.648, 0.36):
-        name = f"validation_2_phi{phi:g}_mu_d{mu_d_pb:g}_seed{seed}"
-        cut(phi, mu_d_pb, [seed], name, name, f"Stage 2 of the validation: phi {phi:g}, mu_d_pb {mu_d_pb:g}, seed {seed}.")
+for phi, mu_d_pb, seed in [(0.7724, 0.05, 1)] + [(0.648, 0.36, s) for s in (1, 2, 3, 4)] \
+        + [(0.7724, 0.05, s) for s in (2, 3, 4)]:
+    name = f"validation_2_phi{phi:g}_mu_d{mu_d_pb:g}_seed{seed}"
+    cut(phi, mu_d_pb, [seed], name, name, f"Stage 2 of the validation: phi {phi:g}, mu_d_pb {mu_d_pb:g}, seed {seed}.")
 cut(0.7724, 0.36, [1, 2], "validation_stage1a", "validation", "Stage 1a of the validation: its stick-slip point, seeds 1 and 2.")
 cut(0.7724, 0.36, [1, 2, 3, 4], "validation_stage1", "validation", "Stage 1 of the validation: its stick-slip point only.")
 PY
