@@ -13,9 +13,9 @@
 # slim copy is committed. phi 0.7724 at mu_d_pb 0.05, seed 1, went first: there the paper
 # sweep's intruder sticks where the paper's flows (claim 13), and the reference on the same
 # packing sticks too, so the default method is not the cause. phi 0.648's four seeds come next:
-# one such stage fits a session on 2 cores (about 80 min), a phi 0.7724 one does not (its
-# reference alone takes over 2 h), and four of them give the point its verdict; then phi 0.7724's
-# seeds 2-4. Stage 1, the stick-slip point (40
+# one such stage fits a session on 2 cores (about 2 h, its reference's), a phi 0.7724 one does
+# not (its reference alone takes about 3.5 h), and four of them give the point its verdict; then
+# phi 0.7724's seeds 2-4. Stage 1, the stick-slip point (40
 # jobs; seeds 1 and 2 first, stage 1a), extends one archive, validation.h5, as it did when it
 # ran on 2026-12-18; that archive was lost, its table is kept in stage1_2026-12-18/, and it runs
 # again last.
