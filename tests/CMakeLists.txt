@@ -70,6 +70,9 @@ set_tests_properties(lost_rank PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS
 # every process at once, 8 times, then equal to one never killed.
 add_test(NAME soak_short COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/soak.sh $<TARGET_FILE:stickslip> 8)
 set_tests_properties(soak_short PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 3 LABELS "slow;mpi")
+# A checkpoint copied alone into a new campaign folder resumes there, equal to a run never stopped.
+add_test(NAME checkpoint_moves COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checkpoint_moves_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(checkpoint_moves PROPERTIES TIMEOUT 300 LABELS integration)
 # status, h5py and the figures on a running campaign's archive; readers holding it open.
 add_test(NAME live_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_readers_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(live_readers PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
