@@ -231,21 +231,27 @@ def test_validation_refuses_an_archive_without_a_reference(tmp_path):
 
 def fake_stickslip(tmp_path, fail_stage="", seconds=0.5):
     """A stand-in for the binary under cluster/run-campaign: its dry run plans one job to run,
-    its campaign logs when it starts and ends (or is asked to stop: exit 3) to tmp_path/log."""
+    its campaign logs when it starts and ends (or is asked to stop: exit 3) to tmp_path/log.
+    Its one job writes a checkpoint naming its archive as it starts, and its run file when it
+    ends unstopped; tmp_path/log.found gets the checkpoint each campaign found at its start.
+    The table, slim copies and kept checkpoints go to tmp_path/results."""
     log = tmp_path / "log"
     fake = tmp_path / "stickslip"
     fake.write_text(f"""#!/bin/bash
-sweep=$(basename "$2" .json) archive=$(basename "$4" .h5)
+sweep=$(basename "$2" .json) archive=$(basename "$4" .h5) job=$4.runs/0123456789abcdef
 if [[ ${{5:-}} == --dry-run ]]; then echo "0123456789abcdef  0.7724  to run"; exit 0; fi
+echo "$archive $(cat $job.checkpoint.h5 2> /dev/null || echo none)" >> {log}.found
+mkdir -p $4.runs && echo $archive > $job.checkpoint.h5
 echo "start $archive $sweep $(date +%s.%N)" >> {log}
 trap 'echo "stop $archive $sweep $(date +%s.%N)" >> {log}; exit 3' USR1
 sleep {seconds} & wait $!
 echo "end $archive $sweep $(date +%s.%N)" >> {log}
 [[ $sweep == "{fail_stage}" ]] && exit 3
+touch $job.h5
 exit 0
 """)
     fake.chmod(0o755)
-    return dict(os.environ, STICKSLIP_BIN=str(fake)), log
+    return dict(os.environ, STICKSLIP_BIN=str(fake), VALIDATION_RESULTS=str(tmp_path / "results")), log
 
 
 def read_log(log):
@@ -293,6 +299,27 @@ def test_rebuild_runs_phi_0648s_four_seeds_before_the_rest_of_phi_07724(tmp_path
                       + [f"validation_2_phi0.648_mu_d0.36_seed{s}" for s in (1, 2, 3, 4)]
                       + [f"validation_2_phi0.7724_mu_d0.05_seed{s}" for s in (2, 3, 4)]
                       + ["validation_stage1a", "validation_stage1"])
+
+
+@pytest.mark.integration
+def test_rebuild_keeps_unfinished_jobs_checkpoints_and_resumes_a_lost_folder_from_them(tmp_path):
+    """A stage with no run files in the campaign folder starts from its kept checkpoint; after
+    the stop, only the unfinished job's checkpoint is kept, and none once it has finished."""
+    kept = tmp_path / "results" / "checkpoints"
+    seed2, seed3 = "validation_2_phi0.648_mu_d0.36_seed2", "validation_2_phi0.648_mu_d0.36_seed3"
+    (kept / seed2).mkdir(parents=True)
+    (kept / seed2 / "0123456789abcdef.checkpoint.h5").write_text("kept\n")
+    env, log = fake_stickslip(tmp_path, fail_stage=seed3, seconds=0.1)
+    r = run([REBUILD, str(tmp_path / "campaigns"), "1", "1"], env=env)
+    assert r.returncode == 3, r.stderr
+    found = dict(line.split() for line in (tmp_path / "log.found").read_text().splitlines())
+    assert found == {"validation_2_phi0.7724_mu_d0.05_seed1": "none", "validation_2_phi0.648_mu_d0.36_seed1": "none",
+                     seed2: "kept", seed3: "none"}
+    assert sorted(p.name for p in kept.iterdir()) == [seed3]
+    assert (kept / seed3 / "0123456789abcdef.checkpoint.h5").read_text() == seed3 + "\n"
+    (tmp_path / "campaigns" / f"{seed3}.h5.runs" / "0123456789abcdef.h5").touch()  # it finishes
+    run([REBUILD, "--draw-only", str(tmp_path / "campaigns")], env=env)  # nothing to draw: exit 1
+    assert not kept.exists()
 
 
 @pytest.mark.integration

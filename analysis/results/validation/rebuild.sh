@@ -19,6 +19,10 @@
 # jobs; seeds 1 and 2 first, stage 1a), extends one archive, validation.h5, as it did when it
 # ran on 2026-12-18; that archive was lost, its table is kept in stage1_2026-12-18/, and it runs
 # again last.
+# A run longer than a session (phi 0.7724's references) survives a lost campaign folder through
+# its checkpoint: each unfinished job's is kept in checkpoints/<archive>/ beside the slim copies
+# (committed at a stop), and a stage whose folder has no run files resumes from them.
+# VALIDATION_RESULTS names another folder for the table, slim copies and checkpoints.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
@@ -28,6 +32,7 @@ ranks=${2:-$(nproc)}
 lanes=${3:-1}
 [[ $lanes =~ ^[1-9][0-9]*$ ]] && ((ranks % lanes == 0)) \
   || { echo "rebuild: LANES ($lanes) must divide RANKS ($ranks)" >&2; exit 2; }
+results=${VALIDATION_RESULTS:-$top/analysis/results/validation}
 mkdir -p "$dir"
 # The stages, in the order they run: each line a stage's sweep (cut from the whole one, written
 # to $dir) and the archive it extends.
@@ -57,13 +62,29 @@ cut(0.7724, 0.36, [1, 2, 3, 4], "validation_stage1", "validation", "Stage 1 of t
 PY
 )
 ((${#stages[@]})) || { echo "rebuild: no stages cut from $top/sweeps/validation.json" >&2; exit 1; }
+archives=$(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | awk '!seen[$0]++')
+# Keeps the checkpoints of each archive's unfinished jobs in $results/checkpoints/<archive>/, in
+# place of those kept before; an archive with no run files here keeps what it had.
+keep_checkpoints() {
+  local name f runs kept
+  for name in $archives; do
+    runs=$dir/$name.h5.runs kept=$results/checkpoints/$name
+    [[ -d $runs ]] || continue
+    rm -rf "$kept"
+    for f in "$runs"/*.checkpoint.h5; do
+      [[ -e $f && ! -e ${f%.checkpoint.h5}.h5 ]] || continue
+      mkdir -p "$kept" && cp -p "$f" "$kept/"
+    done
+  done
+  rmdir "$results/checkpoints" 2> /dev/null || true
+}
 if ! $draw_only; then
   # A stage with nothing left to run is passed over: the archive may already hold a later one,
   # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
   # while the campaign folder holds none of it (the folder was lost after it ran); one only partly
   # done there takes the done runs its slim copy holds (--reuse) instead of running them again.
   run_stage() {
-    local plan rc sweep=$dir/$1.json archive=$dir/$2.h5 slim=$top/analysis/results/validation/archives/$2.h5
+    local plan rc sweep=$dir/$1.json archive=$dir/$2.h5 slim=$results/archives/$2.h5 kept=$results/checkpoints/$2
     local from_slim=()
     [[ -f $slim ]] && from_slim=(--reuse "$slim")
     plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run "${from_slim[@]}") || return
@@ -73,6 +94,10 @@ if ! $draw_only; then
       return 0
     fi
     grep -q ' to run$' <<<"$plan" || return 0
+    if [[ ! -e $archive.runs && -d $kept ]]; then
+      mkdir -p "$archive.runs" && cp -p "$kept"/*.checkpoint.h5 "$archive.runs/" || return
+      echo "rebuild: $2: no run files in $dir: resuming from the checkpoints kept in $kept"
+    fi
     "$top/cluster/run-campaign" "$sweep" "$archive" "$((ranks / lanes))" "${from_slim[@]}" &
     local pid=$!
     echo $pid > "$taken/$2.pid"
@@ -93,7 +118,7 @@ if ! $draw_only; then
   trap stop INT TERM USR1
   lane() {
     local name stage
-    for name in $(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | awk '!seen[$0]++'); do
+    for name in $archives; do
       mkdir "$taken/$name" 2> /dev/null || continue
       for stage in "${stages[@]}"; do
         [[ ${stage#* } == "$name" ]] || continue
@@ -112,15 +137,15 @@ if ! $draw_only; then
     done
     ((status == 0)) || rc=$status
   done
-  ((rc == 0)) || exit "$rc"
+  ((rc == 0)) || { keep_checkpoints; exit "$rc"; }
 fi
+keep_checkpoints
 # Each archive's slim copy (analysis/slim: no time series, which the table does not read) is
 # committed, so the table can be redrawn when the campaign folder is gone; it is drawn from
 # that copy only when the archive is missing.
-results=$top/analysis/results/validation
 mkdir -p "$results/archives"
 sources=()
-for name in $(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | sort -u); do
+for name in $(sort <<<"$archives"); do
   archive=$dir/$name.h5 slim=$results/archives/$name.h5
   if [[ -f $archive ]]; then
     "$top/analysis/slim" "$archive" -o "$slim" > /dev/null
