@@ -119,4 +119,12 @@ for j in other_seed other_dt; do
   grep -q "cannot go on from" "$dir/err" && [[ ! -e $dir/$j.h5 ]] || { echo "FAIL: $j: $(cat "$dir/err")"; exit 1; }
 done
 grep -q "dt 0.001" "$dir/err"
+# A number that must be positive says so in a line, before anything is written.
+for bad in 0 -1 abc; do
+  if "$bin" campaign "$src/sweeps/demo.json" -o "$dir/bad.h5" --checkpoint-seconds "$bad" 2>"$dir/err"; then
+    echo "FAIL: --checkpoint-seconds $bad accepted"; exit 1
+  fi
+  grep -qx -- "--checkpoint-seconds: must be a positive number, not $bad" "$dir/err" && [[ ! -e $dir/bad.h5 && ! -e $dir/bad.h5.runs ]] \
+    || { echo "FAIL: --checkpoint-seconds $bad: $(cat "$dir/err")"; exit 1; }
+done
 echo "cli run ok"

@@ -25,6 +25,15 @@ nlohmann::json GivenAnalysisKeys(const CLI::App& analyze, const ss::AnalysisDef&
   return given;
 }
 
+// CLI11's PositiveNumber reports its range as 0 to DBL_MAX, all 309 digits of it.
+const CLI::Validator kPositive(
+    [](std::string& text) {
+      double value = 0.0;
+      if (CLI::detail::lexical_cast(text, value) && value > 0.0) return std::string();
+      return "must be a positive number, not " + text;
+    },
+    "POSITIVE");
+
 int main(int argc, char** argv) {
   CLI::App app{"stickslip: intruder stick-slip campaigns (Carlevaro et al., PRE 101, 012909)"};
   app.require_subcommand(1);
@@ -60,14 +69,14 @@ int main(int argc, char** argv) {
 
   ss::BenchOptions b;
   CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
-  bench->add_option("--steps", b.steps, "steps per loop and setting (at dt 0.001; the same time at other dt)")->capture_default_str()->check(CLI::PositiveNumber);
-  bench->add_option("--chunk", b.chunk, "steps per alternation")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_option("--steps", b.steps, "steps per loop and setting (at dt 0.001; the same time at other dt)")->capture_default_str()->check(kPositive);
+  bench->add_option("--chunk", b.chunk, "steps per alternation")->capture_default_str()->check(kPositive);
   bench->add_flag("--scaling", b.scaling, "the default method's ms per time unit against grain count and dt instead");
   bench->add_flag("--save-points", b.save_points, "the cost of save points and checkpoints (one per chunk) instead");
   bench->add_option("--state", b.state_path, "start every method from this checkpoint (see --make-state)")->check(CLI::ExistingFile);
   bench->add_option("--make-state", b.make_state_path, "run the reference job, save its state to this file, and stop");
   bench->add_option("--only", b.only, "with --state: only this method, by its name or its label in brackets, e.g. default");
-  bench->add_option("--make-state-time", b.make_state_time, "time units before --make-state saves")->capture_default_str()->check(CLI::PositiveNumber);
+  bench->add_option("--make-state-time", b.make_state_time, "time units before --make-state saves")->capture_default_str()->check(kPositive);
   bench->add_option("--job", b.make_state_job, "with --make-state: this job instead, saved at its first save point from --make-state-time on, "
                     "as its campaign run would have it")->check(CLI::ExistingFile);
 
@@ -82,7 +91,7 @@ int main(int argc, char** argv) {
                        "instead of run again (repeatable)");
   campaign->add_option("--checkpoint-seconds", c.checkpoint_seconds,
                        "wall time between a running job's checkpoints (taken at save points)")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(kPositive);
 
   std::string status_path;
   CLI::App* status = app.add_subcommand("status", "Counts and a per-point table from an archive");
