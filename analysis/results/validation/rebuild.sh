@@ -24,6 +24,9 @@
 # (committed at a stop), and a stage whose folder has no run files resumes from them.
 # VALIDATION_RESULTS names another folder for the table, slim copies and checkpoints.
 set -euo pipefail
+# Read whole before anything runs: bash reads a script as it goes, and this one runs for hours,
+# so an edit meanwhile would have it run whatever then stands at its place in the file.
+{
 top=$(cd "$(dirname "$0")/../../.." && pwd)
 draw_only=false
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
@@ -157,3 +160,5 @@ for name in $(sort <<<"$archives"); do
 done
 ((${#sources[@]})) || { echo "rebuild: no archive in $dir yet" >&2; exit 1; }
 "$top/analysis/validation" "${sources[@]}" -o "$results"
+exit
+}
