@@ -7,6 +7,7 @@ import os
 import signal
 import subprocess
 import time
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -14,7 +15,8 @@ import pytest
 from conftest import ROOT, launcher, run
 from stickslip_fixtures import CONSTANTS, job, new_file, png_ok, write_campaign, write_run
 from stickslip_plots.method.settings import PAPER_METHOD
-from stickslip_plots.stats.pdf import Pdf, merge_band
+from stickslip_plots.stats.pdf import Pdf, l1_distance, merge_band, with_outside_bin
+from stickslip_plots.validation.compare import Comparison, compare
 from stickslip_plots.validation.chart import chart_points
 from stickslip_plots.validation.cli import read_comparisons
 from stickslip_plots.validation.equivalence import (Deviation, paired_scalar, pooled_pdf_distance,
@@ -33,7 +35,7 @@ def test_t_quantiles_are_students():
     assert t95(3) == pytest.approx(2.353)
     assert t95(1) == pytest.approx(6.314)
     assert t95(11) == pytest.approx(1.812)      # the next smaller tabulated df: conservative
-    assert t95(1000) == pytest.approx(1.645)
+    assert t95(1000) == pytest.approx(1.671)     # t(60): never below the tabulated df's
 
 
 def test_a_constant_bias_is_known_exactly():
@@ -102,10 +104,47 @@ def test_merging_the_stuck_band_keeps_its_probability_and_the_rest_of_the_pdf():
     assert merged_mass[31 - 13] == pytest.approx(0.2)   # the drive speed's bin, as it was
 
 
+def test_the_share_outside_the_range_is_one_more_bin():
+    inside = Pdf(np.linspace(0, 400, 81), np.ones(80) / 400.0)
+    jammed = with_outside_bin(inside, 0.8)      # 80% of its forces above 400 m g
+    free = with_outside_bin(inside, 0.0)
+    for p in (jammed, free):
+        assert p.edges[-1] == pytest.approx(405.0)
+        assert np.sum(p.density * np.diff(p.edges)) == pytest.approx(1.0)
+    assert l1_distance(jammed, free) == pytest.approx(1.6)   # 0.8 inside, 0.8 beyond
+    assert with_outside_bin(inside, math.nan) is inside      # no samples: as stored
+
+
+def comparison(**deviations):
+    runs = SimpleNamespace(runs=[])
+    return Comparison(None, runs, runs, deviations=deviations)
+
+
+def test_a_setting_is_equivalent_only_if_every_statistic_is():
+    near, far = Deviation(0.1, 0.0, 4, 0.1, 0.1), Deviation(3.0, 0.0, 4, 3.0, 3.0)
+    assert comparison(mean_force=near, force_p90=near).verdict(1.0) == "equivalent"
+    assert comparison(mean_force=near, waiting_time=Deviation(n=1)).verdict(1.0) == "inconclusive"
+    assert comparison(mean_force=far, waiting_time=Deviation(n=1)).verdict(1.0) == "different"
+    assert comparison(mean_force=Deviation(n=1)).verdict(1.0) == "n/a"
+
+
+def test_the_means_shown_are_over_the_seeds_both_ran():
+    def point(values):
+        return SimpleNamespace(runs=[SimpleNamespace(seed=s, done=True, status="done", pdfs={},
+                                                     stats={"mean_force": v}) for s, v in values.items()])
+    reference = SimpleNamespace(points={"p": point({1: 100.0, 2: 110.0, 3: 95.0, 4: 105.0})})
+    setting = SimpleNamespace(points={"p": point({1: 101.0, 2: 111.0})})
+    c = compare(setting, reference, "p", 1.0)
+    assert c.means["mean_force"] == (pytest.approx(106.0), pytest.approx(105.0))
+    assert c.floors["mean_force"] == pytest.approx(FLOOR)   # the floor: all 4 reference seeds
+
+
 # --- End to end: a synthetic validation campaign at one point, 4 seeds --------------------
 
 FLOOR = np.std([100.0, 110.0, 95.0, 105.0], ddof=1)
 REFERENCE = {"mean_force": [100.0, 110.0, 95.0, 105.0], "stuck_fraction": [0.6, 0.7, 0.65, 0.62]}
+# The share of a run's forces above the force PDF's range (400 m g): "biased" jams.
+FORCE_OUTSIDE = {"biased": 0.5}
 SETTINGS = {  # name: (method overrides, mean-force offset per seed in floors)
     "reference": ({"velocity_iterations": 100}, [0, 0, 0, 0]),
     "same": ({"velocity_iterations": 5}, [0, 0, 0, 0]),
@@ -132,14 +171,16 @@ def write_validation(path, seeds=(1, 2, 3, 4), constants=CONSTANTS):
                     continue
                 j = job(seed=seed, steps=2_000_000, **method)
                 jobs.append(j)
-                stats = dict(n_sticks=20, analysed_time=1454.4, analysed_samples=14544, few_sticks=0,
+                stats = dict(n_sticks=20 + i, analysed_time=1454.4, analysed_samples=14544, few_sticks=0,
                              mean_force=REFERENCE["mean_force"][i] + offsets[i] * FLOOR,
                              stuck_fraction=REFERENCE["stuck_fraction"][i], force_p10=10.0 + i,
                              force_p90=200.0 + i, creep_velocity=2e-4 + 1e-5 * i, waiting_time=50.0 + i)
                 stats["omega_threshold"] = 0.001444
-                density = np.ones(80) / 400.0
+                stats["force_outside_fraction"] = FORCE_OUTSIDE.get(name, 0.0)
+                force_mass = np.zeros(80)
+                force_mass[[20, 40 + seed]] = [0.9, 0.1]   # seed to seed 0.2 apart (L1)
                 write_run(h5, j, wall_seconds=100.0, analysis=stats,
-                          pdfs={"force_pdf": (density, np.linspace(0, 400, 81)),
+                          pdfs={"force_pdf": (force_mass / 5.0, np.linspace(0, 400, 81)),
                                 "velocity_pdf": velocity_pdf(seed, name == "same")})
         write_campaign(h5, jobs, name="validation")
 
@@ -166,6 +207,9 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     merged = next(r for r in rows if r["setting"] == "vi5" and r["statistic"] == "velocity_pdf_stuck_merged")
     assert float(fine["deviation"]) > 2.0 and fine["verdict"] == "different"
     assert float(merged["deviation"]) == pytest.approx(0.0, abs=1e-12) and merged["verdict"] == "equivalent"
+    # vi10's forces are the reference's inside 0-400 m g, but half its samples lie beyond.
+    beyond = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "force_pdf")
+    assert float(beyond["deviation"]) == pytest.approx(5.0) and beyond["verdict"] == "different"
     biased = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "mean_force")
     assert float(biased["deviation"]) == pytest.approx(5.0, rel=1e-6)   # 5 floors, exactly
     assert float(biased["se"]) == pytest.approx(0.0, abs=1e-9) and biased["n"] == "4"

@@ -28,6 +28,18 @@ def merge_band(pdf, half_width):
     return Pdf(edges, merged / np.diff(edges))
 
 
+def with_outside_bin(pdf, outside_fraction):
+    """The PDF of all samples: its bins' mass scaled by the share inside the range, and one more
+    bin, as wide as the last, holding the share outside it (a jammed run's forces beyond the
+    range). A NaN share (no samples) leaves the PDF as it is."""
+    if not np.isfinite(outside_fraction):
+        return pdf
+    width = np.diff(pdf.edges)
+    mass = np.append(pdf.density * width * (1.0 - outside_fraction), outside_fraction)
+    edges = np.append(pdf.edges, pdf.edges[-1] + width[-1])
+    return Pdf(edges, mass / np.diff(edges))
+
+
 def l1_distance(a, b):
     """Sum |p - q| dx. Both must share their bins: one campaign bins every run alike."""
     if a.edges.shape != b.edges.shape or not np.allclose(a.edges, b.edges):

@@ -5,7 +5,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..stats.paired import noise_floor
-from ..stats.pdf import merge_band
+from ..stats.pdf import merge_band, with_outside_bin
 from .equivalence import paired_scalar, pooled_pdf_distance, Deviation
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity",
@@ -28,13 +28,25 @@ def run_value(run, name, revolution_time):
     return run.stats.get(name, math.nan)
 
 
+def run_pdf(run, name):
+    """A run's PDF over all its samples, the share outside the stored range as one more bin (the
+    force PDF's range, 0-400 m g, holds less than a jammed run's forces); None if not stored."""
+    stored = "force_pdf" if name == "force_pdf" else "velocity_pdf"
+    pdf = run.pdfs.get(stored)
+    if pdf is None:
+        return None
+    if name == "velocity_pdf_stuck_merged":
+        if "omega_threshold" not in run.stats:
+            return None
+        pdf = merge_band(pdf, run.stats["omega_threshold"])
+    return with_outside_bin(pdf, run.stats.get(stored.replace("_pdf", "_outside_fraction"), math.nan))
+
+
 def by_seed(point, name, revolution_time):
     runs = [r for r in point.runs if r.done and r.stats]
-    if name == "velocity_pdf_stuck_merged":
-        return {r.seed: merge_band(r.pdfs["velocity_pdf"], r.stats["omega_threshold"])
-                for r in runs if "velocity_pdf" in r.pdfs and "omega_threshold" in r.stats}
     if name in PDFS:
-        return {r.seed: r.pdfs[name] for r in runs if name in r.pdfs}
+        pdfs = {r.seed: run_pdf(r, name) for r in runs}
+        return {seed: pdf for seed, pdf in pdfs.items() if pdf is not None}
     return {r.seed: run_value(r, name, revolution_time) for r in runs}
 
 
@@ -64,15 +76,16 @@ class Comparison:
         return max(usable, key=lambda nd: nd[1].bound) if usable else (None, Deviation())
 
     def verdict(self, margin):
+        """Different if one statistic is; equivalent only if every one is (a statistic without
+        a bound, such as a waiting time a jam leaves undefined, keeps it inconclusive)."""
         if self.unstable:
             return "unstable"
-        verdicts = [d.verdict(margin) for _, d in self.judged() if math.isfinite(d.bound)]
-        if not verdicts:
-            return "n/a"
-        for v in ("different", "inconclusive"):
-            if v in verdicts:
-                return v
-        return "equivalent"
+        verdicts = {d.verdict(margin) for _, d in self.judged()}
+        if "different" in verdicts:
+            return "different"
+        if verdicts == {"equivalent"}:
+            return "equivalent"
+        return "n/a" if verdicts <= {"n/a"} else "inconclusive"
 
 
 def compare(setting, reference, key, revolution_time):
@@ -83,8 +96,9 @@ def compare(setting, reference, key, revolution_time):
         if name in PDFS:
             c.deviations[name] = pooled_pdf_distance(values, ref)
         else:
-            ref_mean, c.floors[name], _ = noise_floor(ref)  # the floor: the reference's seed spread
-            c.means[name] = (noise_floor(values)[0], ref_mean)
+            c.floors[name] = noise_floor(ref)[1]  # the reference's seed spread, over all its seeds
+            shared = [s for s in values if s in ref and math.isfinite(values[s]) and math.isfinite(ref[s])]
+            c.means[name] = tuple(noise_floor({s: v[s] for s in shared})[0] for v in (values, ref))
             c.deviations[name] = paired_scalar(values, ref, c.floors[name])
     return c
 

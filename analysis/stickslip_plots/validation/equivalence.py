@@ -33,11 +33,9 @@ _T95 = {1: 6.314, 2: 2.920, 3: 2.353, 4: 2.132, 5: 2.015, 6: 1.943, 7: 1.895, 8:
 
 
 def t95(df):
-    """t(0.95, df); between tabulated df the next smaller one (conservative); 1.645 beyond 60."""
+    """t(0.95, df); between tabulated df, and beyond 60, the next smaller one (conservative)."""
     if df < 1:
         return math.nan
-    if df > 60:
-        return 1.645
     return _T95[max(k for k in _T95 if k <= df)]
 
 

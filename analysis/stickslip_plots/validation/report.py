@@ -36,11 +36,13 @@ def write_markdown(path, comparisons, labels, margin):
     lines = [
         "# Validation: each setting against the reference", "",
         f"Deviation of each statistic in noise floors (the reference's seed-to-seed standard "
-        f"deviation; PDFs: pooled L1 distance over the reference's mean seed-to-seed L1; the "
-        f"velocity PDF with the stuck band, |omega| below the stick threshold, as one bin), with "
-        f"its two-sided 90% interval over the paired seeds. **equivalent**: the upper 90% bound "
-        f"of |deviation| is below the margin {margin:g}; **different** (bold): the lower bound is "
-        f"above it; *inconclusive* (italic) otherwise. Cost: median ms of one core per "
+        f"deviation; PDFs: pooled L1 distance over the reference's mean seed-to-seed L1, the "
+        f"share of samples outside the stored range as one more bin; the velocity PDF with the "
+        f"stuck band, |omega| below the stick threshold, as one bin), with its two-sided 90% "
+        f"interval over the paired seeds. **equivalent**: the upper 90% bound of |deviation| is "
+        f"below the margin {margin:g}; **different** (bold): the lower bound is above it; "
+        f"*inconclusive* (italic) otherwise. A setting is different if one statistic is, "
+        f"equivalent only if every one is. Cost: median ms of one core per "
         f"simulated time unit in the campaign (campaign wall time, shared machine: use "
         f"`stickslip bench` for speed claims). The stored velocity PDF, bin by bin, is shown "
         f"and not judged: inside the stuck band its bins resolve the sign of the stuck "
