@@ -424,15 +424,42 @@ with open(sys.argv[1], "r+b") as f:
   assert_equal_archives "$ref/a.h5" a.h5
 }
 
-test_damaged_run_file_rerun() {
+# A damaged run file comes back from the archive's copy of its run; without one, the job reruns.
+test_damaged_run_file_recovered_or_rerun() {
   copy_reference
   victim=$(stored_ids a.h5.runs | head -1)
   truncate -s 1000 "a.h5.runs/$victim.h5"
-  campaign rerun.log sweep.json -o a.h5 || fail "campaign with a damaged run file: $(tail -20 rerun.log)"
-  cat rerun.log
+  campaign recovered.log sweep.json -o a.h5 || fail "campaign with a damaged run file: $(tail -20 recovered.log)"
+  cat recovered.log
+  grep -q "recovered 1 runs from" recovered.log || fail "the damaged run was not taken from the archive"
+  assert_to_run recovered.log 0
+  assert_equal_archives "$ref/a.h5" a.h5
+  "${compare[@]}" --single "a.h5.runs/$victim.h5" "$ref/a.h5" || fail "the recovered run differs from the reference"
+  truncate -s 1000 "a.h5.runs/$victim.h5"
+  rm a.h5
+  campaign rerun.log sweep.json -o a.h5 || fail "campaign with a damaged run file and no archive: $(tail -20 rerun.log)"
   assert_to_run rerun.log 1
   assert_equal_archives "$ref/a.h5" a.h5
   "${compare[@]}" --single "a.h5.runs/$victim.h5" "$ref/a.h5" || fail "the rerun job differs from the reference"
+}
+
+# The archive is rebuilt from the run folder: runs only the archive holds go back into the folder
+# first, whether the folder lost some run files or its sweep.json too (an import cut short by an
+# older build, which wrote sweep.json last).
+test_archive_runs_missing_from_the_folder_are_recovered_not_rerun() {
+  copy_reference
+  ids=($(stored_ids a.h5.runs))
+  rm "a.h5.runs/${ids[0]}.h5" "a.h5.runs/${ids[3]}.h5"
+  campaign part.log sweep.json -o a.h5 || fail "campaign over a part of its run folder: $(tail -20 part.log)"
+  grep -q "recovered 2 runs from" part.log || fail "the 2 runs only the archive held were not recovered: $(cat part.log)"
+  assert_to_run part.log 0
+  assert_equal_archives "$ref/a.h5" a.h5
+  rm a.h5.runs/sweep.json "a.h5.runs/${ids[1]}.h5"
+  campaign nosweep.log sweep.json -o a.h5 || fail "campaign over run files without sweep.json: $(tail -20 nosweep.log)"
+  grep -q "recovered 1 runs from" nosweep.log || fail "not recovered without sweep.json: $(cat nosweep.log)"
+  assert_to_run nosweep.log 0
+  assert_equal_archives "$ref/a.h5" a.h5
+  [[ $(stored_ids a.h5.runs) == $(stored_ids "$ref/a.h5.runs") ]] || fail "the run folder is not whole again"
 }
 
 test_second_campaign_refused_while_one_runs() {
@@ -906,7 +933,7 @@ test_second_signal_quits_at_once() {
 tests=(test_single_process_campaign test_mpi_campaign_equals_single_process_and_run
        test_resume_runs_nothing test_extended_sweep_runs_only_new_jobs test_changed_sweep_refused
        test_bad_sweeps_refused test_damaged_archive_rebuilt test_archive_that_stalls_hdf5_refused_by_status_analyze_and_figures
-       test_damaged_run_file_rerun
+       test_damaged_run_file_recovered_or_rerun test_archive_runs_missing_from_the_folder_are_recovered_not_rerun
        test_second_campaign_refused_while_one_runs test_dry_run_runs_nothing
        test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched
        test_reuse_takes_done_runs_from_a_slim_copy_when_the_run_folder_is_gone

@@ -12,7 +12,8 @@ attribute or dataset given another type or shape, or removed. Every case must en
 crash (no signal, no exit code of 128 or more, no hang) and:
   - refused: a non-zero exit below 128 with a message, and nothing stored changed; or
   - accepted: a valid job runs, a valid sweep lists its jobs; or
-  - recovered where the product promises it: a campaign over a damaged run file reruns it, over
+  - recovered where the product promises it: a campaign over a damaged run file takes its run
+    back from the archive's copy (or reruns it), over
     a damaged archive rebuilds it, over a damaged checkpoint falls back to the one before or the
     start; each ends bit-identical to the uninterrupted campaign, the other run files untouched.
 A file may be kept as it is when its damage is in unused bytes (HDF5 files have some) or outside
@@ -324,8 +325,8 @@ class Mutations:
                 raise CaseFailed("a run file whose content changed was kept as stored")
             return how, "kept: its run unchanged (damage outside it, or in unused bytes)"
         if not equal_archives(self.path("ref/a.h5"), os.path.join(folder, "a.h5"), "--campaign"):
-            raise CaseFailed("the rerun campaign differs from the reference")
-        return how, "rerun, equal to the reference"
+            raise CaseFailed("the recovered campaign differs from the reference")
+        return how, "recovered from the archive or rerun, equal to the reference"
 
     def archive_case(self):
         folder = self.fresh_copy(self.path("ref"))

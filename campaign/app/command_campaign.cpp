@@ -164,15 +164,17 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   store.RemoveLeftovers();
   RemoveTemporariesOf(archive_path);
   std::vector<StoredRun> runs = store.StoredRuns();  // the one scan of the run files
-  if (!store.ReadSweepText() && runs.empty() && FileExists(archive_path)) {
-    // An archive without its run folder: recover the folder from it rather than replace it.
-    if (!IsCampaignArchive(archive_path)) {
-      Log("stickslip campaign: " + archive_path + " exists and is not a stickslip campaign archive; refusing to replace it");
-      return 1;
+  const bool folder_empty = !store.ReadSweepText() && runs.empty();
+  if (FileExists(archive_path) && IsCampaignArchive(archive_path)) {
+    // Runs only the archive holds (it was copied without its run folder, or with part of it) go
+    // back into the folder: the archive is rebuilt from the folder below, and would lose them.
+    if (const std::size_t n = ImportArchive(archive_path, store, IdsOf(runs))) {
+      Log("recovered " + std::to_string(n) + " runs from " + archive_path + " into " + store.directory());
+      runs = store.StoredRuns();
     }
-    Log("recovered " + std::to_string(ImportArchive(archive_path, store)) + " runs from " + archive_path + " into " +
-        store.directory());
-    runs = store.StoredRuns();
+  } else if (folder_empty && FileExists(archive_path)) {
+    Log("stickslip campaign: " + archive_path + " exists and is not a stickslip campaign archive; refusing to replace it");
+    return 1;
   }
   if (const auto stored_text = store.ReadSweepText()) {
     const std::string why = Incompatibility(StoredSweep(store, *stored_text), sweep, runs);

@@ -234,15 +234,21 @@ void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const R
   });
 }
 
-std::size_t ImportArchive(const std::string& archive_path, const RunStore& store) {
+std::size_t ImportArchive(const std::string& archive_path, const RunStore& store,
+                          const std::set<std::string>& stored) {
   h5::File file = h5::File::OpenReadOnly(archive_path);
   const h5::Group root = file.Root();
   store.CreateDirectory();
+  // The sweep text first: run files without it would make the next start refuse to guess.
+  if (!store.ReadSweepText()) store.WriteSweepText(root.OpenGroup("campaign").GetAttrString("sweep_json"));
   const h5::Group runs = root.OpenGroup("runs");
-  const std::vector<std::string> ids = runs.Children();
-  for (const std::string& id : ids) ImportArchivedRun(runs, id, store);
-  store.WriteSweepText(root.OpenGroup("campaign").GetAttrString("sweep_json"));
-  return ids.size();
+  std::size_t imported = 0;
+  for (const std::string& id : runs.Children()) {
+    if (stored.count(id)) continue;
+    ImportArchivedRun(runs, id, store);
+    ++imported;
+  }
+  return imported;
 }
 
 void Archive::WriteCampaignGroup(h5::Group& root) {

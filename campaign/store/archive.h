@@ -24,6 +24,7 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -45,9 +46,12 @@ bool IsSlimCopy(const std::string& path);
 void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const RunStore& store,
                        const std::string& slim_copy = "");
 
-// Recovers a run store from an archive alone (copied without its run folder): every run becomes
-// its own run file again and the campaign's sweep text is restored. Returns the runs imported.
-std::size_t ImportArchive(const std::string& archive_path, const RunStore& store);
+// Recovers into a run store what only the archive holds (copied without its run folder, or with
+// part of it): the campaign's sweep text if the store has none, written first, then every
+// archived run not in `stored` as its own run file. Interrupted, it leaves a store the next call
+// completes. Returns the runs imported.
+std::size_t ImportArchive(const std::string& archive_path, const RunStore& store,
+                          const std::set<std::string>& stored);
 
 class Archive {
  public:
