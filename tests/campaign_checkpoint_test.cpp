@@ -121,12 +121,17 @@ TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
   // .prev is the first checkpoint (step 500), byte for byte.
   std::ifstream prev(path + ".prev", std::ios::binary), first(path + ".first", std::ios::binary);
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(prev), {}), std::string(std::istreambuf_iterator<char>(first), {}));
+  def.checkpoint_seconds = 1e9;  // no save on the way: what it leaves is what it found
   const auto out = RunResumable(job_, def);
   ASSERT_TRUE(out);
   EXPECT_NE(log.find("damaged or truncated"), std::string::npos) << log;
   // It resumed from .prev's step, not from the start (which would give the same result).
   EXPECT_NE(log.find("resuming from the checkpoint at step 500\n"), std::string::npos) << log;
   EXPECT_EQ(out->series.theta_intruder, RunJob(job_).series.theta_intruder);
+  // The damaged file is gone, so the next save cannot rotate it over the good .prev.
+  EXPECT_FALSE(fs::exists(path));
+  std::ifstream kept(path + ".prev", std::ios::binary), first_again(path + ".first", std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), std::string(std::istreambuf_iterator<char>(first_again), {}));
 }
 
 // The bug: HDF5's file format checksums nothing, so one changed grain coordinate read back

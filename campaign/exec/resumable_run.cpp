@@ -13,12 +13,15 @@ namespace {
 
 // The newest whole checkpoint of this job: the current one, else the one before it.
 std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDef& def) {
-  for (const std::string& path : {def.checkpoint_path, def.checkpoint_path + ".prev"}) {
-    std::string problem;
-    if (auto state = ReadCheckpoint(path, job, &problem)) return state;
-    if (!problem.empty() && def.log) def.log("checkpoint not used: " + problem);
-  }
-  return std::nullopt;
+  std::string problem;
+  if (auto state = ReadCheckpoint(def.checkpoint_path, job, &problem)) return state;
+  if (!problem.empty() && def.log) def.log("checkpoint not used: " + problem);
+  const bool current_rejected = !problem.empty();
+  auto state = ReadCheckpoint(def.checkpoint_path + ".prev", job, &problem);
+  if (!problem.empty() && def.log) def.log("checkpoint not used: " + problem);
+  // The next save rotates the current file to .prev: a rejected one would replace the good one.
+  if (state && current_rejected) std::remove(def.checkpoint_path.c_str());
+  return state;
 }
 
 }  // namespace
