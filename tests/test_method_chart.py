@@ -219,24 +219,24 @@ def test_unstable_runs_are_grouped_by_reason_code_with_one_full_message(full):
     assert "intruder_radius 9.3 d off its circle" in spring and "(and 2 similar)" in spring
 
 
-def test_pooled_pdfs_are_the_archives(tmp_path):
-    """A setting whose runs' PDFs equal the reference's, but whose pooled PDF in the table does
-    not, deviates by the table's PDF: pooled PDFs are read, not recomputed."""
+def test_pooled_pdfs_count_the_samples_outside_the_range(tmp_path):
+    """The PDFs are pooled from the runs, each run's share outside the stored range as one more
+    bin: vi5's runs, with half their forces beyond 400 m g, deviate by that half; vi10's, whose
+    table row is shifted but whose runs are the reference's, do not deviate."""
     archive = make_archive(tmp_path / "a.h5", all_jobs())
-    point = point_id_of(method_job("vi5", 0.36, 1))
     with h5py.File(archive, "r+") as h5:
+        def runs_pdfs(setting):
+            return [h5["runs"][job_id_of(method_job(setting, 0.36, s))]["analysis"] for s in (1, 2, 3)]
+        for a in runs_pdfs("vi5"):
+            a.attrs["force_outside_fraction"] = 0.5
+        vi5 = np.mean([a["force_pdf"][()] for a in runs_pdfs("vi5")], axis=0)
+        ref_pdfs = [a["force_pdf"][()] for a in runs_pdfs("reference")]
         table = h5["campaign/table"]
         ids = [p.decode() for p in table["point_id"][()]]
-        reference = ids.index(point_id_of(method_job("reference", 0.36, 1)))
-        row = ids.index(point)
-        shifted = density(FORCE_EDGES, 160.0, 30.0)
-        table["force_pdf"][row] = shifted
-        ref_pooled = table["force_pdf"][reference]
-        ref_pdfs = [h5["runs"][job_id_of(method_job("reference", 0.36, s))]["analysis/force_pdf"][()]
-                    for s in (1, 2, 3)]
+        table["force_pdf"][ids.index(point_id_of(method_job("vi10", 0.36, 1)))] = density(FORCE_EDGES, 160.0, 30.0)
     dx = np.diff(FORCE_EDGES)
     pairs = [np.sum(np.abs(a - b) * dx) for i, a in enumerate(ref_pdfs) for b in ref_pdfs[i + 1:]]
-    expected = np.sum(np.abs(shifted - ref_pooled) * dx) / np.mean(pairs)
+    expected = (np.sum(np.abs(0.5 * vi5 - np.mean(ref_pdfs, axis=0)) * dx) + 0.5) / np.mean(pairs)
     table_md, _ = chart(archive, tmp_path / "out")
     assert abs(value(table_rows(table_md, "mu_d_pb = 0.36")["vi5"]["F PDF"]) - expected) < 0.01
     assert value(table_rows(table_md, "mu_d_pb = 0.36")["vi10"]["F PDF"]) == 0.0

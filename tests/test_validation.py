@@ -112,7 +112,8 @@ def test_the_share_outside_the_range_is_one_more_bin():
         assert p.edges[-1] == pytest.approx(405.0)
         assert np.sum(p.density * np.diff(p.edges)) == pytest.approx(1.0)
     assert l1_distance(jammed, free) == pytest.approx(1.6)   # 0.8 inside, 0.8 beyond
-    assert with_outside_bin(inside, math.nan) is inside      # no samples: as stored
+    unknown = with_outside_bin(inside, math.nan)              # not stored: none outside
+    assert l1_distance(unknown, free) == 0.0
 
 
 def comparison(**deviations):

@@ -10,8 +10,9 @@ Definitions (what the table and charts show):
               differences / sqrt(n), in noise floors. With fewer than 2 shared seeds: |mean of
               the setting's runs - mean of the reference's| / noise floor, without an error.
               Of a PDF (force, velocity): the L1 distance (sum |p - q| dx) between the setting's
-              and the reference's seed-pooled PDFs (the archive's /campaign/table), over the
-              noise floor = the mean pairwise L1 distance between the reference's seeds. NaN
+              and the reference's seed-pooled PDFs (the mean of their runs' densities, each run's
+              share outside the stored range as one more bin), over the noise floor = the mean
+              pairwise L1 distance between the reference's seeds. NaN
               values (no sticks) are left out; a statistic whose reference has fewer than two
               finite values or a zero spread is not usable in that regime.
   accuracy    the largest usable deviation; <= 1 is "within the noise floor". An unstable
@@ -24,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..stats.paired import noise_floor, paired_deviation, unpaired_deviation
-from ..stats.pdf import l1_distance, mean_pairwise_l1
+from ..stats.pdf import l1_distance, mean_pairwise_l1, pooled, run_pdf
 
 SCALARS = ("mean_force", "stuck_fraction", "creep_velocity", "waiting_time")
 PDFS = ("force_pdf", "velocity_pdf")
@@ -73,17 +74,19 @@ def noise_floors(reference_point):
             floors[name] = Floor(spread > 0, mean, spread, n,
                                  "" if spread > 0 else "zero seed-to-seed spread", by_seed=values)
     for name in PDFS:
-        pdfs = [r.pdfs[name] for r in runs if name in r.pdfs]
-        pooled = reference_point.pdfs.get(name)
+        pdfs = run_pdfs(runs, name)
         if len(pdfs) < 2:
             floors[name] = Floor(False, n=len(pdfs), why=f"{len(pdfs)} reference PDF(s); 2 needed")
-        elif pooled is None:
-            floors[name] = Floor(False, n=len(pdfs), why="no pooled PDF in /campaign/table")
         else:
             spread = mean_pairwise_l1(pdfs)
             floors[name] = Floor(spread > 0, 0.0, spread, len(pdfs),
-                                 "" if spread > 0 else "identical reference PDFs", pooled)
+                                 "" if spread > 0 else "identical reference PDFs", pooled(pdfs))
     return floors
+
+
+def run_pdfs(runs, name):
+    """The runs' PDFs over all their samples (stats.pdf.run_pdf), those that have one."""
+    return [p for p in (run_pdf(r, name) for r in runs) if p is not None]
 
 
 @dataclass
@@ -164,12 +167,12 @@ def evaluate(setting, regime_key, floors, errors_of):
             if not np.isfinite(row.deviations[name]):  # too few shared seeds: means of all runs
                 row.deviations[name] = unpaired_deviation(values, f.mean, f.floor)
     for name in PDFS:
-        pdf = point.pdfs.get(name)
-        row.finite[name] = sum(1 for r in runs if name in r.pdfs)
+        pdfs = run_pdfs(runs, name)
+        row.finite[name] = len(pdfs)
         f = floors.get(name) if floors else None
         row.values[name] = row.deviations[name] = math.nan
-        if pdf is not None and f is not None and f.usable:
-            row.values[name] = l1_distance(f.pooled, pdf)
+        if pdfs and f is not None and f.usable:
+            row.values[name] = l1_distance(f.pooled, pooled(pdfs))
             row.deviations[name] = row.values[name] / f.floor
     usable = [d for d in row.deviations.values() if np.isfinite(d)]
     if usable:

@@ -31,13 +31,30 @@ def merge_band(pdf, half_width):
 def with_outside_bin(pdf, outside_fraction):
     """The PDF of all samples: its bins' mass scaled by the share inside the range, and one more
     bin, as wide as the last, holding the share outside it (a jammed run's forces beyond the
-    range). A NaN share (no samples) leaves the PDF as it is."""
-    if not np.isfinite(outside_fraction):
-        return pdf
+    range). A share not stored (NaN) counts as none, so that every run's PDF has the same bins."""
+    share = outside_fraction if np.isfinite(outside_fraction) else 0.0
     width = np.diff(pdf.edges)
-    mass = np.append(pdf.density * width * (1.0 - outside_fraction), outside_fraction)
+    mass = np.append(pdf.density * width * (1.0 - share), share)
     edges = np.append(pdf.edges, pdf.edges[-1] + width[-1])
     return Pdf(edges, mass / np.diff(edges))
+
+
+def run_pdf(run, name):
+    """A run's stored PDF `name` ("force_pdf", "velocity_pdf") over all its samples, with the
+    share outside the stored range (its analysis' "force_outside_fraction", ...) as one more bin;
+    None if the run has none, or one of no samples. The force PDF's range, 0-400 m g by default,
+    holds less than a jammed run's forces: compared inside it alone, such a run looks like a free
+    one."""
+    pdf = run.pdfs.get(name)
+    if pdf is None:
+        return None
+    pdf = with_outside_bin(pdf, run.stats.get(name.replace("_pdf", "_outside_fraction"), float("nan")))
+    return pdf if np.any(pdf.density > 0) else None
+
+
+def pooled(pdfs):
+    """The seed-pooled PDF: the mean of the runs' densities (the same bins)."""
+    return Pdf(pdfs[0].edges, np.mean([p.density for p in pdfs], axis=0))
 
 
 def l1_distance(a, b):

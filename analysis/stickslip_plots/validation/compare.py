@@ -5,7 +5,7 @@ import math
 from dataclasses import dataclass, field
 
 from ..stats.paired import noise_floor
-from ..stats.pdf import merge_band, with_outside_bin
+from ..stats.pdf import merge_band, run_pdf
 from .equivalence import paired_scalar, pooled_pdf_distance, Deviation
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity",
@@ -28,24 +28,20 @@ def run_value(run, name, revolution_time):
     return run.stats.get(name, math.nan)
 
 
-def run_pdf(run, name):
-    """A run's PDF over all its samples, the share outside the stored range as one more bin (the
-    force PDF's range, 0-400 m g, holds less than a jammed run's forces); None if not stored."""
-    stored = "force_pdf" if name == "force_pdf" else "velocity_pdf"
-    pdf = run.pdfs.get(stored)
-    if pdf is None:
+def judged_pdf(run, name):
+    """The run's PDF as judged, over all its samples (stats.pdf.run_pdf); None if not stored."""
+    if name != "velocity_pdf_stuck_merged":
+        return run_pdf(run, name)
+    pdf = run_pdf(run, "velocity_pdf")
+    if pdf is None or "omega_threshold" not in run.stats:
         return None
-    if name == "velocity_pdf_stuck_merged":
-        if "omega_threshold" not in run.stats:
-            return None
-        pdf = merge_band(pdf, run.stats["omega_threshold"])
-    return with_outside_bin(pdf, run.stats.get(stored.replace("_pdf", "_outside_fraction"), math.nan))
+    return merge_band(pdf, run.stats["omega_threshold"])
 
 
 def by_seed(point, name, revolution_time):
     runs = [r for r in point.runs if r.done and r.stats]
     if name in PDFS:
-        pdfs = {r.seed: run_pdf(r, name) for r in runs}
+        pdfs = {r.seed: judged_pdf(r, name) for r in runs}
         return {seed: pdf for seed, pdf in pdfs.items() if pdf is not None}
     return {r.seed: run_value(r, name, revolution_time) for r in runs}
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..stats.pdf import l1_distance, mean_pairwise_l1, Pdf
+from ..stats.pdf import l1_distance, mean_pairwise_l1, pooled
 
 # One-sided 95% quantiles of Student's t, by degrees of freedom (two-sided 90% intervals).
 _T95 = {1: 6.314, 2: 2.920, 3: 2.353, 4: 2.132, 5: 2.015, 6: 1.943, 7: 1.895, 8: 1.860, 9: 1.833,
@@ -94,10 +94,6 @@ def paired_scalar(values, reference, floor):
         return Deviation(n=len(seeds))
     d = np.array([(values[s] - reference[s]) / floor for s in seeds])
     return interval(float(d.mean()), float(d.std(ddof=1) / math.sqrt(d.size)), d.size)
-
-
-def pooled(pdfs):
-    return Pdf(pdfs[0].edges, np.mean([p.density for p in pdfs], axis=0))
 
 
 def pooled_pdf_distance(pdfs, reference):
