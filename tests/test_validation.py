@@ -67,6 +67,15 @@ def test_no_sticks_and_too_few_seeds_give_no_verdict():
     assert paired_scalar({1: math.nan, 2: 1.0}, ref, 1.0).verdict(1.0) == "n/a"
 
 
+def test_a_statistic_without_a_floor_is_equal_only_where_every_seed_agrees():
+    # F p10 at phi 0.648: 0 on every run of every setting, so the reference's floor is 0.
+    zero = {1: 0.0, 2: 0.0, 3: 0.0}
+    same = paired_scalar(dict(zero), zero, 0.0)
+    assert (same.value, same.bound, same.n) == (0.0, 0.0, 3) and same.verdict(1.0) == "equivalent"
+    assert paired_scalar({1: 0.0, 2: 0.1, 3: 0.0}, zero, 0.0).verdict(1.0) == "n/a"   # no scale
+    assert paired_scalar({1: 0.0}, zero, 0.0).verdict(1.0) == "n/a"                   # one seed
+
+
 def test_seeds_to_decide_grow_with_the_spread():
     narrow = Deviation(0.2, 0.2, 4, 0.2 - 2.353 * 0.2, 0.2 + 2.353 * 0.2)
     wide = Deviation(0.2, 0.4, 4, 0.2 - 2.353 * 0.4, 0.2 + 2.353 * 0.4)

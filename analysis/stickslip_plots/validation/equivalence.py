@@ -87,9 +87,13 @@ def interval(value, se, n):
 
 
 def paired_scalar(values, reference, floor):
-    """values, reference: {seed: value}. NaNs (no sticks) are left out; n < 2 gives no interval."""
+    """values, reference: {seed: value}. NaNs (no sticks) are left out; n < 2 gives no interval.
+    Without a floor (the reference the same on every seed) there is no scale, so no interval,
+    except where the method equals the reference on every paired seed: that deviation is 0."""
     seeds = [s for s in sorted(values) if s in reference
              and np.isfinite(values[s]) and np.isfinite(reference[s])]
+    if len(seeds) >= 2 and floor == 0 and all(values[s] == reference[s] for s in seeds):
+        return Deviation(0.0, 0.0, len(seeds), 0.0, 0.0)
     if len(seeds) < 2 or not (np.isfinite(floor) and floor > 0):
         return Deviation(n=len(seeds))
     d = np.array([(values[s] - reference[s]) / floor for s in seeds])
