@@ -93,9 +93,13 @@ TEST_F(CheckpointTest, ResumedFromFileAtEverySavePointIsBitIdentical) {
     def.checkpoint_path = path;
     std::string log;
     def.log = [&](const std::string& line) { log += line + "\n"; };
+    std::vector<std::int64_t> reported;
+    def.progress = [&](const RunProgress& p) { reported.push_back(p.step); };
     const auto out = RunResumable(job_, def);
     ASSERT_TRUE(out);
     EXPECT_NE(log.find("resuming from the checkpoint at step " + std::to_string(500 * n)), std::string::npos) << log;
+    ASSERT_FALSE(reported.empty());
+    EXPECT_EQ(reported.front(), 500 * n);  // where it starts, reported first (the time left)
     EXPECT_EQ(out->series.theta_intruder, whole.series.theta_intruder) << "save point " << n;
     EXPECT_EQ(out->series.spring_force, whole.series.spring_force);
     EXPECT_EQ(out->series.kinetic_energy, whole.series.kinetic_energy);

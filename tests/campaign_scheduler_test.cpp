@@ -130,6 +130,29 @@ TEST(SchedulerTest, JobsWithACheckpointRunBeforeTheOthersEachGroupLongestFirst) 
   EXPECT_EQ(record.started[2].first, JobId(by_cost[4]));
 }
 
+// A job reports first where it starts (RunResumable): a resumed one, its checkpoint's fraction.
+// The campaign's share done counts that part, its share done in this session (the speed its
+// time left goes by) does not. On a worker rank and on rank 0's own thread alike.
+TEST(SchedulerTest, WhatAResumedJobBroughtIsNotThisSessionsWork) {
+  const std::vector<JobDef> jobs = Jobs(4);
+  std::map<std::string, double> starts_at;  // two resumed, two fresh
+  double cost = 0.0, here = 0.0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    starts_at[JobId(jobs[i])] = i % 2 ? 0.0 : 0.6;
+    cost += EstimatedCost(jobs[i]);
+    here += (1.0 - starts_at[JobId(jobs[i])]) * EstimatedCost(jobs[i]);
+  }
+  Campaign campaign(2);
+  campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef&, int, auto& progress) {
+    progress(starts_at.at(JobId(job)));
+    progress(0.9);
+    return std::optional<RunStatus>(RunStatus::kDone);
+  });
+  ASSERT_EQ(campaign.stored.size(), jobs.size());
+  EXPECT_DOUBLE_EQ(campaign.last_progress.fraction_done, 1.0);
+  EXPECT_NEAR(campaign.last_progress.fraction_this_session, here / cost, 1e-12);
+}
+
 TEST(SchedulerTest, WorkersRunJobsWithTheMastersSettings) {
   const std::vector<JobDef> jobs = Jobs(8);
   ScheduleDef def;

@@ -34,8 +34,9 @@ std::string CampaignProgressLine(const CampaignProgress& p) {
     std::snprintf(text, sizeof text, "  %.6s %3.0f%%", id.c_str(), 100.0 * f);
     line += text;
   }
-  const double f = p.fraction_done;
-  return line + "  | left " + (f > 0 ? FormatDuration(p.elapsed_seconds * (1.0 - f) / f) : "?");
+  // At this session's speed: a resumed job's earlier part took no time here.
+  const double here = p.fraction_this_session;
+  return line + "  | left " + (here > 0 ? FormatDuration(p.elapsed_seconds * (1.0 - p.fraction_done) / here) : "?");
 }
 
 }  // namespace ss

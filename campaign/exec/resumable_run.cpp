@@ -28,12 +28,16 @@ std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDe
 
 std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def) {
   std::unique_ptr<RunLoop> loop;
+  double wall_seconds = 0.0;  // of earlier sessions
   if (auto state = NewestCheckpoint(job, def)) {
     if (def.log) def.log("resuming from the checkpoint at step " + std::to_string(state->world.step));
+    wall_seconds = state->wall_seconds;
     loop = std::make_unique<RunLoop>(job, std::move(*state));
   } else {
     loop = std::make_unique<RunLoop>(job);
   }
+  // Where it starts, reported first: the campaign's time left goes by what is computed from here.
+  if (def.progress) def.progress({loop->simulation().step(), job.steps, wall_seconds});
   using Clock = std::chrono::steady_clock;
   auto last_saved = Clock::now();
   RunHooks hooks;

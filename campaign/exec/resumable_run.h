@@ -14,7 +14,7 @@ namespace ss {
 struct ResumableRunDef {
   std::string checkpoint_path;       // <path> and <path>.prev are used
   double checkpoint_seconds = 600;   // wall time between checkpoints
-  std::function<void(const RunProgress&)> progress;
+  std::function<void(const RunProgress&)> progress;  // first where it starts, then as it goes
   std::function<void(const std::string&)> log;  // checkpoint problems and resumptions
 };
 

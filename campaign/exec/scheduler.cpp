@@ -42,7 +42,8 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
   });
   std::deque<JobDef> queue(pending.begin(), pending.end());
   std::map<std::string, double> cost_of;
-  double cost_total = 0.0, cost_done = 0.0;
+  double cost_total = 0.0, cost_done = 0.0, cost_done_here = 0.0;  // here: in this session
+  std::map<std::string, double> resumed_at;  // a running job's fraction at its first report
   for (const JobDef& job : queue) cost_total += cost_of[JobId(job)] = EstimatedCost(job);
   CampaignProgress board;
   board.pending = queue.size();
@@ -59,6 +60,7 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     const auto [id, rest] = SplitId(m.text);
     if (m.tag == Tag::kProgress) {
       board.running[id] = std::stod(rest);
+      resumed_at.emplace(id, board.running[id]);  // the first report: where the job starts
       return;
     }
     if (m.tag == Tag::kFault) {
@@ -67,6 +69,8 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     }
     if (m.tag != Tag::kStored) return;
     board.running.erase(id);
+    const double resumed = resumed_at.count(id) ? resumed_at[id] : 0.0;
+    resumed_at.erase(id);
     const std::optional<RunStatus> status = ParseRunStatus(rest);
     if (!status) {  // "interrupted": stopped at a save point, its state saved
       ++interrupted;
@@ -74,6 +78,7 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     }
     ++(*status == RunStatus::kDone ? board.done : board.failed);
     cost_done += cost_of[id];
+    cost_done_here += (1.0 - resumed) * cost_of[id];
     if (events.stored) events.stored(id, *status);
     last_report = {};
   };
@@ -116,10 +121,14 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     }
     const auto now = Clock::now();
     if (now - last_report > kProgressInterval) {
-      double in_flight = 0.0;  // estimated cost already spent on running jobs
-      for (const auto& [id, f] : board.running) in_flight += f * cost_of.at(id);
+      double in_flight = 0.0, in_flight_here = 0.0;  // estimated cost already spent on running jobs
+      for (const auto& [id, f] : board.running) {
+        in_flight += f * cost_of.at(id);
+        if (resumed_at.count(id)) in_flight_here += (f - resumed_at.at(id)) * cost_of.at(id);
+      }
       board.elapsed_seconds = std::chrono::duration<double>(now - start).count();
       board.fraction_done = cost_total > 0 ? (cost_done + in_flight) / cost_total : 1.0;
+      board.fraction_this_session = cost_total > 0 ? (cost_done_here + in_flight_here) / cost_total : 1.0;
       if (events.progress) events.progress(board);
       last_report = now;
     }
@@ -141,7 +150,7 @@ void RunWorker(Transport& transport, const JobRunner& run) {
     std::vector<std::string> problems;  // none: the master sends what it parsed
     def.analysis = AnalysisFromJson(message.at("analysis"), problems);
     def.checkpoint_seconds = message.at("checkpoint_seconds");
-    auto last = Clock::now();
+    auto last = Clock::time_point{};  // the first report (where the job starts) always goes
     std::optional<RunStatus> status;
     try {
       status = run(job, def, transport.rank(), [&](double fraction) {

@@ -36,6 +36,9 @@ struct CampaignProgress {
   std::map<std::string, double> running;          // job id -> fraction done
   double elapsed_seconds = 0.0;
   double fraction_done = 0.0;  // by estimated cost (EstimatedCost), running jobs' part included
+  // The part of fraction_done computed since this start: a job resumed from a checkpoint brings
+  // its earlier sessions' part, which the time left must not count as this session's speed.
+  double fraction_this_session = 0.0;
 };
 
 struct SchedulerEvents {
