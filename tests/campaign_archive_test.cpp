@@ -54,7 +54,7 @@ class ArchiveTest : public ::testing::Test {
   // Runs a job and stores its file, as a worker does.
   RunStatistics Store(const JobDef& job) {
     const RunOutput out = RunJob(job);
-    store_.Write(job, out, {"host", 0, "t0", "t1", ""}, sweep_.analysis);
+    store_.Write(job, out, {"host", 0, "t0", "t1", "", ""}, sweep_.analysis);
     h5::File file = h5::File::OpenReadOnly(store_.PathOf(JobId(job)));
     return AnalyzeSeries(file.Root().OpenGroup("runs/" + JobId(job)), sweep_.analysis);
   }

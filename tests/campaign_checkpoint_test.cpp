@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "campaign/store/build_info.h"
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/store/h5file.h"
 #include "campaign/exec/resumable_run.h"
@@ -41,7 +42,7 @@ class CheckpointTest : public ::testing::Test {
     hooks.save_point = [&](const RunLoop& at) {
       if (++seen < n) return false;
       state = at.State();
-      WriteCheckpoint(path, job_, state);
+      WriteCheckpoint(path, job_, state, "an-earlier-build");
       return true;
     };
     loop.Advance(job_.steps, hooks);
@@ -130,7 +131,8 @@ TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
   ASSERT_TRUE(out);
   EXPECT_NE(log.find("damaged or truncated"), std::string::npos) << log;
   // It resumed from .prev's step, not from the start (which would give the same result).
-  EXPECT_NE(log.find("resuming from the checkpoint at step 500\n"), std::string::npos) << log;
+  EXPECT_NE(log.find("resuming from the checkpoint at step 500, computed so far by build an-earlier-build"),
+            std::string::npos) << log;
   EXPECT_EQ(out->series.theta_intruder, RunJob(job_).series.theta_intruder);
   // The damaged file is gone, so the next save cannot rotate it over the good .prev.
   EXPECT_FALSE(fs::exists(path));
@@ -176,6 +178,30 @@ TEST_F(CheckpointTest, GarbageAndForeignCheckpointsAreNeverUsed) {
   const auto out = RunResumable(other, def);
   ASSERT_TRUE(out);
   EXPECT_EQ(out->series.kinetic_energy, RunJob(other).series.kinetic_energy);
+}
+
+// A run resumed with another binary (a campaign rebuilt between sessions) names both builds, in
+// its checkpoints and in its result; one run by a single build names that one.
+TEST_F(CheckpointTest, AResumedRunNamesEveryBuildThatComputedIt) {
+  const std::string path = dir_ / "b.checkpoint.h5";
+  SaveAt(1, path);
+  EXPECT_EQ(ReadCheckpointBuilds(path), "an-earlier-build");
+  ResumableRunDef def;
+  def.checkpoint_path = path;
+  def.checkpoint_seconds = 1e9;
+  std::string log;
+  def.log = [&](const std::string& line) { log += line + "\n"; };
+  RequestStop();  // stops at the next save point, saving its state there
+  EXPECT_FALSE(RunResumable(job_, def).has_value());
+  ClearStopRequests();
+  EXPECT_NE(log.find("computed so far by build an-earlier-build, with build " + GitCommit()), std::string::npos) << log;
+  EXPECT_EQ(ReadCheckpointBuilds(path), "an-earlier-build " + GitCommit());
+  std::string builds;
+  ASSERT_TRUE(RunResumable(job_, def, &builds));
+  EXPECT_EQ(builds, "an-earlier-build " + GitCommit());  // this build once, though it ran twice
+  RemoveCheckpoints(path);
+  ASSERT_TRUE(RunResumable(job_, def, &builds));
+  EXPECT_EQ(builds, GitCommit());
 }
 
 TEST_F(CheckpointTest, StopRequestStopsAtTheNextSavePointWithItsStateSaved) {

@@ -191,7 +191,7 @@ for k in ("phi", "mu_d_pb", "mu_s_pb", "mean_force", "n_done", "n_seeds"):
 assert list(c["table/n_done"][:]) == [2, 2, 2, 2], c["table/n_done"][:]
 for job_id, run in f["runs"].items():
     for a in ("status", "reason", "phi", "mu_d_pb", "mu_s_pb", "seed", "job_json", "host", "rank",
-              "start_time", "end_time", "wall_seconds", "steps_per_second", "steps_done"):
+              "start_time", "end_time", "wall_seconds", "steps_per_second", "steps_done", "builds"):
         assert a in run.attrs, (job_id, a)
     assert run.attrs["status"] == "done", (job_id, run.attrs["status"], run.attrs["reason"])
     assert run.attrs["reason_code"] == "none", run.attrs["reason_code"]

@@ -22,8 +22,9 @@ run = f["runs"][job_id]
 for a in ("phi", "mu_d_pb", "mu_s_pb", "seed", "dt", "velocity_iterations", "position_iterations",
           "restitution_threshold", "sleeping", "intruder_hold", "record_interval", "status", "reason",
           "host", "start_time", "end_time", "wall_seconds", "steps_per_second", "job_json", "reason_code",
-          "point_id"):
+          "point_id", "builds"):
     assert a in run.attrs, a
+assert run.attrs["builds"] == f.attrs["git_commit"], (run.attrs["builds"], f.attrs["git_commit"])
 assert run.attrs["status"] == "done", run.attrs["status"]
 assert run.attrs["reason_code"] == "none" and len(run.attrs["point_id"]) == 16, dict(run.attrs)
 c = f["constants"]
@@ -100,6 +101,7 @@ whole, goes_on, vi100 = ((f, next(iter(f["runs"].values()))) for f in (h5py.File
 for name in ("step", "spring_force", "omega_intruder", "theta_intruder", "contacts", "kinetic_energy"):
     assert np.array_equal(whole[1]["series"][name][:], goes_on[1]["series"][name][:]), name
 assert "from_state" not in whole[1].attrs
+assert goes_on[1].attrs["builds"] == whole[0].attrs["git_commit"]   # one build computed both parts
 assert goes_on[1].attrs["from_state"].endswith("at step 400"), goes_on[1].attrs["from_state"]
 assert whole[1].attrs["steps_done"] == 600 and goes_on[1].attrs["steps_done"] == 200   # its own steps
 w, v = whole[1]["series"], vi100[1]["series"]

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "campaign/app/commands.h"
+#include "campaign/store/build_info.h"
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
@@ -135,7 +136,7 @@ int SavePointCost(long long steps, long long chunk) {
   const std::string path = "/tmp/stickslip_bench_" + std::to_string(::getpid()) + ".checkpoint.h5";
   RunHooks hooks;
   hooks.save_point = [&](const RunLoop& at) {
-    WriteCheckpoint(path, at.job(), at.State());
+    WriteCheckpoint(path, at.job(), at.State(), GitCommit());
     return false;
   };
   double t_plain = 0.0, t_saving = 0.0;
@@ -187,13 +188,13 @@ int MakeBenchState(const std::string& path, double time, const std::string& job_
   bool saved = false;
   hooks.save_point = [&](const RunLoop& at) {
     if (at.simulation().step() < steps) return false;
-    WriteCheckpoint(path, job, at.State());
+    WriteCheckpoint(path, job, at.State(), GitCommit());
     return saved = true;
   };
   loop.Advance(steps, hooks);
   std::fprintf(stderr, "\n");
   if (loop.output().status != RunStatus::kDone) throw std::runtime_error("the run went unstable: " + loop.output().reason);
-  if (!saved) WriteCheckpoint(path, job, loop.State());
+  if (!saved) WriteCheckpoint(path, job, loop.State(), GitCommit());
   // The contacts the state carries (a save point's rebuilt world has made none of its own yet).
   std::printf("%s: job %s (phi %.4f, seed %llu) after %.1f time units, %zu touching contacts, spring force %.2f m g\n",
               path.c_str(), JobId(job).c_str(), job.phi, static_cast<unsigned long long>(job.seed),

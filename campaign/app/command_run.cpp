@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/build_info.h"
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
@@ -86,7 +87,7 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   const bool terminal = ::isatty(STDERR_FILENO);
   if (terminal)
     hooks.progress = [&](const RunProgress& p) { std::cerr << "\r" << ProgressLine(p, job.method.dt) << "   " << std::flush; };
-  RunMeta meta{HostName(), 0, UtcNow(), "", from};
+  RunMeta meta{HostName(), 0, UtcNow(), "", from, state ? WithThisBuild(ReadCheckpointBuilds(from_path)) : GitCommit()};
   RunOutput out;
   if (state) {
     // Its own cost: the steps and wall time of the continuation, not of the run that saved it.

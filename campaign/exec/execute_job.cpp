@@ -10,7 +10,7 @@ std::optional<RunStatus> ExecuteJob(const JobDef& job, const ScheduleDef& def, c
                                     const std::function<void(double)>& progress,
                                     const std::function<void(const std::string&)>& log) {
   const std::string id = JobId(job);
-  RunMeta meta{HostName(), rank, UtcNow(), "", ""};
+  RunMeta meta{HostName(), rank, UtcNow(), "", "", ""};  // builds: RunResumable's
   ResumableRunDef resumable;
   resumable.checkpoint_path = store.CheckpointPathOf(id);
   resumable.checkpoint_seconds = def.checkpoint_seconds;
@@ -18,7 +18,7 @@ std::optional<RunStatus> ExecuteJob(const JobDef& job, const ScheduleDef& def, c
   resumable.log = log;
   RunOutput out;
   try {
-    std::optional<RunOutput> finished = RunResumable(job, resumable);
+    std::optional<RunOutput> finished = RunResumable(job, resumable, &meta.builds);
     if (!finished) return std::nullopt;
     out = std::move(*finished);
   } catch (const StorageError&) {

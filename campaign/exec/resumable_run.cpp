@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "campaign/store/build_info.h"
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/exec/stop_request.h"
 
@@ -11,14 +12,19 @@ namespace ss {
 
 namespace {
 
-// The newest whole checkpoint of this job: the current one, else the one before it.
-std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDef& def) {
+// The newest whole checkpoint of this job: the current one, else the one before it; `builds`
+// becomes the builds that computed it.
+std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDef& def, std::string* builds) {
   std::string problem;
-  if (auto state = ReadCheckpoint(def.checkpoint_path, job, &problem)) return state;
+  if (auto state = ReadCheckpoint(def.checkpoint_path, job, &problem)) {
+    *builds = ReadCheckpointBuilds(def.checkpoint_path);
+    return state;
+  }
   if (!problem.empty() && def.log) def.log("checkpoint not used: " + problem);
   const bool current_rejected = !problem.empty();
   auto state = ReadCheckpoint(def.checkpoint_path + ".prev", job, &problem);
   if (!problem.empty() && def.log) def.log("checkpoint not used: " + problem);
+  if (state) *builds = ReadCheckpointBuilds(def.checkpoint_path + ".prev");
   // The next save rotates the current file to .prev: a rejected one would replace the good one.
   if (state && current_rejected) std::remove(def.checkpoint_path.c_str());
   return state;
@@ -26,15 +32,21 @@ std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDe
 
 }  // namespace
 
-std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def) {
+std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def, std::string* builds_out) {
   std::unique_ptr<RunLoop> loop;
   double wall_seconds = 0.0;  // of earlier sessions
-  if (auto state = NewestCheckpoint(job, def)) {
-    if (def.log) def.log("resuming from the checkpoint at step " + std::to_string(state->world.step));
+  std::string builds;  // that computed the run
+  if (auto state = NewestCheckpoint(job, def, &builds)) {
+    const std::string earlier = builds;
+    builds = WithThisBuild(earlier);
+    if (def.log)
+      def.log("resuming from the checkpoint at step " + std::to_string(state->world.step) +
+              (builds == earlier ? "" : ", computed so far by build " + earlier + ", with build " + GitCommit()));
     wall_seconds = state->wall_seconds;
     loop = std::make_unique<RunLoop>(job, std::move(*state));
   } else {
     loop = std::make_unique<RunLoop>(job);
+    builds = GitCommit();
   }
   // Where it starts, reported first: the campaign's time left goes by what is computed from here.
   if (def.progress) def.progress({loop->simulation().step(), job.steps, wall_seconds});
@@ -46,13 +58,14 @@ std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& 
     const bool stop = StopRequested();
     const double since = std::chrono::duration<double>(Clock::now() - last_saved).count();
     if (stop || since >= def.checkpoint_seconds) {
-      WriteCheckpoint(def.checkpoint_path, job, at.State());
+      WriteCheckpoint(def.checkpoint_path, job, at.State(), builds);
       last_saved = Clock::now();
     }
     return stop;
   };
   loop->Advance(loop->job().steps, hooks);
   if (!loop->finished()) return std::nullopt;
+  if (builds_out) *builds_out = builds;
   return loop->TakeOutput();
 }
 

@@ -19,7 +19,8 @@ struct ResumableRunDef {
 };
 
 // The finished run, or nothing when it stopped at a save point on request (its state saved).
-std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def);
+// `builds` becomes the commits that computed it (build_info.h, WithThisBuild).
+std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def, std::string* builds = nullptr);
 
 // Removes a finished run's checkpoints.
 void RemoveCheckpoints(const std::string& checkpoint_path);

@@ -78,13 +78,14 @@ std::vector<ContactImpulse> ReadContacts(const h5::Group& root) {
 
 }  // namespace
 
-void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state) {
+void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state, const std::string& builds) {
   const std::string temporary = TemporaryPathFor(path);
   WriteOrRemove(path, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     root.SetAttr("checkpoint_format", kCheckpointFormat);
     root.SetAttr("job_json", CanonicalJson(job).dump());
+    root.SetAttr("builds", builds);
     root.SetAttr("step", state.world.step);
     root.SetAttr("theta_intruder", state.world.theta_intruder);
     root.SetAttr("wall_seconds", state.wall_seconds);
@@ -108,6 +109,12 @@ JobDef ReadCheckpointJob(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is not a readable checkpoint");
   h5::File file = h5::File::OpenReadOnly(path);
   return JobFromJson(ParseJsonText(file.Root().GetAttrString("job_json")));
+}
+
+std::string ReadCheckpointBuilds(const std::string& path) {
+  h5::File file = h5::File::OpenReadOnly(path);
+  const h5::Group root = file.Root();
+  return root.HasAttr("builds") ? root.GetAttrString("builds") : "unrecorded";
 }
 
 std::optional<CheckpointProgress> ReadCheckpointProgress(const std::string& path) {

@@ -13,7 +13,11 @@
 
 namespace ss {
 
-void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state);
+// `builds`: the commits that computed the state (build_info.h, WithThisBuild).
+void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state, const std::string& builds);
+
+// The builds a checkpoint names; "unrecorded" for one written before checkpoints named them.
+std::string ReadCheckpointBuilds(const std::string& path);
 
 // The job a checkpoint belongs to (its stored canonical JSON); throws if unreadable.
 JobDef ReadCheckpointJob(const std::string& path);

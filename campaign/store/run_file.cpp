@@ -139,6 +139,8 @@ h5::Group WriteRun(h5::Group& root, const JobDef& job, const RunOutput& out, con
   run.SetAttr("start_time", meta.start_time);
   run.SetAttr("end_time", meta.end_time);
   if (!meta.from_state.empty()) run.SetAttr("from_state", meta.from_state);
+  // Per run, since an archive's own git_commit names only the build that wrote the archive.
+  run.SetAttr("builds", meta.builds.empty() ? GitCommit() : meta.builds);
   run.SetAttr("wall_seconds", out.wall_seconds);
   run.SetAttr("steps_done", out.steps_done);
   run.SetAttr("steps_per_second", out.wall_seconds > 0 ? out.steps_done / out.wall_seconds : 0.0);

@@ -20,6 +20,7 @@ struct RunMeta {
   int rank = 0;
   std::string start_time, end_time;  // ISO 8601, UTC
   std::string from_state;            // a run continued from a saved state: that state's job and step
+  std::string builds;                // the commits that computed it, oldest first (WithThisBuild)
 };
 
 // What every run file and archive begins with: root attributes naming the software, its
