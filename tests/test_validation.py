@@ -179,7 +179,7 @@ def write_validation(path, seeds=(1, 2, 3, 4), constants=CONSTANTS):
             for i, seed in enumerate(range(1, 5)):
                 if seed not in seeds:
                     continue
-                j = job(seed=seed, steps=2_000_000, **method)
+                j = job(seed=seed, steps=2_000_000, intruder_spin="fixed", **method)
                 jobs.append(j)
                 stats = dict(n_sticks=20 + i, analysed_time=1454.4, analysed_samples=14544, few_sticks=0,
                              mean_force=REFERENCE["mean_force"][i] + offsets[i] * FLOOR,
@@ -223,6 +223,22 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     biased = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "mean_force")
     assert float(biased["deviation"]) == pytest.approx(5.0, rel=1e-6)   # 5 floors, exactly
     assert float(biased["se"]) == pytest.approx(0.0, abs=1e-9) and biased["n"] == "4"
+
+
+@pytest.mark.integration
+def test_rebuild_draws_the_table_against_the_default_too(tmp_path):
+    """The default (vi5) as the reference: the paper's method becomes a setting paired with it."""
+    results = tmp_path / "results"
+    (results / "archives").mkdir(parents=True)
+    write_validation(results / "archives" / "validation.h5")   # drawn from its "slim copy"
+    r = run([REBUILD, "--draw-only", str(tmp_path / "campaigns")],
+            env=dict(os.environ, VALIDATION_RESULTS=str(results)))
+    assert r.returncode == 0, r.stderr
+    rows = {line.split("|")[1].strip(): line.rstrip(" |")
+            for line in (results / "against_default" / "validation_table.md").read_text().splitlines()
+            if line.startswith("| vi")}
+    assert sorted(rows) == ["vi10", "vi100", "vi30"]
+    assert rows["vi100"].endswith("equivalent") and rows["vi10"].endswith("different")
 
 
 @pytest.mark.integration

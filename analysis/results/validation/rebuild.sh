@@ -23,6 +23,7 @@
 # its checkpoint: each unfinished job's is kept in checkpoints/<archive>/ beside the slim copies
 # (committed at a stop), and a stage whose folder has no run files resumes from them.
 # VALIDATION_RESULTS names another folder for the table, slim copies and checkpoints.
+# against_default/ holds the same table with the default as the reference.
 set -euo pipefail
 # Read whole before anything runs: bash reads a script as it goes, and this one runs for hours,
 # so an edit meanwhile would have it run whatever then stands at its place in the file.
@@ -160,5 +161,10 @@ for name in $(sort <<<"$archives"); do
 done
 ((${#sources[@]})) || { echo "rebuild: no archive in $dir yet" >&2; exit 1; }
 "$top/analysis/validation" "${sources[@]}" -o "$results"
+# The same runs against the default instead (its own seeds' spread the floors): the settings
+# that differ from it in one key alone, save points (none; every 1000 steps) and the intruder's
+# spin, paired with it directly.
+"$top/analysis/validation" "${sources[@]}" -o "$results/against_default" \
+  --reference '{"dt": 0.001, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "fixed"}'
 exit
 }
