@@ -238,6 +238,8 @@ def test_rebuild_draws_the_table_against_the_default_too(tmp_path):
             for line in (results / "against_default" / "validation_table.md").read_text().splitlines()
             if line.startswith("| vi")}
     assert sorted(rows) == ["vi10", "vi100", "vi30"]
+    table = (results / "against_default" / "validation_table.md").read_text()
+    assert "The reference: the setting with dt 0.001, velocity_iterations 5, save_interval 100000" in table
     assert rows["vi100"].endswith("equivalent") and rows["vi10"].endswith("different")
 
 

@@ -59,10 +59,12 @@ def main(argv=None):
         return 2
     os.makedirs(args.outdir, exist_ok=True)
     written = []
-    for name, write in (("validation_table.md", write_markdown), ("validation.csv", write_csv)):
-        path = os.path.join(args.outdir, name)
-        write(path, comparisons, labels, args.margin)
-        announce(path)
+    path = os.path.join(args.outdir, "validation_table.md")
+    write_markdown(path, comparisons, labels, args.margin, args.reference)
+    announce(path)
+    path = os.path.join(args.outdir, "validation.csv")
+    write_csv(path, comparisons, labels, args.margin)
+    announce(path)
     validation_figure(comparisons, labels, args.margin, args.outdir, written)
     validation_chart(comparisons, labels, args.margin, args.outdir, written)
     return 0

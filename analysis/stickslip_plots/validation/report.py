@@ -6,6 +6,7 @@ import statistics
 
 from ..method.accuracy import cost_ms as run_cost_ms
 from ..method.formatting import fmt
+from ..method.settings import PAPER_METHOD, described
 from .compare import DIAGNOSTICS, PDFS, STATISTICS
 
 SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
@@ -32,9 +33,10 @@ def sticks(point):
     return sum(int(r.stats.get("n_sticks", 0)) for r in point.runs if r.done and r.stats)
 
 
-def write_markdown(path, comparisons, labels, margin):
+def write_markdown(path, comparisons, labels, margin, reference_def=PAPER_METHOD):
     lines = [
         "# Validation: each setting against the reference", "",
+        f"The reference: the setting with {described(reference_def)}.", "",
         f"Deviation of each statistic in noise floors (the reference's seed-to-seed standard "
         f"deviation; PDFs: pooled L1 distance over the reference's mean seed-to-seed L1, the "
         f"share of samples outside the stored range as one more bin; the velocity PDF with the "
