@@ -68,7 +68,7 @@ def test_no_sticks_and_too_few_seeds_give_no_verdict():
 
 
 def test_a_statistic_without_a_floor_is_equal_only_where_every_seed_agrees():
-    # F p10 at phi 0.648: 0 on every run of every setting, so the reference's floor is 0.
+    # F p10 at phi 0.648: 0 on every reference run, so the reference's floor is 0.
     zero = {1: 0.0, 2: 0.0, 3: 0.0}
     same = paired_scalar(dict(zero), zero, 0.0)
     assert (same.value, same.bound, same.n) == (0.0, 0.0, 3) and same.verdict(1.0) == "equivalent"
@@ -234,11 +234,9 @@ def test_rebuild_draws_the_table_against_the_default_too(tmp_path):
     r = run([REBUILD, "--draw-only", str(tmp_path / "campaigns")],
             env=dict(os.environ, VALIDATION_RESULTS=str(results)))
     assert r.returncode == 0, r.stderr
-    rows = {line.split("|")[1].strip(): line.rstrip(" |")
-            for line in (results / "against_default" / "validation_table.md").read_text().splitlines()
-            if line.startswith("| vi")}
-    assert sorted(rows) == ["vi10", "vi100", "vi30"]
     table = (results / "against_default" / "validation_table.md").read_text()
+    rows = {line.split("|")[1].strip(): line.rstrip(" |") for line in table.splitlines() if line.startswith("| vi")}
+    assert sorted(rows) == ["vi10", "vi100", "vi30"]
     assert "The reference: the setting with dt 0.001, velocity_iterations 5, save_interval 100000" in table
     assert rows["vi100"].endswith("equivalent") and rows["vi10"].endswith("different")
 
