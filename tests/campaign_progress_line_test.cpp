@@ -18,6 +18,20 @@ TEST(ProgressLineTest, TimeLeftCountsOnlyWhatThisSessionComputed) {
   EXPECT_NE(CampaignProgressLine(p).find("| left ?"), std::string::npos);
 }
 
+TEST(ProgressLineTest, TimeLeftIsNeverLessThanTheSlowestRunningJobNeeds) {
+  // 100 s in, 80% done by cost: the share says 25 s left, but the one job still running needs
+  // 10 min at its own speed, the other ranks having nothing left to do.
+  CampaignProgress p;
+  p.elapsed_seconds = 100;
+  p.fraction_done = p.fraction_this_session = 0.8;
+  p.slowest_job_seconds_left = 600;
+  EXPECT_NE(CampaignProgressLine(p).find("| left 10m00s"), std::string::npos) << CampaignProgressLine(p);
+  p.slowest_job_seconds_left = 5;  // the share's 25 s is then the longer
+  EXPECT_NE(CampaignProgressLine(p).find("| left 25s"), std::string::npos) << CampaignProgressLine(p);
+  p.fraction_this_session = 0.0;  // no share to go by: the job's own speed still tells
+  EXPECT_NE(CampaignProgressLine(p).find("| left 5s"), std::string::npos) << CampaignProgressLine(p);
+}
+
 TEST(ProgressLineTest, DurationsReadAsHoursMinutesSeconds) {
   EXPECT_EQ(FormatDuration(12), "12s");
   EXPECT_EQ(FormatDuration(185), "3m05s");

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -60,7 +61,7 @@ struct Campaign {
       workers.emplace_back([&, r] { RunWorker(network.rank(r), run); });
     SchedulerEvents events;
     events.stored = [&](const std::string& id, RunStatus status) { stored.emplace_back(id, status); };
-    events.progress = [&](const CampaignProgress& p) { last_progress = p; };
+    events.progress = [&](const CampaignProgress& p) { reports.push_back(last_progress = p); };
     events.fault = [&](int rank, const std::string& id, const std::string& why) { faults.push_back({rank, id, why}); };
     std::size_t unfinished = 0;
     try {
@@ -83,6 +84,7 @@ struct Campaign {
   std::vector<Fault> faults;
   std::string thrown;  // what RunMaster threw, if it did
   CampaignProgress last_progress;
+  std::vector<CampaignProgress> reports;  // every progress report, in order
 };
 
 TEST(SchedulerTest, OneRankRunsEveryJobOnceLongestFirst) {
@@ -151,6 +153,46 @@ TEST(SchedulerTest, WhatAResumedJobBroughtIsNotThisSessionsWork) {
   ASSERT_EQ(campaign.stored.size(), jobs.size());
   EXPECT_DOUBLE_EQ(campaign.last_progress.fraction_done, 1.0);
   EXPECT_NEAR(campaign.last_progress.fraction_this_session, here / cost, 1e-12);
+}
+
+// Once the short job is stored, the long one runs alone: the campaign's time left is the long
+// job's own, at its speed since its first report (half done in >= 0.3 s: >= 0.3 s left).
+TEST(SchedulerTest, AReportGivesTheSlowestRunningJobsTimeLeftAtItsOwnSpeed) {
+  std::mutex mutex;
+  std::condition_variable changed;
+  bool long_half_done = false, short_stored = false;
+  Campaign campaign(2);
+  campaign.Run(Jobs(2), {}, [&](const JobDef&, const ScheduleDef&, int rank, auto& progress) {
+    std::unique_lock<std::mutex> lock(mutex);
+    if (rank == 0) {  // the long job, on rank 0's own thread: its reports are not thinned out
+      progress(0.0);
+      lock.unlock();
+      std::this_thread::sleep_for(std::chrono::milliseconds(300));
+      progress(0.5);
+      lock.lock();
+      long_half_done = true;
+      changed.notify_all();
+      changed.wait_for(lock, std::chrono::seconds(30), [&] { return short_stored; });
+      lock.unlock();
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the master reports the store
+    } else {
+      changed.wait_for(lock, std::chrono::seconds(30), [&] { return long_half_done; });
+      lock.unlock();
+      std::this_thread::sleep_for(std::chrono::milliseconds(500));  // the master takes in the 50%
+      lock.lock();
+      short_stored = true;  // stored as soon as this returns
+      changed.notify_all();
+    }
+    return std::optional<RunStatus>(RunStatus::kDone);
+  });
+  ASSERT_EQ(campaign.stored.size(), 2u);
+  const auto alone = std::find_if(campaign.reports.begin(), campaign.reports.end(),
+                                  [](const CampaignProgress& p) { return p.done == 1 && p.running.size() == 1; });
+  ASSERT_NE(alone, campaign.reports.end());
+  EXPECT_DOUBLE_EQ(alone->running.begin()->second, 0.5);
+  EXPECT_GE(alone->slowest_job_seconds_left, 0.3);
+  EXPECT_LT(alone->slowest_job_seconds_left, 30.0);
+  EXPECT_TRUE(std::isnan(campaign.reports.front().slowest_job_seconds_left));  // nothing moved yet
 }
 
 TEST(SchedulerTest, WorkersRunJobsWithTheMastersSettings) {

@@ -34,9 +34,11 @@ std::string CampaignProgressLine(const CampaignProgress& p) {
     std::snprintf(text, sizeof text, "  %.6s %3.0f%%", id.c_str(), 100.0 * f);
     line += text;
   }
-  // At this session's speed: a resumed job's earlier part took no time here.
+  // At this session's speed: a resumed job's earlier part took no time here. Never less than the
+  // slowest running job needs at its own speed.
   const double here = p.fraction_this_session;
-  return line + "  | left " + (here > 0 ? FormatDuration(p.elapsed_seconds * (1.0 - p.fraction_done) / here) : "?");
+  const double left = here > 0 ? p.elapsed_seconds * (1.0 - p.fraction_done) / here : NAN;
+  return line + "  | left " + FormatDuration(std::fmax(left, p.slowest_job_seconds_left));  // NaN-aware
 }
 
 }  // namespace ss

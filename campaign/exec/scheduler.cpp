@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <stdexcept>
 #include <thread>
@@ -43,7 +44,11 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
   std::deque<JobDef> queue(pending.begin(), pending.end());
   std::map<std::string, double> cost_of;
   double cost_total = 0.0, cost_done = 0.0, cost_done_here = 0.0;  // here: in this session
-  std::map<std::string, double> resumed_at;  // a running job's fraction at its first report
+  struct FirstReport {
+    double fraction;  // where the job starts: a resumed one, at its checkpoint
+    Clock::time_point at;
+  };
+  std::map<std::string, FirstReport> first_report;  // of each running job
   for (const JobDef& job : queue) cost_total += cost_of[JobId(job)] = EstimatedCost(job);
   CampaignProgress board;
   board.pending = queue.size();
@@ -60,7 +65,7 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     const auto [id, rest] = SplitId(m.text);
     if (m.tag == Tag::kProgress) {
       board.running[id] = std::stod(rest);
-      resumed_at.emplace(id, board.running[id]);  // the first report: where the job starts
+      first_report.emplace(id, FirstReport{board.running[id], Clock::now()});
       return;
     }
     if (m.tag == Tag::kFault) {
@@ -69,8 +74,8 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     }
     if (m.tag != Tag::kStored) return;
     board.running.erase(id);
-    const double resumed = resumed_at.count(id) ? resumed_at[id] : 0.0;
-    resumed_at.erase(id);
+    const double resumed = first_report.count(id) ? first_report.at(id).fraction : 0.0;
+    first_report.erase(id);
     const std::optional<RunStatus> status = ParseRunStatus(rest);
     if (!status) {  // "interrupted": stopped at a save point, its state saved
       ++interrupted;
@@ -122,9 +127,16 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
     const auto now = Clock::now();
     if (now - last_report > kProgressInterval) {
       double in_flight = 0.0, in_flight_here = 0.0;  // estimated cost already spent on running jobs
+      board.slowest_job_seconds_left = NAN;
       for (const auto& [id, f] : board.running) {
         in_flight += f * cost_of.at(id);
-        if (resumed_at.count(id)) in_flight_here += (f - resumed_at.at(id)) * cost_of.at(id);
+        if (!first_report.count(id)) continue;
+        const FirstReport& r = first_report.at(id);
+        in_flight_here += (f - r.fraction) * cost_of.at(id);
+        if (f > r.fraction) {
+          const double left = (1.0 - f) * std::chrono::duration<double>(now - r.at).count() / (f - r.fraction);
+          board.slowest_job_seconds_left = std::fmax(board.slowest_job_seconds_left, left);  // NaN-aware
+        }
       }
       board.elapsed_seconds = std::chrono::duration<double>(now - start).count();
       board.fraction_done = cost_total > 0 ? (cost_done + in_flight) / cost_total : 1.0;

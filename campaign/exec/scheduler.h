@@ -5,6 +5,7 @@
 // (ExecuteJob in a campaign, a stand-in in tests), so this file is the scheduling logic alone.
 #pragma once
 
+#include <cmath>
 #include <functional>
 #include <map>
 #include <optional>
@@ -39,6 +40,10 @@ struct CampaignProgress {
   // The part of fraction_done computed since this start: a job resumed from a checkpoint brings
   // its earlier sessions' part, which the time left must not count as this session's speed.
   double fraction_this_session = 0.0;
+  // The running job furthest from its end at its own speed since its first report (NaN before
+  // any has moved). The campaign cannot end sooner, though the share above says so once fewer
+  // jobs than ranks are left: one long job beside idle ranks.
+  double slowest_job_seconds_left = NAN;
 };
 
 struct SchedulerEvents {
