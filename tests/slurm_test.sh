@@ -40,22 +40,28 @@ job=$(sbatch --parsable --ntasks=2 --time=1 --signal=B:USR1@40 --output="$work/s
 echo "submitted job $job"
 deadline=$(( $(date +%s) + 480 ))
 extended=0
-while squeue -h -j "$job" 2>/dev/null | grep -q .; do
-  if (( $(date +%s) > deadline )); then echo "FAIL: job $job still queued after 8 minutes"; squeue; cat "$work"/slurm-*.log; exit 1; fi
+log=$work/slurm-$job.log
+# Requeued and not yet started again: between its cancellation and its return to the queue, a
+# requeued job may be missing from squeue for a moment, which is not its end.
+requeue_in_flight() {
+  [[ -e $log ]] && (( $(grep -c "requeueing job $job" "$log") > $(grep -c "restart [1-9]" "$log") ))
+}
+while squeue -h -j "$job" 2>/dev/null | grep -q . || requeue_in_flight; do
+  if (( $(date +%s) > deadline )); then echo "FAIL: job $job not finished after 8 minutes"; squeue; cat "$work"/slurm-*.log; exit 1; fi
   # Once cut and requeued, give the next allocation room to finish, and let it start now:
   # Slurm holds a requeued job about two minutes (its BeginTime) before it may start again.
-  if (( ! extended )) && grep -q "requeueing job $job" "$work/slurm-$job.log" 2>/dev/null \
+  if (( ! extended )) && grep -q "requeueing job $job" "$log" 2>/dev/null \
      && squeue -h -j "$job" -o %T | grep -q PENDING; then
     scontrol update JobId="$job" TimeLimit=10 StartTime=now
     extended=1
   fi
   sleep 1
 done
-cat "$work/slurm-$job.log"
+cat "$log"
 
-grep -q "requeueing job $job" "$work/slurm-$job.log" || { echo "FAIL: the time limit did not cut the campaign (no requeue)"; exit 1; }
-grep -q "restart 1" "$work/slurm-$job.log" || { echo "FAIL: the requeued job did not run again"; exit 1; }
-grep -q "campaign exited with 0" "$work/slurm-$job.log" || { echo "FAIL: the campaign did not finish after requeue"; exit 1; }
+grep -q "requeueing job $job" "$log" || { echo "FAIL: the time limit did not cut the campaign (no requeue)"; exit 1; }
+grep -q "restart 1" "$log" || { echo "FAIL: the requeued job did not run again"; exit 1; }
+grep -q "campaign exited with 0" "$log" || { echo "FAIL: the campaign did not finish after requeue"; exit 1; }
 /usr/bin/python3 "$src/tests/compare_archives.py" "$work/reference.h5" "$work/archive.h5"
 h5dump -H "$work/archive.h5" > /dev/null
 echo "slurm test ok: cut by the time limit, requeued, resumed, archive equal to the uninterrupted one"
