@@ -48,11 +48,13 @@ requeue_in_flight() {
 }
 while squeue -h -j "$job" 2>/dev/null | grep -q . || requeue_in_flight; do
   if (( $(date +%s) > deadline )); then echo "FAIL: job $job not finished after 8 minutes"; squeue; cat "$work"/slurm-*.log; exit 1; fi
-  # Once cut and requeued, give the next allocation room to finish, and let it start now:
-  # Slurm holds a requeued job about two minutes (its BeginTime) before it may start again.
+  # Once cut and requeued, give the next allocation room to finish. Slurm holds a requeued job
+  # cred_expire + 1 s (11 s on local-slurm) before it starts again: a start sooner, forced with
+  # StartTime=now, was once killed ("Job credential revoked": the old allocation's credential
+  # was revoked in the same second the new one was made).
   if (( ! extended )) && grep -q "requeueing job $job" "$log" 2>/dev/null \
      && squeue -h -j "$job" -o %T | grep -q PENDING; then
-    scontrol update JobId="$job" TimeLimit=10 StartTime=now
+    scontrol update JobId="$job" TimeLimit=10
     extended=1
   fi
   sleep 1
