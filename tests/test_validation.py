@@ -19,8 +19,8 @@ from stickslip_plots.stats.pdf import Pdf, l1_distance, merge_band, with_outside
 from stickslip_plots.validation.compare import Comparison, compare
 from stickslip_plots.validation.chart import chart_points
 from stickslip_plots.validation.cli import read_comparisons
-from stickslip_plots.validation.equivalence import (Deviation, paired_scalar, pooled_pdf_distance,
-                                                   t95)
+from stickslip_plots.validation.equivalence import (MIN_SEEDS, Deviation, paired_scalar,
+                                                   pooled_pdf_distance, t95)
 
 EDGES = np.linspace(0.0, 1.0, 11)
 REBUILD = os.path.join(ROOT, "analysis/results/validation/rebuild.sh")
@@ -69,11 +69,29 @@ def test_no_sticks_and_too_few_seeds_give_no_verdict():
 
 def test_a_statistic_without_a_floor_is_equal_only_where_every_seed_agrees():
     # F p10 at phi 0.648: 0 on every reference run, so the reference's floor is 0.
-    zero = {1: 0.0, 2: 0.0, 3: 0.0}
+    zero = {1: 0.0, 2: 0.0, 3: 0.0, 4: 0.0}
     same = paired_scalar(dict(zero), zero, 0.0)
-    assert (same.value, same.bound, same.n) == (0.0, 0.0, 3) and same.verdict(1.0) == "equivalent"
-    assert paired_scalar({1: 0.0, 2: 0.1, 3: 0.0}, zero, 0.0).verdict(1.0) == "n/a"   # no scale
+    assert (same.value, same.bound, same.n) == (0.0, 0.0, 4) and same.verdict(1.0) == "equivalent"
+    assert paired_scalar({1: 0.0, 2: 0.1, 3: 0.0, 4: 0.0}, zero, 0.0).verdict(1.0) == "n/a"   # no scale
     assert paired_scalar({1: 0.0}, zero, 0.0).verdict(1.0) == "n/a"                   # one seed
+
+
+def test_fewer_than_four_paired_seeds_decide_nothing():
+    # phi 0.648's free spin at 2 seeds: mean F -2.02 [-2.74, -1.31] floors, "different" then;
+    # at 4 seeds -0.98 [-2.00, +0.05]. Below MIN_SEEDS an interval is shown, never a verdict.
+    assert MIN_SEEDS == 4
+    ref = {1: 10.0, 2: 12.0, 3: 9.0, 4: 11.0}
+    far = {s: v + 5.0 for s, v in ref.items()}
+    near = {s: v + 0.1 for s, v in ref.items()}
+    for n, decided in ((2, False), (3, False), (4, True)):
+        seeds = range(1, n + 1)
+        d_far = paired_scalar({s: far[s] for s in seeds}, ref, 2.0)
+        d_near = paired_scalar({s: near[s] for s in seeds}, ref, 2.0)
+        assert d_far.least > 1.0 and d_near.bound < 1.0          # the intervals alone would decide
+        assert d_far.verdict(1.0) == ("different" if decided else "inconclusive")
+        assert d_near.verdict(1.0) == ("equivalent" if decided else "inconclusive")
+    two = paired_scalar({1: 10.0, 2: 12.5}, ref, 2.0)
+    assert two.seeds_to_decide(1.0) >= MIN_SEEDS                  # never "decided at 2"
 
 
 def test_seeds_to_decide_grow_with_the_spread():

@@ -18,7 +18,12 @@ Verdicts against a margin M (in floors):
   different        the lower bound of |deviation| is above M: noise cannot bring it within M;
   inconclusive     otherwise; seeds_to_decide says how many paired seeds would decide it if the
                    per-seed spread stayed what it is.
-The floor itself comes from few seeds and is taken as exact; that is stated with the results."""
+The floor itself comes from few seeds and is taken as exact; that is stated with the results.
+Below MIN_SEEDS paired seeds there is no verdict but inconclusive: the floor and the spread of
+d_s then rest on one or two degrees of freedom. At 2 seeds phi 0.648's free intruder spin read
+different (mean F -2.02 [-2.74, -1.31] floors), at 4 it did not (-0.98 [-2.00, +0.05])."""
+
+MIN_SEEDS = 4  # paired seeds a verdict needs: the seeds issue 10 asks of each point
 
 import math
 from dataclasses import dataclass
@@ -62,6 +67,8 @@ class Deviation:
     def verdict(self, margin):
         if not np.isfinite(self.bound):
             return "n/a"
+        if self.n < MIN_SEEDS:
+            return "inconclusive"
         if self.bound < margin:
             return "equivalent"
         if self.least > margin:
@@ -75,7 +82,7 @@ class Deviation:
         if not (self.n >= 2 and np.isfinite(self.se) and gap > 0):
             return None
         spread = self.se * math.sqrt(self.n)
-        n = self.n
+        n = max(self.n, MIN_SEEDS)
         while n < 10000 and t95(n - 1) * spread / math.sqrt(n) >= gap:
             n += 1
         return n

@@ -8,6 +8,7 @@ from ..method.accuracy import cost_ms as run_cost_ms
 from ..method.formatting import fmt
 from ..method.settings import PAPER_METHOD, described
 from .compare import DIAGNOSTICS, PDFS, STATISTICS
+from .equivalence import MIN_SEEDS
 
 SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
          "stuck_fraction": "stuck frac", "creep_velocity": "creep v", "waiting_time": "wait t",
@@ -43,7 +44,9 @@ def write_markdown(path, comparisons, labels, margin, reference_def=PAPER_METHOD
         f"stuck band, |omega| below the stick threshold, as one bin), with its two-sided 90% "
         f"interval over the paired seeds. **equivalent**: the upper 90% bound of |deviation| is "
         f"below the margin {margin:g}; **different** (bold): the lower bound is above it; "
-        f"*inconclusive* (italic) otherwise. A setting is different if one statistic is, "
+        f"*inconclusive* (italic) otherwise, and always on fewer than {MIN_SEEDS} paired seeds, "
+        f"where the floor and the spread rest on one or two degrees of freedom. A setting is "
+        f"different if one statistic is, "
         f"equivalent only if every one is. Cost: median ms of one core per "
         f"simulated time unit in the campaign (campaign wall time, shared machine: use "
         f"`stickslip bench` for speed claims). The stored velocity PDF, bin by bin, is shown "
