@@ -23,14 +23,14 @@ Below MIN_SEEDS paired seeds there is no verdict but inconclusive: the floor and
 d_s then rest on one or two degrees of freedom. At 2 seeds phi 0.648's free intruder spin read
 different (mean F -2.02 [-2.74, -1.31] floors), at 4 it did not (-0.98 [-2.00, +0.05])."""
 
-MIN_SEEDS = 4  # paired seeds a verdict needs: the seeds issue 10 asks of each point
-
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..stats.pdf import l1_distance, mean_pairwise_l1, pooled
+
+MIN_SEEDS = 4  # paired seeds a verdict needs: the seeds issue 10 asks of each point
 
 # One-sided 95% quantiles of Student's t, by degrees of freedom (two-sided 90% intervals).
 _T95 = {1: 6.314, 2: 2.920, 3: 2.353, 4: 2.132, 5: 2.015, 6: 1.943, 7: 1.895, 8: 1.860, 9: 1.833,
