@@ -41,13 +41,8 @@ echo "submitted job $job"
 deadline=$(( $(date +%s) + 480 ))
 extended=0
 log=$work/slurm-$job.log
-# Requeued and not yet started again: between its cancellation and its return to the queue, a
-# requeued job may be missing from squeue for a moment, which is not its end.
-requeue_in_flight() {
-  [[ -e $log ]] && (( $(grep -c "requeueing job $job" "$log") > $(grep -c "restart [1-9]" "$log") ))
-}
-while squeue -h -j "$job" 2>/dev/null | grep -q . || requeue_in_flight; do
-  if (( $(date +%s) > deadline )); then echo "FAIL: job $job not finished after 8 minutes"; squeue; cat "$work"/slurm-*.log; exit 1; fi
+while squeue -h -j "$job" 2>/dev/null | grep -q .; do
+  if (( $(date +%s) > deadline )); then echo "FAIL: job $job still queued after 8 minutes"; squeue; cat "$work"/slurm-*.log; exit 1; fi
   # Once cut and requeued, give the next allocation room to finish. Slurm holds a requeued job
   # cred_expire + 1 s (11 s on local-slurm) before it starts again: a start sooner, forced with
   # StartTime=now, was once killed ("Job credential revoked": the old allocation's credential
