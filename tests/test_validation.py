@@ -328,6 +328,8 @@ def fake_stickslip(tmp_path, fail_stage="", seconds=0.5):
     fake.write_text(f"""#!/bin/bash
 sweep=$(basename "$2" .json) archive=$(basename "$4" .h5) job=$4.runs/0123456789abcdef
 if [[ ${{5:-}} == --dry-run ]]; then echo "0123456789abcdef  0.7724  to run"; exit 0; fi
+[[ ${{OMPI_COMM_WORLD_RANK:-0}} == 0 ]] || exit 0  # one log line a campaign, from its rank 0
+echo "$archive $sweep ${{OMPI_COMM_WORLD_SIZE:-1}}" >> {log}.ranks
 echo "$archive $(cat $job.checkpoint.h5 2> /dev/null || echo none)" >> {log}.found
 mkdir -p $4.runs && echo $archive > $job.checkpoint.h5
 echo "start $archive $sweep $(date +%s.%N)" >> {log}
@@ -348,9 +350,9 @@ def read_log(log):
 
 @pytest.mark.integration
 def test_rebuild_runs_two_lanes_and_never_two_campaigns_on_one_archive(tmp_path):
-    """Two lanes of one rank each take the archives in turn: every stage runs once, stages 1a
-    and 1 (one archive) in order, both lanes at once; the last stage's stop (exit 3) ends the
-    command before it draws anything."""
+    """Two lanes of one rank each take stage 2's archives in turn, both at once, every stage
+    once; then stages 1a and 1 (one archive) run in order on both ranks, after every lane has
+    ended; the last stage's stop (exit 3) ends the command before it draws anything."""
     # Each stage's checks (a dry run, a Python call) take a second or more on a loaded machine:
     # a stage of 3 s still overlaps the other lane's.
     env, log = fake_stickslip(tmp_path, fail_stage="validation_stage1", seconds=3)
@@ -371,6 +373,12 @@ def test_rebuild_runs_two_lanes_and_never_two_campaigns_on_one_archive(tmp_path)
     assert most == 2
     order = [s for a, s in starts if a == "validation"]
     assert order == ["validation_stage1a", "validation_stage1"]
+    stage2_ended = max(float(e[3]) for e in events if e[0] == "end" and e[1] != "validation")
+    assert min(float(e[3]) for e in events if e[0] == "start" and e[1] == "validation") > stage2_ended
+    ranks = {sweep: int(n) for _, sweep, n in read_log(tmp_path / "log.ranks")}
+    assert {s: n for s, n in ranks.items() if not s.startswith("validation_2_")} \
+        == {"validation_stage1a": 2, "validation_stage1": 2}
+    assert {n for s, n in ranks.items() if s.startswith("validation_2_")} == {1}
     r = run([REBUILD, str(tmp_path / "campaigns"), "2", "3"], env=env)
     assert r.returncode == 2 and "LANES (3) must divide RANKS (2)" in r.stderr
 

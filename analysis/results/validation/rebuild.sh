@@ -4,9 +4,10 @@
 # figure from every stage's archive read as one.
 #   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS [LANES]]]   run, then draw
 #   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]        draw what is stored
-# LANES (default 1) runs that many archives' stages at once, each on RANKS / LANES ranks. A
+# LANES (default 1) runs that many of stage 2's archives at once, each on RANKS / LANES ranks. A
 # stage's reference takes about 60% of its core-time, so a stage on 2 ranks leaves one idle for
-# its last hour; 2 lanes of 1 rank each keep both busy until the last stage.
+# its last hour; 2 lanes of 1 rank each keep both busy. Stage 1's archive (40 jobs) runs after
+# the lanes, on all RANKS: no archive is left to run beside it.
 # Stage 2 is the two points beside the stick-slip one (phi 0.7724 at mu_d_pb 0.05, and 0.648),
 # one archive per point and seed (5 jobs, the same job ids as the whole sweep's): a campaign
 # folder lost in between costs one stage, not the 44 core-hours of the whole, and each stage's
@@ -87,7 +88,7 @@ if ! $draw_only; then
   # and a sweep that shrinks is refused. So is a stage whose slim copy holds every job done
   # while the campaign folder holds none of it (the folder was lost after it ran); one only partly
   # done there takes the done runs its slim copy holds (--reuse) instead of running them again.
-  run_stage() {
+  run_stage() {  # SWEEP ARCHIVE RANKS
     local plan rc sweep=$dir/$1.json archive=$dir/$2.h5 slim=$results/archives/$2.h5 kept=$results/checkpoints/$2
     local from_slim=()
     [[ -f $slim ]] && from_slim=(--reuse "$slim")
@@ -102,16 +103,16 @@ if ! $draw_only; then
       mkdir -p "$archive.runs" && cp -p "$kept"/*.checkpoint.h5 "$archive.runs/" || return
       echo "rebuild: $2: no run files in $dir: resuming from the checkpoints kept in $kept"
     fi
-    "$top/cluster/run-campaign" "$sweep" "$archive" "$((ranks / lanes))" "${from_slim[@]}" &
+    "$top/cluster/run-campaign" "$sweep" "$archive" "$3" "${from_slim[@]}" &
     local pid=$!
     echo $pid > "$taken/$2.pid"
     wait $pid && rc=0 || rc=$?
     rm -f "$taken/$2.pid"
     return $rc
   }
-  # Each lane takes the next archive no lane has taken and runs its stages in order (stages 1a
-  # and 1 extend one archive: never two campaigns on it at once), until none is left or a
-  # campaign stops. Ctrl-C or SIGTERM asks every running campaign to save and stop (exit 3: the
+  # Each lane takes the next archive of stage 2 no lane has taken, until none is left or a
+  # campaign stops; then stage 1's archive (the last: stages 1a and 1, one after the other) runs
+  # on all ranks. Ctrl-C or SIGTERM asks every running campaign to save and stop (exit 3: the
   # same command resumes); lanes in the background would not see Ctrl-C themselves.
   taken=$(mktemp -d)
   trap 'rm -rf "$taken"' EXIT
@@ -120,27 +121,38 @@ if ! $draw_only; then
     for f in "$taken"/*.pid; do [[ -e $f ]] && kill -USR1 "$(< "$f")" 2> /dev/null; done
   }
   trap stop INT TERM USR1
-  lane() {
-    local name stage
-    for name in $archives; do
-      mkdir "$taken/$name" 2> /dev/null || continue
-      for stage in "${stages[@]}"; do
-        [[ ${stage#* } == "$name" ]] || continue
-        [[ -e $taken/stop ]] && return 3
-        run_stage $stage || return
-      done
+  last=$(tail -n 1 <<<"$archives")
+  run_archive() {  # ARCHIVE RANKS: its stages in order
+    local stage
+    for stage in "${stages[@]}"; do
+      [[ ${stage#* } == "$1" ]] || continue
+      [[ -e $taken/stop ]] && return 3
+      run_stage $stage "$2" || return
     done
+  }
+  lane() {
+    local name
+    for name in $archives; do
+      [[ $name != "$last" ]] && mkdir "$taken/$name" 2> /dev/null || continue
+      run_archive "$name" "$((ranks / lanes))" || return
+    done
+  }
+  await() {  # PID...: the first nonzero exit of them, once all are gone
+    local pid status rc=0
+    for pid in "$@"; do
+      while :; do  # a trapped signal ends `wait` early: wait again until it is gone
+        wait "$pid" && status=0 || status=$?
+        kill -0 "$pid" 2> /dev/null || break
+      done
+      ((status == 0 || rc != 0)) || rc=$status
+    done
+    return $rc
   }
   pids=()
   for ((i = 0; i < lanes; i++)); do lane & pids+=($!); done
   rc=0
-  for pid in "${pids[@]}"; do
-    while :; do  # a trapped signal ends `wait` early: wait again until the lane is gone
-      wait "$pid" && status=0 || status=$?
-      kill -0 "$pid" 2> /dev/null || break
-    done
-    ((status == 0)) || rc=$status
-  done
+  await "${pids[@]}" || rc=$?
+  if ((rc == 0)); then run_archive "$last" "$ranks" & await $! || rc=$?; fi
   ((rc == 0)) || { keep_checkpoints; exit "$rc"; }
 fi
 keep_checkpoints
