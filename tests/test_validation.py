@@ -207,7 +207,7 @@ def write_validation(path, seeds=(1, 2, 3, 4), constants=CONSTANTS):
                 stats["force_outside_fraction"] = FORCE_OUTSIDE.get(name, 0.0)
                 force_mass = np.zeros(80)
                 force_mass[[20, 40 + seed]] = [0.9, 0.1]   # seed to seed 0.2 apart (L1)
-                write_run(h5, j, wall_seconds=100.0, analysis=stats,
+                write_run(h5, j, wall_seconds=100.0, analysis=stats, sticks=np.array([[10.0, 20.0], [30.0, 40.0 + seed]]),
                           pdfs={"force_pdf": (force_mass / 5.0, np.linspace(0, 400, 81)),
                                 "velocity_pdf": velocity_pdf(seed, name == "same")})
         write_campaign(h5, jobs, name="validation")
@@ -241,6 +241,17 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     biased = next(r for r in rows if r["setting"] == "vi10" and r["statistic"] == "mean_force")
     assert float(biased["deviation"]) == pytest.approx(5.0, rel=1e-6)   # 5 floors, exactly
     assert float(biased["se"]) == pytest.approx(0.0, abs=1e-9) and biased["n"] == "4"
+    # The values behind them, run by run: the reference's first, each seed once.
+    with open(out / "validation_runs.csv") as f:
+        runs = list(csv.DictReader(f))
+    assert [(r["setting"], r["seed"]) for r in runs[:4]] == [("reference", str(s)) for s in (1, 2, 3, 4)]
+    assert sorted({r["setting"] for r in runs}) == ["reference", "vi10", "vi30", "vi5"] and len(runs) == 16
+    by = {(r["setting"], int(r["seed"])): r for r in runs}
+    assert float(by["reference", 3]["mean_force"]) == pytest.approx(95.0)
+    assert float(by["vi10", 1]["mean_force"]) == pytest.approx(100.0 + 5 * FLOOR, rel=1e-5)
+    assert by["vi10", 2]["n_sticks"] == "21" and float(by["vi10", 2]["longest_stick"]) == pytest.approx(12.0)
+    assert float(by["vi5", 4]["longest_stick"]) == pytest.approx(14.0)
+    assert float(by["reference", 1]["sticks_per_revolution"]) == pytest.approx(20 * CONSTANTS["revolution_time"] / 1454.4, rel=1e-5)
 
 
 @pytest.mark.integration
@@ -263,7 +274,7 @@ def test_rebuild_draws_the_table_against_the_default_too(tmp_path):
 def test_chart_places_each_setting_at_its_largest_deviation_and_colours_it_by_its_bound(tmp_path):
     archive = tmp_path / "validation.h5"
     write_validation(archive)
-    comparisons, _ = read_comparisons([str(archive)], PAPER_METHOD)
+    comparisons, _, _ = read_comparisons([str(archive)], PAPER_METHOD)
     (ref_cost, points), = chart_points(comparisons, 1.0).values()
     by_name = {p.name: p for p in points}
     assert ref_cost == pytest.approx(50.0)               # 100 s over 2000 time units
@@ -288,7 +299,7 @@ def test_a_sweep_run_in_stages_reads_as_one_archive(tmp_path):
         assert r.returncode == 0, r.stderr
     for name in ("validation_table.md", "validation.csv"):
         assert (tmp_path / "stages" / name).read_text() == (tmp_path / "one" / name).read_text()
-    comparisons, _ = read_comparisons([str(first), str(second)], PAPER_METHOD)
+    comparisons, _, _ = read_comparisons([str(first), str(second)], PAPER_METHOD)
     (point,) = comparisons.values()
     assert {c.setting.name: len(c.done) for c in point}["vi10"] == 4
 

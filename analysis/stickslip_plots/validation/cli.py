@@ -4,8 +4,9 @@ The validation of methods against the reference (sweeps/validation.json), from a
 archive, or from the archives of its stages read as one: per point and setting, each statistic's
 paired deviation in noise floors with its 90% interval, and an equivalence verdict
 (stickslip_plots/validation/equivalence.py defines them).
-Writes validation_table.md, validation.csv, validation.png and validation_chart.png (cost
-against the largest deviation with its upper bound) into OUTDIR, printing each path."""
+Writes validation_table.md, validation.csv, validation_runs.csv (each run's values),
+validation.png and validation_chart.png (cost against the largest deviation with its upper
+bound) into OUTDIR, printing each path."""
 
 import argparse
 import json
@@ -19,7 +20,7 @@ from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_r
 from .chart import validation_chart
 from .compare import compare_all
 from .figure import validation_figure
-from .report import write_csv, write_markdown
+from .report import write_csv, write_markdown, write_runs_csv
 
 note = notes_of("validation")
 
@@ -29,7 +30,7 @@ def label_of(physics):
 
 
 def read_comparisons(paths, reference_keys):
-    """({point key: [Comparison]}, {point key: label}) of campaign archives read as one;
+    """({point key: [Comparison]}, {point key: label}, revolution time) of campaign archives read as one;
     ArchiveError when one is no campaign or none holds a reference setting."""
     constants, points = read_campaigns(paths)
     settings = make_settings(points, reference_keys)
@@ -39,7 +40,7 @@ def read_comparisons(paths, reference_keys):
     name_settings(settings, reference, reference_keys)
     comparisons = compare_all(settings, reference, constants.revolution_time)
     labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
-    return comparisons, labels
+    return comparisons, labels, constants.revolution_time
 
 
 def main(argv=None):
@@ -53,7 +54,7 @@ def main(argv=None):
                              "(default: the paper's method, %s)" % json.dumps(PAPER_METHOD))
     args = parser.parse_args(argv)
     try:
-        comparisons, labels = read_comparisons(args.inputs, args.reference)
+        comparisons, labels, revolution_time = read_comparisons(args.inputs, args.reference)
     except ArchiveError as error:
         print(f"validation: {error}", file=sys.stderr)
         return 2
@@ -64,6 +65,9 @@ def main(argv=None):
     announce(path)
     path = os.path.join(args.outdir, "validation.csv")
     write_csv(path, comparisons, labels, args.margin)
+    announce(path)
+    path = os.path.join(args.outdir, "validation_runs.csv")
+    write_runs_csv(path, comparisons, labels, revolution_time)
     announce(path)
     validation_figure(comparisons, labels, args.margin, args.outdir, written)
     validation_chart(comparisons, labels, args.margin, args.outdir, written)

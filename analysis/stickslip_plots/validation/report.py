@@ -1,4 +1,5 @@
-"""validation_table.md and validation.csv: every deviation with its interval, and the verdicts."""
+"""validation_table.md and validation.csv: every deviation with its interval, and the verdicts;
+validation_runs.csv: the values they are drawn from, run by run."""
 
 import csv
 import math
@@ -7,7 +8,7 @@ import statistics
 from ..method.accuracy import cost_ms as run_cost_ms
 from ..method.formatting import fmt
 from ..method.settings import PAPER_METHOD, described
-from .compare import DIAGNOSTICS, PDFS, STATISTICS
+from .compare import DIAGNOSTICS, PDFS, SCALARS, STATISTICS, run_value
 from .equivalence import MIN_SEEDS
 
 SHORT = {"mean_force": "mean F", "force_p10": "F p10", "force_p90": "F p90",
@@ -99,3 +100,23 @@ def write_csv(path, comparisons, labels, margin):
                     w.writerow([labels[key], c.setting.name, n, d.n] +
                                [f"{x:.6g}" for x in (d.value, d.se, d.lower, d.upper, d.bound)] +
                                [d.verdict(margin)] + [f"{x:.6g}" for x in (m, r, c.floors.get(n, math.nan))])
+
+
+def longest_stick(run):
+    return float((run.sticks[:, 1] - run.sticks[:, 0]).max()) if run.sticks is not None and len(run.sticks) else 0.0
+
+
+def write_runs_csv(path, comparisons, labels, revolution_time):
+    """Each done run's statistics, the reference's first at each point, then each setting's."""
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["point", "setting", "seed", "job_id"] + list(SCALARS)
+                   + ["n_sticks", "longest_stick", "wall_seconds"])
+        for key, rows in comparisons.items():
+            if not rows:
+                continue
+            for name, point in [("reference", rows[0].reference_point)] + [(c.setting.name, c.point) for c in rows]:
+                for r in sorted((r for r in point.runs if r.done and r.stats), key=lambda r: r.seed):
+                    w.writerow([labels[key], name, r.seed, r.job_id]
+                               + [f"{run_value(r, n, revolution_time):.6g}" for n in SCALARS]
+                               + [f"{r.stats.get('n_sticks', math.nan):.0f}", f"{longest_stick(r):.6g}", f"{r.wall_seconds:.0f}"])
