@@ -207,7 +207,8 @@ def write_validation(path, seeds=(1, 2, 3, 4), constants=CONSTANTS):
                 stats["force_outside_fraction"] = FORCE_OUTSIDE.get(name, 0.0)
                 force_mass = np.zeros(80)
                 force_mass[[20, 40 + seed]] = [0.9, 0.1]   # seed to seed 0.2 apart (L1)
-                write_run(h5, j, wall_seconds=100.0, analysis=stats, sticks=np.array([[10.0, 20.0], [30.0, 40.0 + seed]]),
+                write_run(h5, j, wall_seconds=100.0, analysis=stats,
+                          sticks=np.array([[10.0, 20.0], [30.0, 40.0 + seed]]),   # the longest 10 + seed
                           pdfs={"force_pdf": (force_mass / 5.0, np.linspace(0, 400, 81)),
                                 "velocity_pdf": velocity_pdf(seed, name == "same")})
         write_campaign(h5, jobs, name="validation")
@@ -251,7 +252,8 @@ def test_validation_command_gives_the_known_verdicts(tmp_path):
     assert float(by["vi10", 1]["mean_force"]) == pytest.approx(100.0 + 5 * FLOOR, rel=1e-5)
     assert by["vi10", 2]["n_sticks"] == "21" and float(by["vi10", 2]["longest_stick"]) == pytest.approx(12.0)
     assert float(by["vi5", 4]["longest_stick"]) == pytest.approx(14.0)
-    assert float(by["reference", 1]["sticks_per_revolution"]) == pytest.approx(20 * CONSTANTS["revolution_time"] / 1454.4, rel=1e-5)
+    per_revolution = 20 * CONSTANTS["revolution_time"] / 1454.4
+    assert float(by["reference", 1]["sticks_per_revolution"]) == pytest.approx(per_revolution, rel=1e-5)
 
 
 @pytest.mark.integration

@@ -30,8 +30,8 @@ def label_of(physics):
 
 
 def read_comparisons(paths, reference_keys):
-    """({point key: [Comparison]}, {point key: label}, revolution time) of campaign archives read as one;
-    ArchiveError when one is no campaign or none holds a reference setting."""
+    """({point key: [Comparison]}, {point key: label}, revolution time) of campaign archives
+    read as one; ArchiveError when one is no campaign or none holds a reference setting."""
     constants, points = read_campaigns(paths)
     settings = make_settings(points, reference_keys)
     reference = pick_reference(settings, note)

@@ -107,7 +107,9 @@ def write_csv(path, comparisons, labels, margin):
 
 
 def longest_stick(run):
-    return float((run.sticks[:, 1] - run.sticks[:, 0]).max()) if run.sticks is not None and len(run.sticks) else 0.0
+    if run.sticks is None or not len(run.sticks):
+        return 0.0
+    return float((run.sticks[:, 1] - run.sticks[:, 0]).max())
 
 
 def write_runs_csv(path, comparisons, labels, revolution_time):
@@ -123,4 +125,5 @@ def write_runs_csv(path, comparisons, labels, revolution_time):
                 for r in sorted((r for r in point.runs if r.done and r.stats), key=lambda r: r.seed):
                     w.writerow([labels[key], name, r.seed, r.job_id]
                                + [f"{run_value(r, n, revolution_time):.6g}" for n in SCALARS]
-                               + [f"{r.stats.get('n_sticks', math.nan):.0f}", f"{longest_stick(r):.6g}", f"{r.wall_seconds:.0f}"])
+                               + [f"{r.stats.get('n_sticks', math.nan):.0f}", f"{longest_stick(r):.6g}",
+                                  f"{r.wall_seconds:.0f}"])
