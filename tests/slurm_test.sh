@@ -19,7 +19,7 @@ sinfo
 
 cat > "$work/sweep.json" <<JSON
 {"name": "slurm_test", "seeds": 3,
- "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 150000, "save_interval": 10000,
+ "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 300000, "save_interval": 10000,
    "velocity_iterations": 10, "position_iterations": 5,
    "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
             "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
@@ -32,7 +32,10 @@ echo "== reference: the same campaign, uninterrupted"
 [[ $(id -u) -eq 0 ]] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpirun -np 2 "$bin" campaign "$work/sweep.json" -o "$work/reference.h5" 2>&1 | tail -1
 
-# 6 jobs of ~35 s on 2 ranks outlast the 1-minute limit, so the cut always comes mid-run.
+# 6 jobs of ~37 s on 2 ranks (about 110 s) outlast the 1-minute limit by more than slurmctld's
+# check of it can lag (it runs every 30 s or so), so the cut always comes mid-run. At 150 000
+# steps (19 s a job on this machine, 2026-12-22) the campaign once ended at 56 s, before the
+# signal came.
 echo "== sbatch with a 1-minute limit; USR1 40 s ahead of it"
 cd "$work"
 job=$(sbatch --parsable --ntasks=2 --time=1 --signal=B:USR1@40 --output="$work/slurm-%j.log" \
