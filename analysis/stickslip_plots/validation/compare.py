@@ -4,6 +4,7 @@ statistic, from the runs' own analysis (what C++ computed and stored)."""
 import math
 from dataclasses import dataclass, field
 
+from ..method.accuracy import analysed
 from ..stats.paired import noise_floor
 from ..stats.pdf import merge_band, run_pdf
 from .equivalence import paired_scalar, pooled_pdf_distance, Deviation
@@ -39,7 +40,7 @@ def judged_pdf(run, name):
 
 
 def by_seed(point, name, revolution_time):
-    runs = [r for r in point.runs if r.done and r.stats]
+    runs = analysed(point.runs)
     if name in PDFS:
         pdfs = {r.seed: judged_pdf(r, name) for r in runs}
         return {seed: pdf for seed, pdf in pdfs.items() if pdf is not None}

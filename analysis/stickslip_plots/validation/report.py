@@ -5,7 +5,7 @@ import csv
 import math
 import statistics
 
-from ..method.accuracy import cost_ms as run_cost_ms
+from ..method.accuracy import analysed, cost_ms as run_cost_ms
 from ..method.formatting import fmt
 from ..method.settings import PAPER_METHOD, described
 from .compare import DIAGNOSTICS, PDFS, SCALARS, STATISTICS, run_value
@@ -32,7 +32,7 @@ def cell(d, margin, judged=True):
 
 
 def sticks(point):
-    return sum(int(r.stats.get("n_sticks", 0)) for r in point.runs if r.done and r.stats)
+    return sum(int(r.stats.get("n_sticks", 0)) for r in analysed(point.runs))
 
 
 def write_markdown(path, comparisons, labels, margin, reference_def=PAPER_METHOD):
@@ -122,7 +122,7 @@ def write_runs_csv(path, comparisons, labels, revolution_time):
             if not rows:
                 continue
             for name, point in [("reference", rows[0].reference_point)] + [(c.setting.name, c.point) for c in rows]:
-                for r in sorted((r for r in point.runs if r.done and r.stats), key=lambda r: r.seed):
+                for r in sorted(analysed(point.runs), key=lambda r: r.seed):
                     w.writerow([labels[key], name, r.seed, r.job_id]
                                + [f"{run_value(r, n, revolution_time):.6g}" for n in SCALARS]
                                + [f"{r.stats.get('n_sticks', math.nan):.0f}", f"{longest_stick(r):.6g}",
