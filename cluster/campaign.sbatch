@@ -11,7 +11,9 @@
 # ones go on from their checkpoints. After a lost rank (exit 128 + signal) or a full disk (exit
 # 4) it does not requeue; submitting again resumes the same way (README, "When a campaign meets
 # a fault"). Leave more lead time than one save interval takes
-# (save_interval steps; 100000 at the paper's settings is a few minutes).
+# (save_interval steps; 100000 at the paper's settings is a few minutes), and keep the lead plus
+# 30 s below the time limit: Slurm sends the signal at its first time-limit check (every 30 s)
+# within that span of the limit, and one sent before this script starts is lost.
 #
 # Several nodes: the archive, its ARCHIVE.h5.runs/ folder and the executable must be on a
 # filesystem every node sees; only rank 0 writes the archive, each rank writes its own run and

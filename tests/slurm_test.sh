@@ -18,7 +18,7 @@ eval "$("$src/cluster/local-slurm" start "$work/slurm")"
 sinfo
 
 cat > "$work/sweep.json" <<JSON
-{"name": "slurm_test", "seeds": 3,
+{"name": "slurm_test", "seeds": 4,
  "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 300000, "save_interval": 10000,
    "velocity_iterations": 10, "position_iterations": 5,
    "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
@@ -32,13 +32,17 @@ echo "== reference: the same campaign, uninterrupted"
 [[ $(id -u) -eq 0 ]] && export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mpirun -np 2 "$bin" campaign "$work/sweep.json" -o "$work/reference.h5" 2>&1 | tail -1
 
-# 6 jobs of ~37 s on 2 ranks (about 110 s) outlast the 1-minute limit by more than slurmctld's
-# check of it can lag (it runs every 30 s or so), so the cut always comes mid-run. At 150 000
-# steps (19 s a job on this machine, 2026-12-22) the campaign once ended at 56 s, before the
-# signal came.
-echo "== sbatch with a 1-minute limit; USR1 40 s ahead of it"
+# USR1 20 s ahead of the 1-minute limit. Slurm sends it at the first of its time-limit checks
+# (every 30 s or more) that falls within lead + 30 s of the limit, marks it sent whether or not
+# it arrived, and slurmd drops a signal for a batch step that has not started yet. So the lead
+# plus 30 s must stay below the limit: at 40 s it did not, and (in CI and once here) a check right after
+# the job's allocation spent the signal before the script began, leaving the limit to kill the
+# campaign. At 20 s the signal comes 10 to about 50 s into the job (checks have lagged to 42 s
+# here under load); 8 jobs of ~21 s (CI, 2026-12-22) or ~37 s (this machine) on 2 ranks
+# outlast that.
+echo "== sbatch with a 1-minute limit; USR1 20 s ahead of it"
 cd "$work"
-job=$(sbatch --parsable --ntasks=2 --time=1 --signal=B:USR1@40 --output="$work/slurm-%j.log" \
+job=$(sbatch --parsable --ntasks=2 --time=1 --signal=B:USR1@20 --output="$work/slurm-%j.log" \
   --export=ALL,STICKSLIP_BIN="$bin" "$src/cluster/campaign.sbatch" "$work/sweep.json" "$work/archive.h5")
 echo "submitted job $job"
 deadline=$(( $(date +%s) + 480 ))
