@@ -432,6 +432,24 @@ def test_rebuild_keeps_unfinished_jobs_checkpoints_and_resumes_a_lost_folder_fro
 
 
 @pytest.mark.integration
+def test_a_draw_beside_a_save_keeps_the_jobs_last_checkpoint_from_its_prev(tmp_path):
+    """A draw that comes while a save has moved a job's checkpoint to .prev and not yet renamed
+    the new one in keeps the .prev; a job with both keeps the newer, and a finished one none."""
+    runs = tmp_path / "campaigns" / "validation.h5.runs"
+    runs.mkdir(parents=True)
+    (runs / "0000000000000001.checkpoint.h5.prev").write_text("prev of 1\n")    # mid-save
+    (runs / "0000000000000002.checkpoint.h5").write_text("new of 2\n")
+    (runs / "0000000000000002.checkpoint.h5.prev").write_text("prev of 2\n")
+    (runs / "0000000000000003.checkpoint.h5.prev").write_text("prev of 3\n")
+    (runs / "0000000000000003.h5").touch()                                      # finished
+    env = dict(os.environ, VALIDATION_RESULTS=str(tmp_path / "results"))
+    run([REBUILD, "--draw-only", str(tmp_path / "campaigns")], env=env)  # nothing to draw: exit 1
+    kept = tmp_path / "results" / "checkpoints" / "validation"
+    assert {p.name: p.read_text() for p in kept.iterdir()} == {
+        "0000000000000001.checkpoint.h5": "prev of 1\n", "0000000000000002.checkpoint.h5": "new of 2\n"}
+
+
+@pytest.mark.integration
 def test_rebuild_stops_every_lane_on_sigterm_and_starts_nothing_more(tmp_path):
     env, log = fake_stickslip(tmp_path, seconds=60)
     p = subprocess.Popen([REBUILD, str(tmp_path / "campaigns"), "2", "2"], env=env,

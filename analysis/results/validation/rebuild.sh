@@ -71,14 +71,19 @@ archives=$(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | awk '!seen[$0]++')
 # Keeps the checkpoints of each archive's unfinished jobs in $results/checkpoints/<archive>/, in
 # place of those kept before; an archive with no run files here keeps what it had.
 keep_checkpoints() {
-  local name f runs kept
+  local name f id runs kept
   for name in $archives; do
     runs=$dir/$name.h5.runs kept=$results/checkpoints/$name
     [[ -d $runs ]] || continue
     rm -rf "$kept"
-    for f in "$runs"/*.checkpoint.h5; do
-      [[ -e $f && ! -e ${f%.checkpoint.h5}.h5 ]] || continue
-      mkdir -p "$kept" && cp -p "$f" "$kept/"
+    # A save renames a job's last checkpoint to .prev before it renames the new one in: a job
+    # caught in between (a draw beside the campaign) has only its .prev, and so has one whose
+    # checkpoint was renamed away under cp. Either is kept in place of the missing one.
+    for f in "$runs"/*.checkpoint.h5 "$runs"/*.checkpoint.h5.prev; do
+      id=${f##*/} id=${id%%.*}
+      [[ -e $f && ! -e $runs/$id.h5 && ! -e $kept/$id.checkpoint.h5 ]] || continue
+      mkdir -p "$kept"
+      cp -p "$f" "$kept/$id.checkpoint.h5" 2> /dev/null || rm -f "$kept/$id.checkpoint.h5"
     done
   done
   rmdir "$results/checkpoints" 2> /dev/null || true
