@@ -78,7 +78,7 @@ keep_checkpoints() {
     rm -rf "$kept"
     # A save renames a job's last checkpoint to .prev before it renames the new one in: a job
     # caught in between (a draw beside the campaign) has only its .prev, and so has one whose
-    # checkpoint was renamed away under cp. Either is kept in place of the missing one.
+    # checkpoint was renamed away after the listing, before cp opened it. Its .prev is kept.
     for f in "$runs"/*.checkpoint.h5 "$runs"/*.checkpoint.h5.prev; do
       id=${f##*/} id=${id%%.*}
       [[ -e $f && ! -e $runs/$id.h5 && ! -e $kept/$id.checkpoint.h5 ]] || continue
