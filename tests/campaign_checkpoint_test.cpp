@@ -4,11 +4,13 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "campaign/store/build_info.h"
 #include "campaign/store/checkpoint_file.h"
@@ -109,6 +111,29 @@ TEST_F(CheckpointTest, ResumedFromFileAtEverySavePointIsBitIdentical) {
 
 void Truncate(const std::string& path, double fraction) {
   fs::resize_file(path, static_cast<std::uintmax_t>(fs::file_size(path) * fraction));
+}
+
+// The bug: a save renamed the checkpoint to .prev before it renamed the new one in, so a reader
+// beside the campaign (a status, a copy of the run folder) could find the job with none.
+TEST_F(CheckpointTest, ASaveNeverLeavesTheCheckpointsNameMissing) {
+  const std::string path = dir_ / "n.checkpoint.h5";
+  const RunState state = SaveAt(1, path);
+  std::atomic<bool> saving{true};
+  std::atomic<long> looks{0}, missing{0};
+  std::thread reader([&] {
+    while (saving) {
+      ++looks;
+      if (::access(path.c_str(), F_OK) != 0) ++missing;
+    }
+  });
+  for (int i = 0; i < 50; ++i) WriteCheckpoint(path, job_, state, "this-build");
+  saving = false;
+  reader.join();
+  EXPECT_EQ(missing, 0) << "of " << looks << " looks";
+  EXPECT_GT(looks, 50);
+  std::string problem;
+  EXPECT_TRUE(ReadCheckpoint(path + ".prev", job_, &problem)) << problem;  // the one before, whole
+  EXPECT_EQ(fs::hard_link_count(path + ".prev"), 1u);  // not the same file as the checkpoint
 }
 
 TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {

@@ -24,10 +24,9 @@ small_cell_sweep "$root/sweep.json" lost-rank '"steps": 30000, "save_interval": 
   '"mu_d_pb": [0.2, 0.3], "mu_s_pb": 0.8' '[1, 2, 3, 4, 5, 6]'
 "${mpirun[@]}" "$bin" campaign "$root/sweep.json" -o "$root/ref.h5" > "$root/ref.log" 2>&1 \
   || { tail "$root/ref.log"; echo "FAIL: the reference campaign failed"; exit 1; }
-# Jobs mid-way: a checkpoint and no run file yet. A checkpoint write moves the last one to .prev
-# before it renames the new one in, so for a moment a job has only its .prev: count either.
+# Jobs mid-way: a checkpoint and no run file yet (a save keeps the checkpoint's name throughout).
 jobs_mid_way() {
-  ls "$1" 2>/dev/null | sed -nE 's/^([0-9a-f]{16})\.checkpoint\.h5(\.prev)?$/\1/p' | sort -u |
+  ls "$1" 2>/dev/null | sed -nE 's/^([0-9a-f]{16})\.checkpoint\.h5$/\1/p' |
     while read -r id; do [[ -e $1/$id.h5 ]] || echo "$id"; done | wc -l
 }
 

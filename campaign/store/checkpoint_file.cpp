@@ -1,6 +1,7 @@
 #include "campaign/store/checkpoint_file.h"
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <ctime>
 #include <stdexcept>
@@ -99,8 +100,13 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     WriteSeriesGroup(root, state.series);
     WriteSnapshotsGroup(root, state.snapshots);
     file.Close();
-    // Keep the last good checkpoint until the new one is whole.
-    if (FileExists(path)) std::rename(path.c_str(), (path + ".prev").c_str());
+    // Keep the last good checkpoint as .prev until the new one is whole. A hard link, not a
+    // rename, so <path> names a whole checkpoint throughout, for readers beside the campaign.
+    if (FileExists(path)) {
+      const std::string prev = path + ".prev";
+      std::remove(prev.c_str());
+      if (::link(path.c_str(), prev.c_str()) != 0) std::rename(path.c_str(), prev.c_str());  // no hard links here
+    }
     CommitFile(temporary, path);
   });
 }

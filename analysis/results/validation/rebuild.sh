@@ -76,9 +76,10 @@ keep_checkpoints() {
     runs=$dir/$name.h5.runs kept=$results/checkpoints/$name
     [[ -d $runs ]] || continue
     rm -rf "$kept"
-    # A save renames a job's last checkpoint to .prev before it renames the new one in: a job
-    # caught in between (a draw beside the campaign) has only its .prev, and so has one whose
-    # checkpoint was renamed away after the listing, before cp opened it. Its .prev is kept.
+    # A save by a build before the checkpoint-name fix (CHANGELOG) renamed a job's last checkpoint
+    # to .prev before it renamed the new one in: a job caught in between (a draw beside the
+    # campaign) has only its .prev, and so has one whose checkpoint was renamed away after the
+    # listing, before cp opened it. Its .prev is kept.
     for f in "$runs"/*.checkpoint.h5 "$runs"/*.checkpoint.h5.prev; do
       id=${f##*/} id=${id%%.*}
       [[ -e $f && ! -e $runs/$id.h5 && ! -e $kept/$id.checkpoint.h5 ]] || continue
