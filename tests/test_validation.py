@@ -431,6 +431,27 @@ def test_rebuild_keeps_unfinished_jobs_checkpoints_and_resumes_a_lost_folder_fro
     assert not kept.exists()
 
 
+JAM_SWAP = os.path.join(ROOT, "analysis/results/validation/jam_swap/rebuild.sh")
+
+
+@pytest.mark.integration
+def test_jam_swap_keeps_the_runs_it_starts_from_and_starts_nothing_before_all_are_stored(tmp_path):
+    """The jam-swap study copies each campaign run it starts from that is stored, and refuses,
+    naming the missing ones, before it makes anything."""
+    stored = tmp_path / "campaigns" / "validation.h5.runs"
+    stored.mkdir(parents=True)
+    for id in ("7cae88103c1f2b1e", "a82a000264e2937c"):
+        (stored / f"{id}.h5").write_text(f"run {id}\n")
+    kept = tmp_path / "kept"
+    env = dict(os.environ, JAM_SWAP_RUNS=str(kept), STICKSLIP_BIN="/bin/false")
+    r = run([JAM_SWAP, str(tmp_path / "campaigns")], env=env)
+    assert r.returncode == 1
+    assert "not stored run(s) 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59 yet" in r.stderr
+    assert {p.name: p.read_text() for p in kept.iterdir()} == {
+        "7cae88103c1f2b1e.h5": "run 7cae88103c1f2b1e\n", "a82a000264e2937c.h5": "run a82a000264e2937c\n"}
+    assert not (tmp_path / "campaigns" / "jam_swap").exists()
+
+
 @pytest.mark.integration
 def test_a_draw_beside_a_save_keeps_the_jobs_last_checkpoint_from_its_prev(tmp_path):
     """A draw that comes while a save has moved a job's checkpoint to .prev and not yet renamed

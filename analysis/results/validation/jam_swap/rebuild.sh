@@ -18,8 +18,8 @@ campaigns=${1:-$top/../campaigns}
 dir=$campaigns/jam_swap
 # The campaign runs it starts from, copied here (and committed) from each run the campaign has
 # stored, before anything runs: the campaign folder has been lost with the machine, and these
-# five take 3.7 core-hours to run again.
-runs=$here/runs
+# five take 3.7 core-hours to run again. JAM_SWAP_RUNS names another folder for them.
+runs=${JAM_SWAP_RUNS:-$here/runs}
 mkdir -p "$runs"
 for id in 7cae88103c1f2b1e 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59 a82a000264e2937c; do
   [[ -f $runs/$id.h5 ]] || cp -p "$campaigns/validation.h5.runs/$id.h5" "$runs/" 2> /dev/null || missing+=" $id"
