@@ -21,7 +21,9 @@ dir=$campaigns/jam_swap
 # five take 3.7 core-hours to run again. JAM_SWAP_RUNS names another folder for them.
 runs=${JAM_SWAP_RUNS:-$here/runs}
 mkdir -p "$runs"
-for id in 7cae88103c1f2b1e 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59 a82a000264e2937c; do
+defaults=(7cae88103c1f2b1e 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59)   # the default, seeds 1-4
+reference_s3=a82a000264e2937c
+for id in "${defaults[@]}" $reference_s3; do
   [[ -f $runs/$id.h5 ]] || cp -p "$campaigns/validation.h5.runs/$id.h5" "$runs/" 2> /dev/null || missing+=" $id"
 done
 [[ -z ${missing:-} ]] || { echo "jam_swap: the validation campaign has not stored run(s)$missing yet (stage 1)" >&2; exit 1; }
@@ -44,8 +46,7 @@ PY
   done
 }
 swap default_s4_t1200 8b1ff6b82a162a59 1200 5 100 10
-swap reference_s3_t600 a82a000264e2937c 600 5 10
-defaults=(7cae88103c1f2b1e 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59)   # the default, seeds 1-4
+swap reference_s3_t600 $reference_s3 600 5 10
 study=()
 for t in 500 1000; do
   for id in "${defaults[@]}"; do study+=("$runs/$id.h5:$dir/study_${id:0:6}_t${t}_vi100.h5"); done
@@ -63,7 +64,7 @@ wait "$second"
   echo
   /usr/bin/python3 "$here/jam_swap.py" swap "The default's jam (seed 4), from t = 1200" "$runs/8b1ff6b82a162a59.h5" \
     "$dir"/default_s4_t1200_vi{5,10,100}.h5
-  /usr/bin/python3 "$here/jam_swap.py" swap "The reference's stick (seed 3), from t = 600" "$runs/a82a000264e2937c.h5" \
+  /usr/bin/python3 "$here/jam_swap.py" swap "The reference's stick (seed 3), from t = 600" "$runs/$reference_s3.h5" \
     "$dir"/reference_s3_t600_vi{5,10}.h5
   /usr/bin/python3 "$here/jam_swap.py" study "The default's runs at t = 500 and 1000, continued under 100 iterations" \
     "${study[@]}"
