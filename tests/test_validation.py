@@ -2,6 +2,7 @@
 and analysis/validation end to end on a synthetic validation campaign."""
 
 import csv
+import json
 import math
 import os
 import signal
@@ -432,6 +433,7 @@ def test_rebuild_keeps_unfinished_jobs_checkpoints_and_resumes_a_lost_folder_fro
 
 
 JAM_SWAP = os.path.join(ROOT, "analysis/results/validation/jam_swap/rebuild.sh")
+JAM_SWAP_RUNS = ("7cae88103c1f2b1e", "325c90dbe66ce3cf", "8a91e255a8d8ee90", "8b1ff6b82a162a59", "a82a000264e2937c")
 
 
 @pytest.mark.integration
@@ -442,14 +444,50 @@ def test_jam_swap_keeps_the_runs_it_starts_from_and_starts_nothing_before_all_ar
     stored.mkdir(parents=True)
     for id in ("7cae88103c1f2b1e", "a82a000264e2937c"):
         (stored / f"{id}.h5").write_text(f"run {id}\n")
-    kept = tmp_path / "kept"
-    env = dict(os.environ, JAM_SWAP_RUNS=str(kept), STICKSLIP_BIN="/bin/false")
+    kept = tmp_path / "results" / "runs"
+    env = dict(os.environ, JAM_SWAP_RESULTS=str(tmp_path / "results"), STICKSLIP_BIN="/bin/false")
     r = run([JAM_SWAP, str(tmp_path / "campaigns")], env=env)
     assert r.returncode == 1
     assert "not stored run(s) 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59 yet" in r.stderr
     assert {p.name: p.read_text() for p in kept.iterdir()} == {
         "7cae88103c1f2b1e.h5": "run 7cae88103c1f2b1e\n", "a82a000264e2937c.h5": "run a82a000264e2937c\n"}
     assert not (tmp_path / "campaigns" / "jam_swap").exists()
+
+
+@pytest.mark.integration
+def test_jam_swap_makes_each_state_once_goes_on_from_a_kept_one_and_keeps_its_table_on_failure(tmp_path):
+    """Both lanes make every state at its time with --make-state but the one runs/ keeps (the
+    reference's, the campaign's checkpoint), and each continuation goes on from its state for
+    300 time units; a table that cannot be drawn leaves the one before whole."""
+    import h5py
+    results = tmp_path / "results"
+    (results / "runs").mkdir(parents=True)
+    for i, id in enumerate(JAM_SWAP_RUNS):
+        with h5py.File(results / "runs" / f"{id}.h5", "w") as f:
+            f.create_group(f"runs/{id}").attrs["job_json"] = json.dumps({"dt": 0.001, "seed": i, "velocity_iterations": 5})
+    kept_state = results / "runs" / "reference_s3_t600_state.h5"
+    kept_state.write_text("the campaign's checkpoint\n")
+    (results / "jam_swap.md").write_text("the table before\n")
+    log, fake = tmp_path / "log", tmp_path / "stickslip"
+    fake.write_text(f'#!/bin/bash\necho "$*" >> {log}\ncase $1 in bench) touch "$3";; run) touch "$4";; esac\n')
+    fake.chmod(0o755)
+    r = run([JAM_SWAP, str(tmp_path / "campaigns")], env=dict(os.environ, JAM_SWAP_RESULTS=str(results), STICKSLIP_BIN=str(fake)))
+    assert r.returncode != 0  # the stand-in's continuations are empty files: no table
+    assert (results / "jam_swap.md").read_text() == "the table before\n"
+    dir = tmp_path / "campaigns" / "jam_swap"
+    calls = sorted(line.replace(str(dir) + "/", "").replace(str(results) + "/", "") for line in log.read_text().splitlines())
+    made = sorted(c for c in calls if c.startswith("bench"))
+    assert made == sorted([f"bench --make-state default_s4_t1200_state.h5 --job default_s4_t1200.json --make-state-time 1200"] + [
+        f"bench --make-state study_{id[:6]}_t{t}_state.h5 --job study_{id[:6]}_t{t}.json --make-state-time {t}"
+        for id in JAM_SWAP_RUNS[:4] for t in (500, 1000)])
+    assert sorted(c for c in calls if c.startswith("run")) == sorted(
+        [f"run default_s4_t1200_vi{vi}.json -o default_s4_t1200_vi{vi}.h5 --from default_s4_t1200_state.h5" for vi in (5, 100, 10)]
+        + [f"run reference_s3_t600_vi{vi}.json -o reference_s3_t600_vi{vi}.h5 --from runs/reference_s3_t600_state.h5" for vi in (5, 10)]
+        + [f"run study_{id[:6]}_t{t}_vi100.json -o study_{id[:6]}_t{t}_vi100.h5 --from study_{id[:6]}_t{t}_state.h5"
+           for id in JAM_SWAP_RUNS[:4] for t in (500, 1000)])
+    assert json.loads((dir / "reference_s3_t600_vi10.json").read_text()) == {
+        "dt": 0.001, "seed": 4, "velocity_iterations": 10, "steps": 900_000}
+    assert kept_state.read_text() == "the campaign's checkpoint\n"
 
 
 @pytest.mark.integration

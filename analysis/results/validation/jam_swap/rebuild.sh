@@ -9,7 +9,7 @@
 # 1000 (chosen by time alone), each continued under 100 iterations: which lets go first.
 #   analysis/results/validation/jam_swap/rebuild.sh [CAMPAIGN_DIR]
 # About 40 core-minutes for the two swaps (40 more to make the reference's state if it is not
-# there yet), and 3.6 core-hours for the study, run two at a time.
+# kept in runs/), and 3.6 core-hours for the study: two lanes, each a swap and half the study.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../../../.." && pwd)
@@ -18,8 +18,10 @@ campaigns=${1:-$top/../campaigns}
 dir=$campaigns/jam_swap
 # The campaign runs it starts from, copied here (and committed) from each run the campaign has
 # stored, before anything runs: the campaign folder has been lost with the machine, and these
-# five take 3.7 core-hours to run again. JAM_SWAP_RUNS names another folder for them.
-runs=${JAM_SWAP_RUNS:-$here/runs}
+# five take 3.7 core-hours to run again. JAM_SWAP_RESULTS names another folder for runs/ and
+# the table.
+results=${JAM_SWAP_RESULTS:-$here}
+runs=$results/runs
 mkdir -p "$runs"
 defaults=(7cae88103c1f2b1e 325c90dbe66ce3cf 8a91e255a8d8ee90 8b1ff6b82a162a59)   # the default, seeds 1-4
 reference_s3=a82a000264e2937c
@@ -40,20 +42,24 @@ steps = round(float(sys.argv[3]) / job["dt"]) + 300_000   # 300 time units on
 for vi in sys.argv[4:]:
     json.dump(dict(job, velocity_iterations=int(vi), steps=steps), open(f"{sys.argv[2]}_vi{vi}.json", "w"), indent=1)
 PY
-  [[ -f $dir/${name}_state.h5 ]] || "$bin" bench --make-state "$dir/${name}_state.h5" --job "$dir/$name.json" --make-state-time "$time"
+  # A state kept in runs/ is the campaign's checkpoint at that save point: the state --make-state
+  # saves there, as resuming is bit for bit (reference_s3_t600_state.h5, 40 core-minutes).
+  local state=$dir/${name}_state.h5
+  [[ -f $runs/${name}_state.h5 ]] && state=$runs/${name}_state.h5
+  [[ -f $state ]] || "$bin" bench --make-state "$state" --job "$dir/$name.json" --make-state-time "$time"
   for vi in "$@"; do
-    [[ -f $dir/${name}_vi$vi.h5 ]] || "$bin" run "$dir/${name}_vi$vi.json" -o "$dir/${name}_vi$vi.h5" --from "$dir/${name}_state.h5" > /dev/null
+    [[ -f $dir/${name}_vi$vi.h5 ]] || "$bin" run "$dir/${name}_vi$vi.json" -o "$dir/${name}_vi$vi.h5" --from "$state" > /dev/null
   done
 }
-swap default_s4_t1200 8b1ff6b82a162a59 1200 5 100 10
-swap reference_s3_t600 $reference_s3 600 5 10
 study=()
 for t in 500 1000; do
   for id in "${defaults[@]}"; do study+=("$runs/$id.h5:$dir/study_${id:0:6}_t${t}_vi100.h5"); done
 done
-( for id in "${defaults[@]:0:2}"; do for t in 500 1000; do swap "study_${id:0:6}_t$t" "$id" "$t" 100; done; done ) &
+# study_lane SEED_INDEX...: those seeds' states at t = 500 and 1000 under 100 iterations.
+study_lane() { for i in "$@"; do for t in 500 1000; do swap "study_${defaults[i]:0:6}_t$t" "${defaults[i]}" "$t" 100; done; done; }
+( swap default_s4_t1200 8b1ff6b82a162a59 1200 5 100 10; study_lane 0 1 ) &
 first=$!
-( for id in "${defaults[@]:2:2}"; do for t in 500 1000; do swap "study_${id:0:6}_t$t" "$id" "$t" 100; done; done ) &
+( swap reference_s3_t600 $reference_s3 600 5 10; study_lane 2 3 ) &
 second=$!
 wait "$first"
 wait "$second"
@@ -68,5 +74,6 @@ wait "$second"
     "$dir"/reference_s3_t600_vi{5,10}.h5
   /usr/bin/python3 "$here/jam_swap.py" study "The default's runs at t = 500 and 1000, continued under 100 iterations" \
     "${study[@]}"
-} > "$here/jam_swap.md"
-echo "$here/jam_swap.md"
+} > "$dir/jam_swap.md"
+mv "$dir/jam_swap.md" "$results/jam_swap.md"   # whole, or the one before stays
+echo "$results/jam_swap.md"
