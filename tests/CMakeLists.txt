@@ -21,6 +21,9 @@ endfunction()
 stickslip_test_module(core stickslip_core)
 stickslip_test_module(analysis stickslip_analysis)
 stickslip_test_module(campaign stickslip_app)
+# Some store tests damage a file as only the HDF5 C API can (a link renamed, say).
+target_include_directories(campaign_tests PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(campaign_tests PRIVATE ${HDF5_C_LIBRARIES})
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})

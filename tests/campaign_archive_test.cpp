@@ -7,6 +7,7 @@
 #include <sys/file.h>
 #include <sys/stat.h>
 
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -263,6 +264,26 @@ TEST_F(ArchiveTest, ARunWhoseContentChangedIsRerunAndItsArchiveCopyRebuilt) {
   const std::vector<StoredRun> stored = store_.StoredRuns();
   ASSERT_EQ(stored.size(), 1u);
   EXPECT_EQ(stored[0].job_id, JobId(sweep_.jobs[0]));
+}
+
+// The bug (mutation seed 25636): a byte flipped in an archived run's group name made the
+// campaign import that run as a file under the damaged name, beside the intact one.
+TEST_F(ArchiveTest, AnArchivedRunUnderAnotherNameIsNotImported) {
+  for (int i : {0, 1}) Store(sweep_.jobs[i]);
+  Archive(ArchivePath(), store_, sweep_).Synchronize(store_.StoredRuns());
+  const std::string renamed = JobId(sweep_.jobs[0]), kept = JobId(sweep_.jobs[1]);
+  std::string damaged = renamed;
+  damaged.back() = damaged.back() == '0' ? '1' : '0';
+  const hid_t file = H5Fopen(ArchivePath().c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(H5Lmove(file, ("runs/" + renamed).c_str(), file, ("runs/" + damaged).c_str(), H5P_DEFAULT, H5P_DEFAULT), 0);
+  H5Fclose(file);
+  fs::remove(store_.PathOf(renamed));
+  fs::remove(store_.PathOf(kept));
+  EXPECT_EQ(ImportArchive(ArchivePath(), store_, {}), 1u);
+  const std::vector<StoredRun> stored = store_.StoredRuns();
+  ASSERT_EQ(stored.size(), 1u);
+  EXPECT_EQ(stored[0].job_id, kept);
+  EXPECT_FALSE(fs::exists(store_.PathOf(damaged)));
 }
 
 // A reader's shared lock, as HDF5 takes it for a file opened read-only (flock on its own open

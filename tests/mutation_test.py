@@ -336,8 +336,10 @@ class Mutations:
         rc, out = run([self.bin, "status", archive])
         status = require_refusal_or(rc, out, "status of a damaged archive")
         rc, out = self.campaign(self.path("ref.json"), folder)
-        if fingerprint(os.path.join(folder, "a.h5.runs")) != runs:
-            raise CaseFailed("run files changed")
+        after = fingerprint(os.path.join(folder, "a.h5.runs"))
+        if after != runs:
+            changed = sorted(n for n in set(runs) | set(after) if runs.get(n) != after.get(n))
+            raise CaseFailed(f"run files changed: {', '.join(changed)}")
         if require_refusal_or(rc, out, "campaign over a damaged archive") == "refused":
             return how, f"status {status}, campaign refused"
         if "rebuilt" in out:

@@ -245,6 +245,9 @@ std::size_t ImportArchive(const std::string& archive_path, const RunStore& store
   std::size_t imported = 0;
   for (const std::string& id : runs.Children()) {
     if (stored.count(id)) continue;
+    // A group's name is outside its content digest: a damaged name must not become a run file.
+    const h5::Group run = runs.OpenGroup(id);
+    if (!RunGroupIsWhole(run) || !run.HasAttr("job_id") || run.GetAttrString("job_id") != id) continue;
     ImportArchivedRun(runs, id, store);
     ++imported;
   }
