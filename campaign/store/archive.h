@@ -48,8 +48,8 @@ void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const R
 
 // Recovers into a run store what only the archive holds (copied without its run folder, or with
 // part of it): the campaign's sweep text if the store has none, written first, then every
-// archived run not in `stored` as its own run file, if it is whole and named by its own job id. Interrupted, it leaves a store the next call
-// completes. Returns the runs imported.
+// archived run not in `stored` that is whole and named by its own job id, as its own run file.
+// Interrupted, it leaves a store the next call completes. Returns the runs imported.
 std::size_t ImportArchive(const std::string& archive_path, const RunStore& store,
                           const std::set<std::string>& stored);
 
