@@ -43,7 +43,9 @@ for vi in sys.argv[4:]:
     json.dump(dict(job, velocity_iterations=int(vi), steps=steps), open(f"{sys.argv[2]}_vi{vi}.json", "w"), indent=1)
 PY
   # A state kept in runs/ is the campaign's checkpoint at that save point: the state --make-state
-  # saves there, as resuming is bit for bit (reference_s3_t600_state.h5, 40 core-minutes).
+  # saves there, as resuming is bit for bit (reference_s3_t600_state.h5, 40 core-minutes); or
+  # one --make-state made, whose 5-iteration continuation repeated its run bit for bit
+  # (default_s4_t1200_state.h5, 10 core-minutes).
   local state=$dir/${name}_state.h5
   [[ -f $runs/${name}_state.h5 ]] && state=$runs/${name}_state.h5
   [[ -f $state ]] || "$bin" bench --make-state "$state" --job "$dir/$name.json" --make-state-time "$time"
