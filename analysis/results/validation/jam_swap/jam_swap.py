@@ -4,6 +4,7 @@ under other velocity iterations. Made by rebuild.sh beside it:
   jam_swap.py study TITLE CAMPAIGN_RUN:CONTINUATION...  several states, which lets go first"""
 
 import json
+import math
 import sys
 
 import h5py
@@ -69,30 +70,42 @@ def swap(title, whole_path, *continuations):
     print("\n".join(lines + [""]))
 
 
+def sign_test(n, k):
+    """The two-sided sign test of k of n decided states against an even split."""
+    if n == 0:
+        return "No state decides between them."
+    p = min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2**n)
+    return (f"Of the {n} states that decide, a split this uneven or more comes by chance with "
+            f"probability {p:.2f} if each solver were as likely to let go first (two-sided sign test).")
+
+
 def study(title, *pairs):
     """pairs: WHOLE:CONTINUATION, a campaign run and one continuation of its state under other
     iterations. Which lets go first, and under what force."""
     lines = [f"## {title}", "",
-             "| seed | from t | F then (m g) | campaign's run: released at t, F | continued: released at t, F | first to let go |",
-             "|---|---|---|---|---|---|"]
-    earlier = {"campaign": 0, "continued": 0, "neither": 0}
+             "| seed | from t | stuck then | F then (m g) | campaign's run: released at t, F | continued: released at t, F | first to let go |",
+             "|---|---|---|---|---|---|---|"]
+    earlier = {"campaign": 0, "continued": 0, "together": 0, "neither": 0}
     for pair in pairs:
         whole_path, cont_path = pair.split(":")
-        job, _, whole, _ = run(whole_path)
+        job, _, whole, threshold = run(whole_path)
         cjob, origin, cont, _ = run(cont_path)
         t0 = start_time(origin, job["dt"])
         t1 = cont["time"][-1]
         a, b = release(window(whole, t0, t1)), release(window(cont, t0, t1))
         first = ("neither" if not (a or b) else "campaign" if b is None or (a and a[0] < b[0])
-                 else "continued")
+                 else "continued" if a is None or b[0] < a[0] else "together")
         earlier[first] += 1
         fmt = lambda r: f"{r[0]:.1f}, {r[1]:.0f} m g" if r else f"not by {t1:.0f}"
-        f0 = window(whole, t0, t0)["spring_force"][0]
-        lines.append(f"| {job['seed']} | {t0:.0f} | {f0:.0f} | {fmt(a)} | {fmt(b)} | {first} |")
+        then = window(whole, t0, t0)
+        stuck = "yes" if then["omega_intruder"][0] < threshold else "no"
+        lines.append(f"| {job['seed']} | {t0:.0f} | {stuck} | {then['spring_force'][0]:.0f} | {fmt(a)} | {fmt(b)} | {first} |")
     vi = (job["velocity_iterations"], cjob["velocity_iterations"])
+    n, k = earlier["campaign"] + earlier["continued"], min(earlier["campaign"], earlier["continued"])
     lines += ["", f"The campaign's run ({vi[0]} iterations) let go first from {earlier['campaign']}, "
-                  f"the continuation ({vi[1]} iterations) from {earlier['continued']}, neither within the "
-                  f"window from {earlier['neither']} of {len(pairs)} states.", ""]
+                  f"the continuation ({vi[1]} iterations) from {earlier['continued']}, both at the same "
+                  f"sample from {earlier['together']}, neither within the window from {earlier['neither']} "
+                  f"of {len(pairs)} states. {sign_test(n, k)}", ""]
     print("\n".join(lines))
 
 
