@@ -79,6 +79,18 @@ def sign_test(n, k):
             f"probability {p:.2f} if each solver were as likely to let go first (two-sided sign test).")
 
 
+def mean_gaps(gaps):
+    """The continuation's release time and force minus the campaign run's: mean and its standard
+    error over the states where both let go."""
+    if len(gaps) < 2:
+        return ""
+    g = np.array(gaps)
+    mean, se = g.mean(axis=0), g.std(axis=0, ddof=1) / np.sqrt(len(g))
+    return (f"Over the {len(g)} states where both let go, the continuation let go "
+            f"{mean[0]:+.1f} ± {se[0]:.1f} time units after the campaign's run, under "
+            f"{mean[1]:+.0f} ± {se[1]:.0f} m g more force (mean ± standard error).")
+
+
 def study(title, *pairs):
     """pairs: WHOLE:CONTINUATION, a campaign run and one continuation of its state under other
     iterations. Which lets go first, and under what force."""
@@ -86,6 +98,7 @@ def study(title, *pairs):
              "| seed | from t | stuck then | F then (m g) | campaign's run: released at t, F | continued: released at t, F | first to let go |",
              "|---|---|---|---|---|---|---|"]
     earlier = {"campaign": 0, "continued": 0, "together": 0, "neither": 0}
+    gaps = []   # (release time, release force), continued minus the campaign's, where both let go
     for pair in pairs:
         whole_path, cont_path = pair.split(":")
         job, _, whole, threshold = run(whole_path)
@@ -96,6 +109,8 @@ def study(title, *pairs):
         first = ("neither" if not (a or b) else "campaign" if b is None or (a and a[0] < b[0])
                  else "continued" if a is None or b[0] < a[0] else "together")
         earlier[first] += 1
+        if a and b:
+            gaps.append((b[0] - a[0], b[1] - a[1]))
         fmt = lambda r: f"{r[0]:.1f}, {r[1]:.0f} m g" if r else f"not by {t1:.0f}"
         then = window(whole, t0, t0)
         stuck = "yes" if then["omega_intruder"][0] < threshold else "no"
@@ -105,7 +120,7 @@ def study(title, *pairs):
     lines += ["", f"The campaign's run ({vi[0]} iterations) let go first from {earlier['campaign']}, "
                   f"the continuation ({vi[1]} iterations) from {earlier['continued']}, both at the same "
                   f"sample from {earlier['together']}, neither within the window from {earlier['neither']} "
-                  f"of {len(pairs)} states. {sign_test(n, k)}", ""]
+                  f"of {len(pairs)} states. {sign_test(n, k)} {mean_gaps(gaps)}", ""]
     print("\n".join(lines))
 
 
