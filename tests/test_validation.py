@@ -490,6 +490,26 @@ def test_jam_swap_makes_each_state_once_goes_on_from_a_kept_one_and_keeps_its_ta
     assert kept_state.read_text() == "the campaign's checkpoint\n"
 
 
+def jam_swap_module():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("jam_swap", os.path.join(ROOT, "analysis/results/validation/jam_swap/jam_swap.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+@pytest.mark.integration
+def test_jam_swap_study_counts_a_tie_apart_and_gives_the_splits_chance():
+    js = jam_swap_module()
+    assert [js.first_to_let_go(a, b) for a, b in [(None, None), ((5.0, 1), None), (None, (5.0, 1)),
+                                                  ((5.0, 1), (6.0, 1)), ((6.0, 1), (5.0, 1)), ((5.0, 1), (5.0, 2))]] == \
+        ["neither", "campaign", "continued", "campaign", "continued", "together"]
+    # 2**-8 * 2 for 8 of 8; 2 * (1 + 7 + 21) / 128 for 5 of 7 or more uneven
+    assert "probability 0.01 " in js.sign_test(8, 0) and "probability 0.45 " in js.sign_test(7, 2)
+    assert "probability 1.00 " in js.sign_test(4, 2) and js.sign_test(0, 0) == "No state decides between them."
+    assert "-25.0 ± 25.0 time units" in js.mean_gaps([(-50.0, -10.0), (0.0, 10.0)]) and js.mean_gaps([(1.0, 1.0)]) == ""
+
+
 @pytest.mark.integration
 def test_a_draw_beside_a_save_keeps_the_jobs_last_checkpoint_from_its_prev(tmp_path):
     """A draw that comes while a save has moved a job's checkpoint to .prev and not yet renamed

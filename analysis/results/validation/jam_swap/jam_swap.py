@@ -70,6 +70,15 @@ def swap(title, whole_path, *continuations):
     print("\n".join(lines + [""]))
 
 
+def first_to_let_go(a, b):
+    """Of two releases (time, force) or None, the campaign run's a and the continuation's b."""
+    if a is None and b is None:
+        return "neither"
+    if b is None or (a is not None and a[0] < b[0]):
+        return "campaign"
+    return "continued" if a is None or b[0] < a[0] else "together"
+
+
 def sign_test(n, k):
     """The two-sided sign test of k of n decided states against an even split."""
     if n == 0:
@@ -106,8 +115,7 @@ def study(title, *pairs):
         t0 = start_time(origin, job["dt"])
         t1 = cont["time"][-1]
         a, b = release(window(whole, t0, t1)), release(window(cont, t0, t1))
-        first = ("neither" if not (a or b) else "campaign" if b is None or (a and a[0] < b[0])
-                 else "continued" if a is None or b[0] < a[0] else "together")
+        first = first_to_let_go(a, b)
         earlier[first] += 1
         if a and b:
             gaps.append((b[0] - a[0], b[1] - a[1]))
