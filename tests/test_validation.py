@@ -2,6 +2,7 @@
 and analysis/validation end to end on a synthetic validation campaign."""
 
 import csv
+import importlib.util
 import json
 import math
 import os
@@ -491,7 +492,6 @@ def test_jam_swap_makes_each_state_once_goes_on_from_a_kept_one_and_keeps_its_ta
 
 
 def jam_swap_module():
-    import importlib.util
     spec = importlib.util.spec_from_file_location("jam_swap", os.path.join(ROOT, "analysis/results/validation/jam_swap/jam_swap.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
