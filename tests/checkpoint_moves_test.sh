@@ -44,4 +44,21 @@ step=$(grep -oE "job $job: resuming from the checkpoint at step [0-9]+" "$root/s
 [[ -n $step && $step -gt 0 ]] || fail "the new folder's campaign did not resume from the checkpoint"
 "${compare[@]}" "$root/second/a.h5" "$root/ref.h5" > /dev/null \
   || fail "the resumed run differs from the uninterrupted one"
-fault_test_end "PASS: a checkpoint at step $step of 80000, moved alone to a new folder, resumed there and ended equal to the uninterrupted run"
+
+# A kept state (campaign --keep-states) is one the run passed through: going on from it with
+# `run --from` under the same job ends bit for bit like the campaign's own run.
+"$bin" campaign "$root/sweep.json" -o "$root/kept.h5" --keep-states 40 > "$root/kept.log" 2>&1 \
+  || { tail "$root/kept.log"; fail "the campaign keeping states failed"; }
+kept=$(cd "$root/kept.h5.runs" && ls | grep -E "^$job\.state-[0-9]+\.h5$" | tr '\n' ' ')
+[[ $kept == "$job.state-40000.h5 " ]] || fail "kept states: '$kept', not the one at step 40000"
+"${compare[@]}" "$root/kept.h5" "$root/ref.h5" > /dev/null || fail "keeping states changed the run"
+"$python" -c "import h5py, sys; print(h5py.File(sys.argv[1])['runs/$job'].attrs['job_json'])" \
+  "$root/ref.h5" > "$root/job.json"
+"$bin" run "$root/job.json" -o "$root/continued.h5" --from "$root/kept.h5.runs/$job.state-40000.h5" \
+  > "$root/continued.log" 2>&1 || { tail "$root/continued.log"; fail "run --from the kept state failed"; }
+# `run` analyses with the defaults; the sweep's analysis, as the campaign's run has it:
+"$bin" analyze "$root/continued.h5" --skip-revolutions 0 --min-stick-duration 0.5 > /dev/null 2>&1 \
+  || fail "the continued run could not be re-analysed"
+"${compare[@]}" --single "$root/continued.h5" "$root/ref.h5" --ignore-attr from_state --ignore-attr steps_done \
+  --ignore-attr builds || fail "the run from the kept state differs from the campaign's"
+fault_test_end "PASS: a checkpoint at step $step of 80000, moved alone to a new folder, resumed there and ended equal to the uninterrupted run; the state kept at step 40000 went on to the same run"

@@ -239,7 +239,7 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
-      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds}, StoringRunner(store), events, checkpointed);
+      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds, o.keep_states_every}, StoringRunner(store), events, checkpointed);
   if (const std::string note = archive.Complete(); !note.empty()) Log(note);
   if (unfinished > 0) {
     Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +

@@ -27,6 +27,7 @@ struct CampaignOptions {
   std::vector<std::string> reuse;  // archives whose identical, done runs are taken, not rerun
   bool retry_failed = false, dry_run = false;
   double checkpoint_seconds = 600;
+  double keep_states_every = 0.0;  // time units; 0 = keep no states
 };
 int CampaignCommand(const CampaignOptions& options);
 int StatusCommand(const std::string& archive_path);

@@ -92,6 +92,10 @@ int main(int argc, char** argv) {
   campaign->add_option("--checkpoint-seconds", c.checkpoint_seconds,
                        "wall time between a running job's checkpoints (taken at save points)")
       ->capture_default_str()->check(kPositive);
+  campaign->add_option("--keep-states", c.keep_states_every,
+                       "also keep the state of every save point at a multiple of this many time units, each in a "
+                       "file of its own in the run folder (JOB.state-STEP.h5), to go on from with `run --from`")
+      ->check(kPositive);
 
   std::string status_path;
   CLI::App* status = app.add_subcommand("status", "Counts and a per-point table from an archive");

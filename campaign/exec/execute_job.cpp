@@ -1,5 +1,8 @@
 #include "campaign/exec/execute_job.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/store/storage_error.h"
@@ -14,6 +17,13 @@ std::optional<RunStatus> ExecuteJob(const JobDef& job, const ScheduleDef& def, c
   ResumableRunDef resumable;
   resumable.checkpoint_path = store.CheckpointPathOf(id);
   resumable.checkpoint_seconds = def.checkpoint_seconds;
+  if (def.keep_states_every > 0.0) {
+    // Whole save points only: a kept state is one the run passes through whether or not it stops.
+    const std::int64_t every = std::max<std::int64_t>(1, std::llround(def.keep_states_every / job.method.dt));
+    const std::int64_t save = std::max<std::int64_t>(1, job.method.save_interval);
+    resumable.keep_state_steps = (every + save - 1) / save * save;
+    resumable.keep_state_path = [&store, id](std::int64_t step) { return store.StatePathOf(id, step); };
+  }
   resumable.progress = [&](const RunProgress& p) { progress(double(p.step) / p.total_steps); };
   resumable.log = log;
   RunOutput out;

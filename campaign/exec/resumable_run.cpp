@@ -55,6 +55,9 @@ std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& 
   RunHooks hooks;
   hooks.progress = def.progress;
   hooks.save_point = [&](const RunLoop& at) {
+    const std::int64_t step = at.simulation().step();
+    if (def.keep_state_steps > 0 && step % def.keep_state_steps == 0 && step < at.job().steps)
+      WriteCheckpoint(def.keep_state_path(step), job, at.State(), builds);
     const bool stop = StopRequested();
     const double since = std::chrono::duration<double>(Clock::now() - last_saved).count();
     if (stop || since >= def.checkpoint_seconds) {

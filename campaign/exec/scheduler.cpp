@@ -54,7 +54,8 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
   board.pending = queue.size();
   std::size_t interrupted = 0;
   const Clock::time_point start = Clock::now();
-  const json settings = {{"analysis", AnalysisToJson(def.analysis)}, {"checkpoint_seconds", def.checkpoint_seconds}};
+  const json settings = {{"analysis", AnalysisToJson(def.analysis)}, {"checkpoint_seconds", def.checkpoint_seconds},
+                       {"keep_states_every", def.keep_states_every}};
 
   int stopped_workers = 0;
   LocalWorker local(run, def);
@@ -162,6 +163,7 @@ void RunWorker(Transport& transport, const JobRunner& run) {
     std::vector<std::string> problems;  // none: the master sends what it parsed
     def.analysis = AnalysisFromJson(message.at("analysis"), problems);
     def.checkpoint_seconds = message.at("checkpoint_seconds");
+    def.keep_states_every = message.at("keep_states_every");
     auto last = Clock::time_point{};  // the first report (where the job starts) always goes
     std::optional<RunStatus> status;
     try {

@@ -24,6 +24,9 @@ namespace ss {
 struct ScheduleDef {
   AnalysisDef analysis;
   double checkpoint_seconds = 600;  // wall time between a running job's checkpoints
+  // Time units between the save points whose state each job also keeps as a file of its own
+  // (RunStore::StatePathOf), to continue from later (`run --from`); 0 = none.
+  double keep_states_every = 0.0;
 };
 
 // Runs one job on `rank` and stores its result; returns its status, or nothing when it stopped

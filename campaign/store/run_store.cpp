@@ -24,6 +24,10 @@ std::string RunStore::CheckpointPathOf(const std::string& job_id) const {
   return directory_ + "/" + job_id + ".checkpoint.h5";
 }
 
+std::string RunStore::StatePathOf(const std::string& job_id, std::int64_t step) const {
+  return directory_ + "/" + job_id + ".state-" + std::to_string(step) + ".h5";
+}
+
 void RunStore::CreateDirectory() const {
   if (::mkdir(directory_.c_str(), 0755) != 0 && errno != EEXIST)
     throw std::runtime_error(directory_ + ": " + std::strerror(errno));

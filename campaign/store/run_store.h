@@ -3,6 +3,7 @@
 // the archive is only ever built from these files, so losing the archive loses nothing.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ class RunStore {
   const std::string& directory() const { return directory_; }
   std::string PathOf(const std::string& job_id) const;
   std::string CheckpointPathOf(const std::string& job_id) const;
+  // A state the job passed through at `step`, kept to go on from (campaign --keep-states).
+  std::string StatePathOf(const std::string& job_id, std::int64_t step) const;
 
   void CreateDirectory() const;
   // The runs with a valid run file, sorted by job id: each file checked whole (in the checker
