@@ -26,31 +26,18 @@
 
 #include <box2d/box2d.h>
 
+#include "core/warm_start_state.h"
+
 namespace ss {
 
-struct MethodDef;
 struct Scene;
-
-// The impulses of one touching contact. Every contact here has one manifold point (circle-circle
-// and polygon-circle), but two are kept as Box2D allows.
-struct ContactImpulse {
-  std::uint32_t fixture_a = 0, fixture_b = 0;  // creation indices of the two fixtures
-  std::int32_t points = 0;
-  std::uint32_t id[2] = {0, 0};                // b2ContactID::key of each manifold point
-  float normal[2] = {0, 0}, tangent[2] = {0, 0};
-};
 
 std::vector<ContactImpulse> CaptureContactImpulses(const b2World& world);
 
 // What the scene's joints carry between steps, in the scene's joint order: the hold's distance
 // joint (3 impulses), then each grain's basal friction joint (2 + 1 impulses and its limit).
 std::vector<float> CaptureJointImpulses(const Scene& scene);
-std::size_t JointStateSize(const Scene& scene);
-// The same for a job's method and grain count, before any scene is built (a checkpoint's check).
-std::size_t JointStateSize(const MethodDef& method, std::size_t grains);
-// Whether two methods build the same joints (the intruder's hold, the implicit friction's), so
-// that impulses saved under one fit the other. Where they do not, the joints start from zero.
-bool SameJoints(const MethodDef& a, const MethodDef& b);
+std::size_t JointStateSize(const Scene& scene);  // warm_start_state.h: the same from a method
 void RestoreJointImpulses(const Scene& scene, const std::vector<float>& impulses);
 
 // Gives a world without bodies the previous time step dt, so that its first step warm-starts

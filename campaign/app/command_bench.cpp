@@ -21,7 +21,7 @@
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
 #include "core/run.h"
-#include "core/warm_start.h"
+#include "core/warm_start_state.h"
 
 namespace ss {
 

@@ -14,7 +14,7 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/app/progress_line.h"
 #include "campaign/store/run_file.h"
-#include "core/warm_start.h"
+#include "core/warm_start_state.h"
 
 namespace ss {
 

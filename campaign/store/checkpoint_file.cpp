@@ -12,7 +12,7 @@
 #include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
 #include "campaign/store/state_digest.h"
-#include "core/warm_start.h"
+#include "core/warm_start_state.h"
 #include "campaign/store/storage_error.h"
 
 namespace ss {
