@@ -1,12 +1,9 @@
-// Statuses and reason codes as stored text. Each reason code is checked against a monitor that
-// really tripped (core/stability_monitor.cpp).
+// Statuses and reason codes as stored text. That each monitor's code is the one it stores is
+// checked where the monitors are, against a monitor that really tripped
+// (core_stability_monitor_test.cpp): it takes a Box2D world, which only core's tests may touch.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "campaign/spec/run_outcome.h"
-#include "core/stability_monitor.h"
-#include "test_scenes.h"
 
 namespace ss {
 namespace {
@@ -22,31 +19,6 @@ TEST(RunOutcomeTest, RunsStoredWithoutACodeGetOneFromTheirStatus) {
   EXPECT_EQ(LegacyReasonCode(RunStatus::kDone), "none");
   EXPECT_EQ(LegacyReasonCode(RunStatus::kFailed), "exception");
   EXPECT_EQ(LegacyReasonCode(RunStatus::kUnstable), "unstable");
-}
-
-// A lone grain at (x, y) in the small cell, and the monitors' verdict on it.
-StabilityVerdict Verdict(double x, double y, const std::function<void(Simulation&)>& disturb) {
-  Simulation sim(test::SmallJob(), {{x, y, 0.5}});
-  disturb(sim);
-  return CheckStability(sim, sim.Measure());
-}
-
-TEST(RunOutcomeTest, EveryMonitorGetsItsCode) {
-  const auto code = [](const StabilityVerdict& v) { return std::string(ToString(v.what)); };
-  const StabilityVerdict calm = Verdict(0.0, 5.5, [](Simulation&) {});
-  EXPECT_EQ(code(calm), "none") << "the undisturbed scene is stable";
-  EXPECT_EQ(calm.message, "");
-  EXPECT_EQ(code(Verdict(0.0, 5.5, [](Simulation& s) { s.scene().grains[0]->SetLinearVelocity({NAN, 0.0f}); })), "nan");
-  EXPECT_EQ(code(Verdict(0.0, 5.5, [](Simulation& s) { s.scene().intruder->SetTransform({8.0f, 0.0f}, 0.0f); })),
-            "radius");
-  EXPECT_EQ(code(Verdict(0.0, 2.0, [](Simulation&) {})), "escaped");  // inside the inner ring
-
-  JobDef job = test::SmallJob(0.75, 3, 300);
-  job.monitor.max_overlap = 1e-6;  // no packing meets it: the first check trips
-  const RunOutput out = RunJob(job);
-  ASSERT_EQ(out.status, RunStatus::kUnstable);
-  EXPECT_EQ(out.reason_code, "overlap") << out.reason;
-  EXPECT_NE(out.reason.find("overlap"), std::string::npos);
 }
 
 }  // namespace
