@@ -1,5 +1,5 @@
 # Tiers, as ctest labels (ctest -L unit, -L integration, -L slow; .ci/run runs them all):
-#   unit         GoogleTest cases and the build fences: seconds in all (ctest -L unit -j2)
+#   unit         GoogleTest cases and the dependency fence: seconds in all (ctest -L unit -j2)
 #   integration  the command line, the figures, install, campaigns under mpirun: minutes
 #   slow         random SIGKILLs with resumes, and a real Slurm job cut by its time limit
 # MPI tests say how many ranks they start (PROCESSORS) and run alone (RUN_SERIAL).
@@ -18,12 +18,17 @@ function(stickslip_test_module name libs)
   endif()
 endfunction()
 
+# A module's tests may see what the module owns (STICKSLIP_OWNS, checked by dependency_fence).
 stickslip_test_module(core stickslip_core)
+# Core's tests reach into the Box2D world (a grain's velocity, a contact's manifold).
+target_link_libraries(core_tests PRIVATE box2d::box2d)
+set_property(TARGET core_tests PROPERTY STICKSLIP_OWNS box2d)
 stickslip_test_module(analysis stickslip_analysis)
 stickslip_test_module(campaign stickslip_app)
 # Some store tests damage a file as only the HDF5 C API can (a link renamed, say).
 target_include_directories(campaign_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(campaign_tests PRIVATE ${HDF5_C_LIBRARIES})
+set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5 nlohmann)
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
@@ -80,23 +85,64 @@ set_tests_properties(checkpoint_moves PROPERTIES TIMEOUT 300 LABELS integration)
 add_test(NAME live_readers COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/live_readers_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(live_readers PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")
 
-# Fences: a file of a part that includes a dependency the part does not own fails to build.
-# Each probe is compiled as a file of that part would be (the part's own include directories,
-# transitive ones included) by building it from ctest; the test passes only when the compiler
-# says it cannot find the header. The one part that owns the dependency builds the same probe.
-function(stickslip_fence part header)
-  set(target fence_${part}_includes_${header})
-  add_library(${target} OBJECT EXCLUDE_FROM_ALL fence/includes_${header}.cpp)
-  target_include_directories(${target} PRIVATE $<TARGET_PROPERTY:stickslip_${part},INCLUDE_DIRECTORIES>)
-  if(part STREQUAL "store" AND header STREQUAL "hdf5" OR part STREQUAL "exec" AND header STREQUAL "mpi")
-    set(expect PASS_REGULAR_EXPRESSION "Built target ${target}")
-  else()
-    set(expect PASS_REGULAR_EXPRESSION "${header}\\.h: No such file or directory")
+# The dependency fence: every object's dependency file (*.o.d) against which dependencies its
+# target owns (STICKSLIP_OWNS, set beside each target's links). The rules say where each
+# dependency's headers are, from what find_package found: the folder of one of its headers,
+# looked up in the include directories it came with.
+function(stickslip_header_folder out header)
+  find_file(path ${header} PATHS ${ARGN} NO_DEFAULT_PATH NO_CACHE)
+  cmake_path(GET path PARENT_PATH folder)
+  if(NOT path OR folder IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+    # Headers loose in /usr/include cannot be told from anyone else's: such a dependency is unfenced.
+    message(WARNING "dependency fence: no folder of its own holds ${header}; it is not fenced")
+    set(folder "")
   endif()
-  add_test(NAME ${target} COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target ${target})
-  set_tests_properties(${target} PROPERTIES ${expect} LABELS unit RESOURCE_LOCK build_tree)
+  set(${out} "\"${folder}\"" PARENT_SCOPE)
 endfunction()
-foreach(part core analysis spec store exec app)
-  stickslip_fence(${part} hdf5)
-  stickslip_fence(${part} mpi)
+get_target_property(box2d_dirs box2d::box2d INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(nlohmann_dirs nlohmann_json::nlohmann_json INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(cli11_dirs CLI11::CLI11 INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(spdlog_dirs spdlog::spdlog INTERFACE_INCLUDE_DIRECTORIES)
+get_target_property(fmt_dirs fmt::fmt INTERFACE_INCLUDE_DIRECTORIES)
+stickslip_header_folder(box2d_folder box2d/box2d.h ${box2d_dirs})
+stickslip_header_folder(hdf5_folder hdf5.h ${HDF5_INCLUDE_DIRS})
+stickslip_header_folder(mpi_folder mpi.h ${MPI_CXX_INCLUDE_DIRS})
+stickslip_header_folder(nlohmann_folder nlohmann/json.hpp ${nlohmann_dirs})
+stickslip_header_folder(cli11_folder CLI/CLI.hpp ${cli11_dirs})
+stickslip_header_folder(spdlog_folder spdlog/spdlog.h ${spdlog_dirs})
+stickslip_header_folder(fmt_folder fmt/format.h ${fmt_dirs})  # spdlog's formatting, part of it
+
+set(owners "")
+foreach(dir core analysis campaign tests)
+  get_property(targets DIRECTORY ${CMAKE_SOURCE_DIR}/${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target ${targets})
+    get_target_property(owns ${target} STICKSLIP_OWNS)
+    if(NOT owns)
+      set(owns "")
+    endif()
+    list(TRANSFORM owns REPLACE "(.+)" "\"\\1\"")
+    list(JOIN owns ", " owns)
+    list(APPEND owners "\"${target}\": [${owns}]")
+  endforeach()
 endforeach()
+list(JOIN owners ",\n    " owners)
+file(WRITE ${CMAKE_BINARY_DIR}/dependency_fence.json "{
+  \"source_dir\": \"${CMAKE_SOURCE_DIR}\",
+  \"build_dir\": \"${CMAKE_BINARY_DIR}\",
+  \"dependencies\": {
+    \"box2d\": [${box2d_folder}],
+    \"hdf5\": [${hdf5_folder}],
+    \"mpi\": [${mpi_folder}],
+    \"nlohmann\": [${nlohmann_folder}],
+    \"cli11\": [${cli11_folder}],
+    \"spdlog\": [${spdlog_folder}, ${fmt_folder}]
+  },
+  \"owners\": {
+    ${owners}
+  }
+}
+")
+# Reads the build's dependency files, so it needs a built tree: run ctest after the build.
+add_test(NAME dependency_fence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dependency_fence.py
+         ${CMAKE_BINARY_DIR}/dependency_fence.json)
+set_tests_properties(dependency_fence PROPERTIES TIMEOUT 60 LABELS unit)
