@@ -6,8 +6,8 @@
 
 namespace ss {
 
-BasalFriction MakeBasalFriction(double mu_d_pb, double mu_s_pb, double dt) {
-  return {mu_d_pb, mu_s_pb, mu_s_pb * kGravity * dt};
+BasalFriction MakeBasalFriction(double mu_d_pb, double mu_s_pb, double dt, bool stop_spin) {
+  return {mu_d_pb, mu_s_pb, mu_s_pb * kGravity * dt, stop_spin};
 }
 
 void ApplyBasalFriction(const BasalFriction& friction, const std::vector<b2Body*>& grains,
@@ -20,8 +20,10 @@ void ApplyBasalFriction(const BasalFriction& friction, const std::vector<b2Body*
     if (speed2 > threshold2) {
       const float scale = static_cast<float>(-friction.mu_d * mass[i] * kGravity) / std::sqrt(speed2);
       grain->ApplyForceToCenter(scale * v, false);
-    } else if (speed2 > 0.0f) {
-      grain->SetLinearVelocity(b2Vec2_zero);
+    } else {
+      if (speed2 > 0.0f) grain->SetLinearVelocity(b2Vec2_zero);
+      // A zero spin wakes nothing (b2Body::SetAngularVelocity), so a sleeping grain stays asleep.
+      if (friction.stop_spin) grain->SetAngularVelocity(0.0f);
     }
   }
 }

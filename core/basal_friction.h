@@ -27,9 +27,10 @@ struct BasalFriction {
   double mu_d;          // dynamic coefficient mu_d_pb
   double mu_s;          // static coefficient mu_s_pb
   double v_threshold;   // v' = mu_s_pb g dt, d per time unit
+  bool stop_spin;       // kPaper: a stopped grain's angular velocity is zeroed too
 };
 
-BasalFriction MakeBasalFriction(double mu_d_pb, double mu_s_pb, double dt);
+BasalFriction MakeBasalFriction(double mu_d_pb, double mu_s_pb, double dt, bool stop_spin = false);
 
 // kPaper: call once before every b2World::Step. `mass` holds each grain's mass (m).
 void ApplyBasalFriction(const BasalFriction& friction, const std::vector<b2Body*>& grains,

@@ -26,9 +26,18 @@ double DiskArea(double diameter) { return 0.25 * kPi * diameter * diameter; }
 
 }  // namespace
 
+const char* ToString(RingPlacement placement) {
+  return placement == RingPlacement::kBase ? "base" : "centre";
+}
+
+double BaseRadius(const TriangleRing& ring) {
+  const double offset = ring.placement == RingPlacement::kCentre ? ring.side * std::sqrt(3.0) / 6.0 : 0.0;
+  return ring.apex_outward ? ring.radius - offset : ring.radius + offset;
+}
+
 double ApexRadius(const TriangleRing& ring) {
   const double height = ring.side * std::sqrt(3.0) / 2.0;
-  return ring.apex_outward ? ring.radius + height : ring.radius - height;
+  return ring.apex_outward ? BaseRadius(ring) + height : BaseRadius(ring) - height;
 }
 
 // The free area of the channel: the annulus between the circles through the triangle apexes, so
@@ -51,6 +60,7 @@ double PackingFraction(const CellDef& cell, const GrainCounts& counts) {
 
 GrainCounts CountsForPhi(const CellDef& cell, double phi) {
   const CellDef paper_cell;
+  // Either reading of where the rings sit is the paper's cell: its Table I counts apply.
   const bool is_paper_cell = cell.inner.radius == paper_cell.inner.radius &&
                              cell.outer.radius == paper_cell.outer.radius &&
                              cell.inner.side == paper_cell.inner.side &&

@@ -3,13 +3,22 @@
 
 namespace ss {
 
-// One ring of equilateral wall triangles. The base of each triangle lies on the circle of
-// radius `radius` (its midpoint exactly on it); the apex points into the channel.
+// Which point of each wall triangle lies on its ring's circle. The paper gives the rings' radii
+// (8.810 d, 22.800 d) without saying; only the inner ring's centre reading gives its free area
+// (ChannelArea: README, "Packing fraction").
+enum class RingPlacement {
+  kBase,    // the midpoint of the triangle's base (the default)
+  kCentre,  // the triangle's centre (centroid): the base lies a third of the height further out
+};
+
+// One ring of equilateral wall triangles, on the circle of radius `radius` as `placement` says;
+// the apex points into the channel.
 struct TriangleRing {
   double radius;
   int count;
   double side;
   bool apex_outward;  // inner ring: apex points away from the centre
+  RingPlacement placement = RingPlacement::kBase;
 };
 
 struct CellDef {
@@ -18,7 +27,11 @@ struct CellDef {
   double intruder_orbit_radius = 15.8;  // d
 };
 
-// Radii of the circles through the triangle apexes: the free channel lies between them.
+const char* ToString(RingPlacement placement);
+
+// Radii of the circles through the triangles' base midpoints and through their apexes: the free
+// channel lies between the rings' apex circles.
+double BaseRadius(const TriangleRing& ring);
 double ApexRadius(const TriangleRing& ring);
 double ChannelArea(const CellDef& cell);
 

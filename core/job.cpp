@@ -21,6 +21,10 @@ const char* ToString(BasalFrictionModel model) {
   return model == BasalFrictionModel::kPaper ? "paper" : "implicit";
 }
 
+const char* ToString(StoppedGrainSpin spin) { return spin == StoppedGrainSpin::kKept ? "kept" : "zeroed"; }
+
+const char* ToString(FrictionMixing mixing) { return mixing == FrictionMixing::kPairs ? "pairs" : "fixtures"; }
+
 namespace {
 
 bool Positive(double x) { return std::isfinite(x) && x > 0.0; }
@@ -52,6 +56,10 @@ std::vector<std::string> ValidateJob(const JobDef& job) {
   if (!std::isfinite(m.restitution_threshold) || m.restitution_threshold < 0.0)
     fail("restitution_threshold", "must be >= 0");
   if (!Positive(m.radial_stiffness)) fail("radial_stiffness", "must be > 0");
+  if (m.bullets && !m.continuous)
+    fail("bullets", "needs continuous true: Box2D solves a bullet's time of impact only with continuous collision on");
+  if (m.stopped_grain_spin != StoppedGrainSpin::kKept && m.basal_friction != BasalFrictionModel::kPaper)
+    fail("stopped_grain_spin", "applies to the paper's basal rule only (basal_friction \"paper\")");
   if (m.record_interval <= 0) fail("record_interval", "must be > 0");
   if (m.snapshot_interval < 0) fail("snapshot_interval", "must be >= 0 (0 = no snapshots)");
   if (m.save_interval < 0) fail("save_interval", "must be >= 0 (0 = no save points)");

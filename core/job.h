@@ -28,6 +28,19 @@ enum class IntruderSpin {
   kFree,   // a free disk on its circle, as a Box2D body held at its centre would be
 };
 
+// What the paper's basal rule does to a grain it stops (|v| below v').
+enum class StoppedGrainSpin {
+  kKept,    // only the linear velocity is zeroed: the paper's words (the default)
+  kZeroed,  // the angular velocity too, as the first author's public Box2D code does
+};
+
+// How a contact's friction coefficient comes from Table II.
+enum class FrictionMixing {
+  kPairs,     // each pair gets Table II's value exactly (fixture values chosen for it; the default)
+  kFixtures,  // each fixture carries its row's value and Box2D mixes sqrt(fA fB), as the first
+              // author's code sets friction: then grain-wall is 0.96 and grain-intruder 0.70
+};
+
 struct MethodDef {
   double dt = 0.001;                      // time units
   // 5, not the paper's "typically 100": the method campaign (README, "Speed against accuracy")
@@ -37,10 +50,13 @@ struct MethodDef {
   double restitution_threshold = 0.0;     // d per time unit; Box2D's default 1.0 would switch e off
   bool sleeping = false;                  // Box2D island sleeping
   bool continuous = false;                // Box2D continuous collision against the walls
+  bool bullets = false;                   // every grain a Box2D bullet: continuous against grains too
   IntruderHold intruder_hold = IntruderHold::kJoint;
   double radial_stiffness = 1.0e7;        // m g / d, for IntruderHold::kSpring
   IntruderSpin intruder_spin = IntruderSpin::kFixed;
   BasalFrictionModel basal_friction = BasalFrictionModel::kPaper;
+  StoppedGrainSpin stopped_grain_spin = StoppedGrainSpin::kKept;  // BasalFrictionModel::kPaper only
+  FrictionMixing friction_mixing = FrictionMixing::kPairs;
   int record_interval = 100;              // steps between recorded samples
   int snapshot_interval = 0;              // steps between grain snapshots; 0 = none
   // Steps between save points, where the world is rebuilt from its captured state, warm-start
@@ -76,5 +92,7 @@ std::vector<std::string> ValidateJob(const JobDef& job);
 const char* ToString(IntruderHold hold);
 const char* ToString(IntruderSpin spin);
 const char* ToString(BasalFrictionModel model);
+const char* ToString(StoppedGrainSpin spin);
+const char* ToString(FrictionMixing mixing);
 
 }  // namespace ss

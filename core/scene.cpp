@@ -7,8 +7,9 @@
 
 namespace ss {
 
-FixtureFriction FixtureFrictionForTableII() {
+FixtureFriction FixtureFrictionForTableII(FrictionMixing mixing) {
   const double grain = kFrictionGrainGrain;
+  if (mixing == FrictionMixing::kFixtures) return {grain, kFrictionGrainWall, kFrictionGrainIntruder};
   return {grain, kFrictionGrainWall * kFrictionGrainWall / grain,
           kFrictionGrainIntruder * kFrictionGrainIntruder / grain};
 }
@@ -22,30 +23,30 @@ void SetContactMaterial(b2FixtureDef& def, double friction, const MethodDef& met
   def.restitutionThreshold = static_cast<float>(method.restitution_threshold);
 }
 
-void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method, std::uint32_t& next_index) {
-  const double height = ring.side * std::sqrt(3.0) / 2.0;
-  const double apex = ring.apex_outward ? ring.radius + height : ring.radius - height;
+void AddRing(b2Body* walls, const TriangleRing& ring, const MethodDef& method, double friction,
+             std::uint32_t& next_index) {
+  const double base = BaseRadius(ring), apex = ApexRadius(ring);
   for (int i = 0; i < ring.count; ++i) {
     const double a = 2.0 * kPi * i / ring.count;
     const double ux = std::cos(a), uy = std::sin(a);  // radial
     const double tx = -uy, ty = ux;                   // tangential
     const double h = 0.5 * ring.side;
     b2Vec2 v[3] = {
-        {static_cast<float>(ring.radius * ux - h * tx), static_cast<float>(ring.radius * uy - h * ty)},
-        {static_cast<float>(ring.radius * ux + h * tx), static_cast<float>(ring.radius * uy + h * ty)},
+        {static_cast<float>(base * ux - h * tx), static_cast<float>(base * uy - h * ty)},
+        {static_cast<float>(base * ux + h * tx), static_cast<float>(base * uy + h * ty)},
         {static_cast<float>(apex * ux), static_cast<float>(apex * uy)},
     };
     b2PolygonShape triangle;
     triangle.Set(v, 3);
     b2FixtureDef def;
     def.shape = &triangle;
-    SetContactMaterial(def, FixtureFrictionForTableII().wall, method, next_index++);
+    SetContactMaterial(def, friction, method, next_index++);
     walls->CreateFixture(&def);
   }
 }
 
 b2Body* AddDisk(b2World& world, const BodyState& state, double radius, double mass, double friction,
-                const MethodDef& method, bool fixed_rotation, std::uint32_t index) {
+                const MethodDef& method, bool fixed_rotation, bool bullet, std::uint32_t index) {
   b2BodyDef body_def;
   body_def.type = b2_dynamicBody;
   body_def.position.Set(state.x, state.y);
@@ -53,7 +54,7 @@ b2Body* AddDisk(b2World& world, const BodyState& state, double radius, double ma
   body_def.linearVelocity.Set(state.vx, state.vy);
   body_def.angularVelocity = state.omega;
   body_def.allowSleep = method.sleeping;
-  body_def.bullet = false;
+  body_def.bullet = bullet;
   body_def.fixedRotation = fixed_rotation;
   b2Body* body = world.CreateBody(&body_def);
   b2CircleShape circle;
@@ -95,17 +96,17 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
   scene.world->SetContinuousPhysics(method.continuous);
   PrimeTimeStep(*scene.world, static_cast<float>(method.dt));  // warm_start.h says why
 
+  const FixtureFriction friction = FixtureFrictionForTableII(method.friction_mixing);
   std::uint32_t fixture_index = 0;
   b2BodyDef static_def;
   scene.walls = scene.world->CreateBody(&static_def);
-  AddRing(scene.walls, job.cell.inner, method, fixture_index);
-  AddRing(scene.walls, job.cell.outer, method, fixture_index);
+  AddRing(scene.walls, job.cell.inner, method, friction.wall, fixture_index);
+  AddRing(scene.walls, job.cell.outer, method, friction.wall, fixture_index);
   scene.anchor = scene.world->CreateBody(&static_def);
 
-  const FixtureFriction friction = FixtureFrictionForTableII();
   // By default the intruder does not spin: in the experiment it is a rod fixed to the pusher arm.
   scene.intruder = AddDisk(*scene.world, intruder, 0.5 * kIntruderDiameter, kIntruderMass, friction.intruder,
-                           method, method.intruder_spin == IntruderSpin::kFixed, fixture_index++);
+                           method, method.intruder_spin == IntruderSpin::kFixed, false, fixture_index++);
   if (method.intruder_hold == IntruderHold::kJoint) {
     b2DistanceJointDef joint;
     joint.bodyA = scene.anchor;
@@ -122,7 +123,7 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const double r = grain_radius[i];
     scene.grains.push_back(AddDisk(*scene.world, grains[i], r, kGrainDensity * kPi * r * r,
-                                   friction.grain, method, false, fixture_index++));
+                                   friction.grain, method, false, method.bullets, fixture_index++));
     scene.grain_mass.push_back(scene.grains.back()->GetMass());
   }
   if (method.basal_friction == BasalFrictionModel::kImplicit) {

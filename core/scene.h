@@ -11,11 +11,12 @@
 
 namespace ss {
 
-// Per-fixture friction chosen so that Box2D's mixing sqrt(fA fB) gives Table II's pair values.
+// Per-fixture friction. FrictionMixing::kPairs: chosen so that Box2D's mixing sqrt(fA fB) gives
+// Table II's pair values; kFixtures: Table II's rows themselves, mixed by Box2D.
 struct FixtureFriction {
   double grain, wall, intruder;
 };
-FixtureFriction FixtureFrictionForTableII();
+FixtureFriction FixtureFrictionForTableII(FrictionMixing mixing = FrictionMixing::kPairs);
 
 // Every fixture's user data holds its index in creation order (walls' triangles, the intruder,
 // then the grains), so a contact can be named by its two fixtures across a rebuilt world.

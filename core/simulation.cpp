@@ -8,13 +8,22 @@
 
 namespace ss {
 
+namespace {
+
+BasalFriction BasalFrictionOf(const JobDef& job) {
+  return MakeBasalFriction(job.mu_d_pb, job.mu_s_pb, job.method.dt,
+                           job.method.stopped_grain_spin == StoppedGrainSpin::kZeroed);
+}
+
+}  // namespace
+
 Simulation::Simulation(const JobDef& job)
     : Simulation(job, RandomPacking(job.cell, job.counts, job.seed)) {}
 
 Simulation::Simulation(const JobDef& job, const std::vector<GrainPlacement>& grains)
     : job_(job),
       scene_(BuildScene(job, grains)),
-      basal_(MakeBasalFriction(job.mu_d_pb, job.mu_s_pb, job.method.dt)) {
+      basal_(BasalFrictionOf(job)) {
   const b2Vec2 p = scene_.intruder->GetPosition();
   theta_intruder_ = std::atan2(p.y, p.x);
 }
@@ -22,7 +31,7 @@ Simulation::Simulation(const JobDef& job, const std::vector<GrainPlacement>& gra
 Simulation::Simulation(const JobDef& job, const WorldState& state)
     : job_(job),
       scene_(BuildScene(job, state.intruder, state.grains, state.grain_radius)),
-      basal_(MakeBasalFriction(job.mu_d_pb, job.mu_s_pb, job.method.dt)),
+      basal_(BasalFrictionOf(job)),
       step_(state.step),
       theta_intruder_(state.theta_intruder) {
   RestoreJointImpulses(scene_, state.joint_impulses);

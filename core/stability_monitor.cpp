@@ -37,7 +37,7 @@ StabilityVerdict CheckStability(const Simulation& sim, const Sample& sample) {
     return {Instability::kRadius, why.str()};
   }
   // Behind the triangles' bases a grain has left the channel for good.
-  const double r_min = job.cell.inner.radius, r_max = job.cell.outer.radius;
+  const double r_min = BaseRadius(job.cell.inner), r_max = BaseRadius(job.cell.outer);
   const auto& grains = sim.scene().grains;
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const b2Vec2 p = grains[i]->GetPosition();

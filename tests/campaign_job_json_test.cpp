@@ -150,11 +150,61 @@ TEST(JobJson, IdIsStableAndCoversWhatChangesTheResult) {
   for (const auto& [key, value] : std::vector<std::pair<std::string, json>>{
            {"seed", 4}, {"phi", 0.7619}, {"mu_d_pb", 0.1}, {"dt", 0.002}, {"velocity_iterations", 10},
            {"sleeping", true}, {"restitution_threshold", 1.0}, {"record_interval", 50},
-           {"intruder_spin", "free"}, {"basal_friction", "implicit"}}) {
+           {"intruder_spin", "free"}, {"basal_friction", "implicit"}, {"stopped_grain_spin", "zeroed"},
+           {"friction_mixing", "fixtures"}, {"cell", json{{"inner", {{"placement", "centre"}}}}}}) {
     json j = ValidJob();
     j[key] = value;
     EXPECT_NE(JobId(JobFromJson(j)), JobId(a)) << key;
   }
+}
+
+// The model study's keys (README, "The model") change the id only when set away from what the
+// model did before they existed: every job stored before them keeps its id. Pinned here: this
+// job's id as every earlier build computed it.
+TEST(JobJson, KeysAddedLaterLeaveEarlierIdsAsTheyWere) {
+  json j = ValidJob();
+  const std::string before = "bc0ed4aee9193fcb";
+  EXPECT_EQ(JobId(JobFromJson(j)), before);
+  j["bullets"] = false;
+  j["stopped_grain_spin"] = "kept";
+  j["friction_mixing"] = "pairs";
+  j["cell"] = {{"inner", {{"placement", "base"}}}, {"outer", {{"placement", "base"}}}};
+  EXPECT_EQ(JobId(JobFromJson(j)), before);
+  EXPECT_FALSE(CanonicalJson(JobFromJson(j)).contains("bullets"));
+  json bullets = ValidJob();
+  bullets["continuous"] = true;
+  json continuous_only = bullets;
+  bullets["bullets"] = true;
+  EXPECT_NE(JobId(JobFromJson(bullets)), JobId(JobFromJson(continuous_only)));
+}
+
+TEST(JobJson, ModelStudyKeysAreReadByNameAndCheckedTogether) {
+  json j = ValidJob();
+  j["continuous"] = true;
+  j["bullets"] = true;
+  j["stopped_grain_spin"] = "zeroed";
+  j["friction_mixing"] = "fixtures";
+  j["cell"] = {{"inner", {{"placement", "centre"}}}};
+  const JobDef job = JobFromJson(j);
+  EXPECT_TRUE(job.method.bullets);
+  EXPECT_EQ(job.method.stopped_grain_spin, StoppedGrainSpin::kZeroed);
+  EXPECT_EQ(job.method.friction_mixing, FrictionMixing::kFixtures);
+  EXPECT_EQ(job.cell.inner.placement, RingPlacement::kCentre);
+  EXPECT_EQ(job.cell.outer.placement, RingPlacement::kBase);
+  EXPECT_EQ(job.counts.large, 292) << "either reading is the paper's cell: Table I's counts";
+  EXPECT_EQ(CanonicalJson(job)["cell"]["inner"]["placement"], "centre");
+  EXPECT_EQ(CanonicalJson(JobFromJson(CanonicalJson(job))), CanonicalJson(job));
+  EXPECT_NE(ProblemsWith("bullets", true).find("bullets: needs continuous true"), std::string::npos);
+  EXPECT_NE(ProblemsWith("stopped_grain_spin", "none").find("stopped_grain_spin: expected \"kept\" or \"zeroed\""),
+            std::string::npos);
+  EXPECT_NE(ProblemsWith("friction_mixing", "max").find("friction_mixing: expected \"pairs\" or \"fixtures\""),
+            std::string::npos);
+  EXPECT_NE(ProblemsWith("cell", json{{"outer", {{"placement", "apex"}}}}).find("cell.outer.placement: expected"),
+            std::string::npos);
+  json implicit = ValidJob();
+  implicit["basal_friction"] = "implicit";
+  implicit["stopped_grain_spin"] = "zeroed";
+  EXPECT_NE(ProblemsOf(implicit).find("stopped_grain_spin: applies to the paper's basal rule only"), std::string::npos);
 }
 
 TEST(JobJson, CanonicalJsonRoundTrips) {

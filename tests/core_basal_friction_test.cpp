@@ -164,3 +164,44 @@ TEST(ImplicitBasalFriction, ExertsNoTorque) {
 
 }  // namespace
 }  // namespace ss
+
+namespace ss {
+namespace {
+
+// A spinning disk below v' is stopped; whether it keeps its spin is the job's choice.
+float SpinAfterStop(StoppedGrainSpin rule) {
+  JobDef job = LoneDiskJob(0.36, 1.0);
+  job.method.stopped_grain_spin = rule;
+  Simulation sim(job, kLoneDisk);
+  b2Body* disk = sim.scene().grains[0];
+  disk->SetLinearVelocity(b2Vec2(0.0005f, 0.0f));  // below v' = 0.001
+  disk->SetAngularVelocity(0.3f);
+  sim.Step();
+  EXPECT_EQ(disk->GetLinearVelocity().LengthSquared(), 0.0f);
+  return disk->GetAngularVelocity();
+}
+
+TEST(BasalFriction, StoppedGrainKeepsItsSpinUnlessZeroed) {
+  EXPECT_FLOAT_EQ(SpinAfterStop(StoppedGrainSpin::kKept), 0.3f);  // no rotational friction
+  EXPECT_EQ(SpinAfterStop(StoppedGrainSpin::kZeroed), 0.0f);
+}
+
+// A grain at rest that still spins is zeroed too (the rule acts on |v| <= v', 0 included), and a
+// sliding grain keeps its spin under either rule.
+TEST(BasalFriction, ZeroedSpinActsOnEveryStoppedGrainAndNoSlidingOne) {
+  JobDef job = LoneDiskJob(0.36, 1.0);
+  job.method.stopped_grain_spin = StoppedGrainSpin::kZeroed;
+  const std::vector<GrainPlacement> two = {{0.0, 15.8, 0.5}, {0.0, -15.8, 0.5}};
+  Simulation sim(job, two);
+  b2Body* resting = sim.scene().grains[0];
+  b2Body* sliding = sim.scene().grains[1];
+  resting->SetAngularVelocity(0.2f);
+  sliding->SetLinearVelocity(b2Vec2(0.5f, 0.0f));
+  sliding->SetAngularVelocity(0.2f);
+  sim.Step();
+  EXPECT_EQ(resting->GetAngularVelocity(), 0.0f);
+  EXPECT_FLOAT_EQ(sliding->GetAngularVelocity(), 0.2f);
+}
+
+}  // namespace
+}  // namespace ss

@@ -1,6 +1,8 @@
 // Table II's pair friction and restitution, read off the contacts Box2D actually builds.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <box2d/box2d.h>
 
 #include "core/simulation.h"
@@ -15,6 +17,36 @@ Kind KindOf(const Scene& scene, const b2Body* body) {
   if (body == scene.walls) return Kind::kWall;
   if (body == scene.intruder) return Kind::kIntruder;
   return Kind::kGrain;
+}
+
+// The four contacts' friction under `mixing`: grain-wall, grain-intruder, grain-grain (checked).
+void ExpectContactFriction(FrictionMixing mixing, double wall, double intruder, double grain) {
+  JobDef job;
+  job.steps = 1;
+  job.method.friction_mixing = mixing;
+  const std::vector<GrainPlacement> grains = {
+      {ApexRadius(job.cell.inner) + 0.5 - 0.002, 0.0, 0.5}, {15.8 - 0.625 - 0.5 + 0.002, 0.0, 0.5},
+      {0.0, 15.8, 0.5}, {0.0, 15.8 + 1.0 - 0.002, 0.5}};
+  Simulation sim(job, grains);
+  sim.Step();
+  int touching = 0;
+  for (b2Contact* c = sim.scene().world->GetContactList(); c; c = c->GetNext()) {
+    if (!c->IsTouching()) continue;
+    const Kind a = KindOf(sim.scene(), c->GetFixtureA()->GetBody());
+    const Kind b = KindOf(sim.scene(), c->GetFixtureB()->GetBody());
+    const Kind other = a == Kind::kGrain ? b : a;
+    EXPECT_NEAR(c->GetFriction(), other == Kind::kWall ? wall : other == Kind::kIntruder ? intruder : grain, 1e-6);
+    ++touching;
+  }
+  EXPECT_EQ(touching, 3);
+}
+
+// Table II's rows as fixture values, mixed by Box2D as sqrt(fA fB) (the first author's code).
+TEST(Contacts, FixtureMixingGivesTheGeometricMeanOfTableIIRows) {
+  ExpectContactFriction(FrictionMixing::kFixtures, std::sqrt(1.20 * 0.77), std::sqrt(1.20 * 0.41), 1.20);
+  EXPECT_NEAR(std::sqrt(1.20 * 0.77), 0.961, 0.001);
+  EXPECT_NEAR(std::sqrt(1.20 * 0.41), 0.701, 0.001);
+  ExpectContactFriction(FrictionMixing::kPairs, 0.77, 0.41, 1.20);
 }
 
 TEST(Contacts, CarryTableIIFrictionAndRestitution) {

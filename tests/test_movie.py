@@ -35,6 +35,13 @@ def test_triangles_sit_on_the_ring_and_point_into_the_channel(apex_outward):
     np.testing.assert_allclose(apex, ring["radius"] + (height if apex_outward else -height))
 
 
+@pytest.mark.parametrize("apex_outward", [True, False])
+def test_a_ring_placed_by_its_centres_has_them_on_its_radius(apex_outward):
+    ring = dict(SMALL_CELL["inner"], placement="centre")
+    centres = ring_triangles(ring, apex_outward).mean(axis=1)
+    np.testing.assert_allclose(np.hypot(*centres.T), ring["radius"])
+
+
 def test_the_spring_joins_the_intruder_to_its_driven_end():
     x, y = spring_path(9.0, 0.2, 0.9)
     assert np.allclose((x[0], y[0]), on_circle(9.0, 0.2))

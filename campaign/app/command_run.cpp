@@ -20,9 +20,11 @@ namespace ss {
 
 namespace {
 
-// The saved state `path` if `job` can go on from it: the same packing (phi, grains, seed) at the
-// same dt, before the job's end. Anything else may differ: that is what a continuation is for
-// (a jam reached under one method, continued under another). Otherwise nothing, and why.
+// The saved state `path` if `job` can go on from it: the same packing (phi, grains, seed) in the
+// same cell at the same dt, before the job's end. Anything else may differ: that is what a
+// continuation is for (a jam reached under one method or model, continued under another: the
+// intruder's spin and hold, sleeping, bullets, a stopped grain's spin, the friction mixing).
+// Otherwise nothing, and why.
 std::optional<RunState> StateToGoOnFrom(const std::string& path, const JobDef& given, std::string* from,
                                         std::string* problem) {
   const JobDef job = ResolveCounts(given);
@@ -37,6 +39,10 @@ std::optional<RunState> StateToGoOnFrom(const std::string& path, const JobDef& g
   if (saved_job.phi != job.phi || saved_job.seed != job.seed || saved_job.counts.large != job.counts.large ||
       saved_job.counts.small != job.counts.small) {
     *problem = "the state is of another packing (phi, seed or grain counts differ)";
+    return std::nullopt;
+  }
+  if (CanonicalJson(saved_job)["cell"] != CanonicalJson(job)["cell"]) {
+    *problem = "the state is of another cell (its rings or the intruder's orbit differ)";
     return std::nullopt;
   }
   if (saved_job.method.dt != job.method.dt) {

@@ -89,10 +89,12 @@ void ReadRing(const json& parent, const char* name, TriangleRing& ring, std::vec
     return;
   }
   FieldReader r(*it, prefix, problems);
-  r.OnlyKeys({"radius", "count", "side"});
+  r.OnlyKeys({"radius", "count", "side", "placement"});
   r.Number("radius", ring.radius);
   r.Integer("count", ring.count);
   r.Number("side", ring.side);
+  r.Choice<RingPlacement>("placement", {{"base", RingPlacement::kBase}, {"centre", RingPlacement::kCentre}},
+                          ring.placement);
 }
 
 }  // namespace
@@ -103,8 +105,8 @@ JobError::JobError(const std::vector<std::string>& problems)
 const std::vector<std::string>& JobKeys() {
   static const std::vector<std::string> keys = {
       "phi", "mu_d_pb", "mu_s_pb", "seed", "steps", "revolutions", "dt", "velocity_iterations",
-      "position_iterations", "restitution_threshold", "sleeping", "continuous", "intruder_hold",
-      "radial_stiffness", "intruder_spin", "basal_friction", "record_interval", "record_every", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
+      "position_iterations", "restitution_threshold", "sleeping", "continuous", "bullets", "intruder_hold",
+      "radial_stiffness", "intruder_spin", "basal_friction", "stopped_grain_spin", "friction_mixing", "record_interval", "record_every", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
       "n_large", "n_small", "cell"};
   return keys;
 }
@@ -139,6 +141,7 @@ JobDef JobFromJson(const json& j) {
   r.Number("restitution_threshold", m.restitution_threshold);
   r.Bool("sleeping", m.sleeping);
   r.Bool("continuous", m.continuous);
+  r.Bool("bullets", m.bullets);
   r.Choice<IntruderHold>("intruder_hold", {{"joint", IntruderHold::kJoint}, {"spring", IntruderHold::kSpring}},
                          m.intruder_hold);
   r.Number("radial_stiffness", m.radial_stiffness);
@@ -147,6 +150,12 @@ JobDef JobFromJson(const json& j) {
   r.Choice<BasalFrictionModel>("basal_friction",
                                {{"paper", BasalFrictionModel::kPaper}, {"implicit", BasalFrictionModel::kImplicit}},
                                m.basal_friction);
+  r.Choice<StoppedGrainSpin>("stopped_grain_spin",
+                             {{"kept", StoppedGrainSpin::kKept}, {"zeroed", StoppedGrainSpin::kZeroed}},
+                             m.stopped_grain_spin);
+  r.Choice<FrictionMixing>("friction_mixing",
+                           {{"pairs", FrictionMixing::kPairs}, {"fixtures", FrictionMixing::kFixtures}},
+                           m.friction_mixing);
   r.Integer("record_interval", m.record_interval);
   // record_every (time units) is the interval for comparing runs at different dt; it resolves to
   // record_interval steps, like revolutions to steps, so the job's id holds only the steps.
@@ -206,8 +215,14 @@ JobDef ReadJobFile(const std::string& path) {
 
 json CanonicalJson(const JobDef& job) {
   const MethodDef& m = job.method;
-  auto ring = [](const TriangleRing& r) { return json{{"radius", r.radius}, {"count", r.count}, {"side", r.side}}; };
-  return json{
+  // Keys added since the first stored campaigns appear only where they differ from what the
+  // model did before they existed, so every job id stored before them still names its job.
+  auto ring = [](const TriangleRing& r) {
+    json j{{"radius", r.radius}, {"count", r.count}, {"side", r.side}};
+    if (r.placement != RingPlacement::kBase) j["placement"] = ToString(r.placement);
+    return j;
+  };
+  json canonical{
       {"phi", job.phi}, {"mu_d_pb", job.mu_d_pb}, {"mu_s_pb", job.mu_s_pb}, {"seed", job.seed},
       {"steps", job.steps}, {"dt", m.dt}, {"velocity_iterations", m.velocity_iterations},
       {"position_iterations", m.position_iterations}, {"restitution_threshold", m.restitution_threshold},
@@ -220,6 +235,10 @@ json CanonicalJson(const JobDef& job) {
       {"n_small", job.counts.small},
       {"cell", {{"inner", ring(job.cell.inner)}, {"outer", ring(job.cell.outer)},
                 {"intruder_orbit_radius", job.cell.intruder_orbit_radius}}}};
+  if (m.bullets) canonical["bullets"] = true;
+  if (m.stopped_grain_spin != StoppedGrainSpin::kKept) canonical["stopped_grain_spin"] = ToString(m.stopped_grain_spin);
+  if (m.friction_mixing != FrictionMixing::kPairs) canonical["friction_mixing"] = ToString(m.friction_mixing);
+  return canonical;
 }
 
 std::string Fnv1a64Hex(const std::string& text) {

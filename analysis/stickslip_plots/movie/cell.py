@@ -4,10 +4,14 @@ import numpy as np
 
 
 def ring_triangles(ring, apex_outward):
-    """[count, 3, 2] vertices: each triangle's base lies on the ring's radius, centred on it,
-    and its apex points away from the centre (apex_outward) or towards it."""
-    count, radius, side = int(ring["count"]), float(ring["radius"]), float(ring["side"])
+    """[count, 3, 2] vertices: each triangle's base midpoint (placement "base", the default) or
+    its centre ("centre") lies on the ring's radius, and its apex points away from the centre
+    (apex_outward) or towards it."""
+    count, side = int(ring["count"]), float(ring["side"])
     height = side * np.sqrt(3.0) / 2.0
+    offset = height / 3.0 if ring.get("placement", "base") == "centre" else 0.0
+    inward = -1.0 if apex_outward else 1.0  # from the ring's radius to the base
+    radius = float(ring["radius"]) + inward * offset
     apex = radius + height if apex_outward else radius - height
     a = 2.0 * np.pi * np.arange(count) / count
     radial = np.column_stack([np.cos(a), np.sin(a)])
