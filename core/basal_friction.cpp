@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <box2d/box2d.h>
+
 #include "core/units.h"
 
 namespace ss {

@@ -18,8 +18,8 @@
 
 #include <vector>
 
-#include <box2d/b2_body.h>
-#include <box2d/b2_friction_joint.h>
+class b2Body;  // named, not included: simulation.h holds a BasalFriction (core/scene.h says why)
+class b2FrictionJoint;
 
 namespace ss {
 

@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include <box2d/box2d.h>
+
 #include "core/stability_monitor.h"
 
 namespace ss {

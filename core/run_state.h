@@ -17,9 +17,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/scene.h"
+#include "core/body_state.h"
 #include "core/series.h"
-#include "core/warm_start.h"
+#include "core/warm_start_state.h"
 
 namespace ss {
 

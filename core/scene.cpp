@@ -2,10 +2,17 @@
 
 #include <cmath>
 
+#include <box2d/box2d.h>
+
 #include "core/units.h"
 #include "core/warm_start.h"
 
 namespace ss {
+
+Scene::Scene() = default;
+Scene::Scene(Scene&&) noexcept = default;
+Scene& Scene::operator=(Scene&&) noexcept = default;
+Scene::~Scene() = default;
 
 FixtureFriction FixtureFrictionForTableII(FrictionMixing mixing) {
   const double grain = kFrictionGrainGrain;

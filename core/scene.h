@@ -4,10 +4,16 @@
 #include <memory>
 #include <vector>
 
-#include <box2d/box2d.h>
-
+#include "core/body_state.h"
 #include "core/job.h"
 #include "core/packing.h"
+
+// Named, not included: code that reaches a Scene through core/run.h does not compile against
+// Box2D. Core's own files that use the bodies include <box2d/box2d.h>.
+class b2Body;
+class b2DistanceJoint;
+class b2FrictionJoint;
+class b2World;
 
 namespace ss {
 
@@ -21,6 +27,12 @@ FixtureFriction FixtureFrictionForTableII(FrictionMixing mixing = FrictionMixing
 // Every fixture's user data holds its index in creation order (walls' triangles, the intruder,
 // then the grains), so a contact can be named by its two fixtures across a rebuilt world.
 struct Scene {
+  // Defined in scene.cpp, where b2World is complete.
+  Scene();
+  Scene(Scene&&) noexcept;
+  Scene& operator=(Scene&&) noexcept;
+  ~Scene();
+
   std::unique_ptr<b2World> world;
   b2Body* walls = nullptr;          // one static body, every triangle a fixture
   b2Body* anchor = nullptr;         // fixture-less static body at the centre (joint hold, base)
@@ -31,11 +43,7 @@ struct Scene {
   std::vector<b2FrictionJoint*> basal_joints;   // BasalFrictionModel::kImplicit only, per grain
 };
 
-// The mutable state of one body. Floats, as Box2D holds them, so a rebuilt world is exact.
-struct BodyState {
-  float x = 0, y = 0, angle = 0;
-  float vx = 0, vy = 0, omega = 0;
-};
+// The mutable state of one body (core/body_state.h).
 BodyState CaptureBody(const b2Body* body);
 
 // Builds the scene from every body's state (a world rebuilt from a save point).

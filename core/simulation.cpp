@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <box2d/box2d.h>
+
 #include "core/torsion_spring.h"
 #include "core/units.h"
+#include "core/warm_start.h"
 
 namespace ss {
 
@@ -16,6 +19,10 @@ BasalFriction BasalFrictionOf(const JobDef& job) {
 }
 
 }  // namespace
+
+Simulation::Simulation(Simulation&&) noexcept = default;
+Simulation& Simulation::operator=(Simulation&&) noexcept = default;
+Simulation::~Simulation() = default;
 
 Simulation::Simulation(const JobDef& job)
     : Simulation(job, RandomPacking(job.cell, job.counts, job.seed)) {}

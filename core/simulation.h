@@ -12,6 +12,8 @@
 
 namespace ss {
 
+class ContactImpulseRestorer;  // core/warm_start.h, a Box2D contact listener
+
 // The observables of one recorded sample (see core/series.h for units).
 struct Sample {
   std::int64_t step;
@@ -29,6 +31,11 @@ class Simulation {
   Simulation(const JobDef& job, const std::vector<GrainPlacement>& grains);
   // A world rebuilt from a save point.
   Simulation(const JobDef& job, const WorldState& state);
+
+  // Defined in simulation.cpp, where ContactImpulseRestorer is complete.
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  ~Simulation();
 
   WorldState Capture() const;
 

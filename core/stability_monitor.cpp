@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include <box2d/box2d.h>
+
 namespace ss {
 
 std::int64_t CheckInterval(const MethodDef& method) {

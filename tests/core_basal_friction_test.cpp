@@ -1,6 +1,8 @@
 // The paper's basal friction model against what it implies exactly.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
 #include <cmath>
 
 #include "core/simulation.h"

@@ -2,6 +2,8 @@
 // within one step ends that step deep inside it without, and at first contact with.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
 #include "core/simulation.h"
 
 namespace ss {

@@ -1,6 +1,8 @@
 // The intruder alone in an empty cell: on its circle, dragged by a spring that only pulls.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
 #include <cmath>
 
 #include "core/run.h"

@@ -3,6 +3,8 @@
 // found when the world was rebuilt without its contact and joint impulses every 100 time units.
 #include <gtest/gtest.h>
 
+#include <box2d/box2d.h>
+
 #include <cmath>
 
 #include "core/simulation.h"
