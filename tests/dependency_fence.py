@@ -84,6 +84,9 @@ def main():
     found, unbuilt, seen = violations(rules)
     if unbuilt:
         print(f"dependency_fence: {len(unbuilt)} objects not built (build everything first), e.g. {unbuilt[0]}")
+        if os.path.exists(os.path.join(rules["build_dir"], "build.ninja")):
+            print("dependency_fence: Ninja reads each depfile into .ninja_deps and deletes it; "
+                  "this fence reads the Makefile generator's build trees (.ci/setup)")
         return 1
     # A rule for a target that compiled nothing means the map from objects to targets is wrong.
     missing = sorted(t for t, deps in rules["owners"].items() if deps and t not in seen)
