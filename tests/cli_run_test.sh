@@ -58,6 +58,27 @@ assert run["series/step"].shape == (7,)   # the series were not touched
 print("analyze ok")
 PY
 
+# windows: the run's 600 steps are one window; its 3 snapshots give the track's grain fraction,
+# the same as the analysis module's for the stored snapshots (computed here by hand).
+"$bin" windows "$dir/run.h5" --csv > "$dir/windows.csv"
+/usr/bin/python3 - "$dir/run.h5" "$dir/windows.csv" <<'PY'
+import csv, sys, h5py, numpy as np
+f = h5py.File(sys.argv[1], "r")
+(run,) = f["runs"].values()
+(row,) = list(csv.DictReader(open(sys.argv[2])))
+assert int(row["samples"]) == 7 and float(row["revolution_begin"]) == 0.0, row
+xy = run["snapshots/xy"][:].astype(float)
+r = np.hypot(xy[..., 0], xy[..., 1])
+radius = run["snapshots/radius"][:]
+# Rough check: grains whose centre lies in the track, as a share of the track's area, brackets it.
+lo, hi = 15.8 - 0.625, 15.8 + 0.625
+inside = ((r > lo) & (r < hi)) * np.pi * radius ** 2
+rough = inside.sum(axis=1).mean() / (np.pi * (hi ** 2 - lo ** 2))
+assert abs(float(row["track_fraction"]) - rough) < 0.25 and 0.3 < float(row["track_fraction"]) < 1.0, (row, rough)
+print("windows ok:", row["track_fraction"], "rough", round(rough, 4))
+PY
+if "$bin" windows "$dir/run.h5" --window 0 2>"$dir/err"; then echo "accepted a zero window"; exit 1; fi
+
 # The figure command draws this real file: non-empty PNGs.
 "$src/analysis/figures" "$dir/run.h5" -o "$dir/figures" > "$dir/figures.out"
 png=$(head -1 "$dir/figures.out")

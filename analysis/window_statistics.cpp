@@ -1,0 +1,60 @@
+#include "analysis/window_statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "analysis/run_statistics.h"
+
+namespace ss {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+std::vector<double> Slice(const std::vector<double>& x, std::size_t begin, std::size_t end) {
+  return {x.begin() + static_cast<std::ptrdiff_t>(begin), x.begin() + static_cast<std::ptrdiff_t>(end)};
+}
+
+double ModeOf(const Pdf& pdf) {
+  if (pdf.density.empty()) return std::nan("");
+  const auto fullest = std::max_element(pdf.density.begin(), pdf.density.end()) - pdf.density.begin();
+  return 0.5 * (pdf.edges[fullest] + pdf.edges[fullest + 1]);
+}
+
+}  // namespace
+
+std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
+                                                 const std::vector<double>& theta_drive,
+                                                 const std::vector<double>& omega,
+                                                 const std::vector<double>& force, const AnalysisDef& def,
+                                                 double window_revolutions) {
+  if (!(window_revolutions > 0.0) || !std::isfinite(window_revolutions))
+    throw std::invalid_argument("window: must be > 0 drive revolutions");
+  AnalysisDef alone = def;
+  alone.skip_revolutions = 0.0;
+  std::vector<WindowStatistics> windows;
+  const double width = window_revolutions * kTwoPi;
+  std::size_t begin = 0;
+  for (int k = 0; begin < time.size(); ++k) {
+    std::size_t end = begin;
+    while (end < time.size() && theta_drive[end] < (k + 1) * width) ++end;
+    if (end == begin) continue;  // an empty window (none with the paper's sampling)
+    const RunStatistics s = AnalyzeRun(Slice(time, begin, end), Slice(theta_drive, begin, end),
+                                       Slice(omega, begin, end), Slice(force, begin, end), alone);
+    WindowStatistics w;
+    w.revolution_begin = k * window_revolutions;
+    w.revolution_end = end < time.size() ? (k + 1) * window_revolutions : theta_drive[end - 1] / kTwoPi;
+    w.samples = end - begin;
+    w.n_sticks = s.n_sticks;
+    w.stuck_fraction = s.stuck_fraction;
+    w.velocity_mode = ModeOf(s.velocity_pdf);
+    w.mean_force = s.mean_force;
+    w.creep_velocity = s.creep_velocity;
+    windows.push_back(w);
+    begin = end;
+  }
+  return windows;
+}
+
+}  // namespace ss

@@ -1,0 +1,33 @@
+// A run's statistics window by window of drive revolutions: whether and when a steady state
+// sets in (the paper drops only the first revolution and runs 2 to 10).
+#pragma once
+
+#include <vector>
+
+#include "analysis/analysis_settings.h"
+
+namespace ss {
+
+// Each window holds the samples with k w <= theta_drive / 2 pi < (k + 1) w, for w =
+// window_revolutions, analysed alone (AnalyzeRun, no transient cut): a stick that crosses a
+// window's edge counts in each window for its part there, if that part is long enough.
+struct WindowStatistics {
+  double revolution_begin = 0.0, revolution_end = 0.0;  // drive revolutions
+  std::size_t samples = 0;
+  int n_sticks = 0;
+  double stuck_fraction = 0.0;   // 1
+  double velocity_mode = 0.0;    // rad per time unit: the velocity PDF's fullest bin's centre
+  double mean_force = 0.0;       // m g
+  double creep_velocity = 0.0;   // rad per time unit; NaN without sticks
+};
+
+// Windows from revolution 0 up to the last sample; a last window shorter than w is kept and says
+// so by its revolution_end. Throws std::invalid_argument for window_revolutions <= 0 or what
+// AnalyzeRun refuses.
+std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
+                                                 const std::vector<double>& theta_drive,
+                                                 const std::vector<double>& omega,
+                                                 const std::vector<double>& force, const AnalysisDef& def,
+                                                 double window_revolutions);
+
+}  // namespace ss

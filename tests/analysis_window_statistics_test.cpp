@@ -1,0 +1,66 @@
+// Statistics window by window of drive revolutions, on constructed series.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "analysis/window_statistics.h"
+
+namespace ss {
+namespace {
+
+constexpr double kTwoPi = 6.28318530717958647692;
+constexpr double kDrive = 0.00432;
+
+// One drive revolution sampled every 0.1 time units: the intruder stuck for its first half
+// (omega 0, the force rising), then moving at the drive speed.
+struct Series {
+  std::vector<double> time, theta, omega, force;
+};
+Series StuckThenMoving() {
+  Series s;
+  const double revolution = kTwoPi / kDrive;
+  for (int i = 0; i * 0.1 < revolution; ++i) {
+    const double t = i * 0.1;
+    s.time.push_back(t);
+    s.theta.push_back(kDrive * t);
+    const bool stuck = t < 0.5 * revolution;
+    s.omega.push_back(stuck ? 0.0 : kDrive);
+    s.force.push_back(stuck ? t : 10.0);
+  }
+  return s;
+}
+
+TEST(WindowStatistics, HalfRevolutionWindowsSeparateAStickFromTheFlowAfterIt) {
+  const Series s = StuckThenMoving();
+  AnalysisDef def;
+  const double bin = (def.velocity_max - def.velocity_min) / def.velocity_bins;  // the mode's resolution
+  const std::vector<WindowStatistics> w = StatisticsByWindow(s.time, s.theta, s.omega, s.force, def, 0.5);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[0].revolution_begin, 0.0);
+  EXPECT_EQ(w[0].revolution_end, 0.5);
+  EXPECT_EQ(w[0].n_sticks, 1);
+  EXPECT_DOUBLE_EQ(w[0].stuck_fraction, 1.0);
+  EXPECT_NEAR(w[0].velocity_mode, 0.0, bin);
+  EXPECT_DOUBLE_EQ(w[0].creep_velocity, 0.0);
+  EXPECT_EQ(w[1].n_sticks, 0);
+  EXPECT_DOUBLE_EQ(w[1].stuck_fraction, 0.0);
+  EXPECT_NEAR(w[1].velocity_mode, kDrive, bin);
+  EXPECT_DOUBLE_EQ(w[1].mean_force, 10.0);
+  EXPECT_TRUE(std::isnan(w[1].creep_velocity));
+  EXPECT_EQ(w[0].samples + w[1].samples, s.time.size());
+  EXPECT_NEAR(w[1].revolution_end, 1.0, 1e-4) << "the last window ends at the last sample";
+}
+
+TEST(WindowStatistics, OneWholeWindowIsTheRunWithoutItsTransientCut) {
+  const Series s = StuckThenMoving();
+  AnalysisDef def;
+  const std::vector<WindowStatistics> w = StatisticsByWindow(s.time, s.theta, s.omega, s.force, def, 2.0);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NEAR(w[0].stuck_fraction, 0.5, 1e-4);
+  EXPECT_THROW(StatisticsByWindow(s.time, s.theta, s.omega, s.force, def, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace ss
