@@ -28,23 +28,26 @@ std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time
                                                  const std::vector<double>& theta_drive,
                                                  const std::vector<double>& omega,
                                                  const std::vector<double>& force, const AnalysisDef& def,
-                                                 double window_revolutions) {
+                                                 double window_revolutions, double first_revolution) {
   if (!(window_revolutions > 0.0) || !std::isfinite(window_revolutions))
     throw std::invalid_argument("window: must be > 0 drive revolutions");
+  if (!(first_revolution >= 0.0) || !std::isfinite(first_revolution))
+    throw std::invalid_argument("from: must be >= 0 drive revolutions");
   AnalysisDef alone = def;
   alone.skip_revolutions = 0.0;
   std::vector<WindowStatistics> windows;
-  const double width = window_revolutions * kTwoPi;
+  const double width = window_revolutions * kTwoPi, start = first_revolution * kTwoPi;
   std::size_t begin = 0;
+  while (begin < time.size() && theta_drive[begin] < start) ++begin;
   for (int k = 0; begin < time.size(); ++k) {
     std::size_t end = begin;
-    while (end < time.size() && theta_drive[end] < (k + 1) * width) ++end;
+    while (end < time.size() && theta_drive[end] < start + (k + 1) * width) ++end;
     if (end == begin) continue;  // an empty window (none with the paper's sampling)
     const RunStatistics s = AnalyzeRun(Slice(time, begin, end), Slice(theta_drive, begin, end),
                                        Slice(omega, begin, end), Slice(force, begin, end), alone);
     WindowStatistics w;
-    w.revolution_begin = k * window_revolutions;
-    w.revolution_end = end < time.size() ? (k + 1) * window_revolutions : theta_drive[end - 1] / kTwoPi;
+    w.revolution_begin = first_revolution + k * window_revolutions;
+    w.revolution_end = end < time.size() ? w.revolution_begin + window_revolutions : theta_drive[end - 1] / kTwoPi;
     w.samples = end - begin;
     w.n_sticks = s.n_sticks;
     w.stuck_fraction = s.stuck_fraction;

@@ -8,8 +8,8 @@
 
 namespace ss {
 
-// Each window holds the samples with k w <= theta_drive / 2 pi < (k + 1) w, for w =
-// window_revolutions, analysed alone (AnalyzeRun, no transient cut): a stick that crosses a
+// Each window holds the samples with s + k w <= theta_drive / 2 pi < s + (k + 1) w, for w =
+// window_revolutions and s = first_revolution (earlier samples are left out), analysed alone (AnalyzeRun, no transient cut): a stick that crosses a
 // window's edge counts in each window for its part there, if that part is long enough.
 struct WindowStatistics {
   double revolution_begin = 0.0, revolution_end = 0.0;  // drive revolutions
@@ -21,13 +21,13 @@ struct WindowStatistics {
   double creep_velocity = 0.0;   // rad per time unit; NaN without sticks
 };
 
-// Windows from revolution 0 up to the last sample; a last window shorter than w is kept and says
-// so by its revolution_end. Throws std::invalid_argument for window_revolutions <= 0 or what
-// AnalyzeRun refuses.
+// Windows from first_revolution up to the last sample; a last window shorter than w is kept and
+// says so by its revolution_end. Throws std::invalid_argument for window_revolutions <= 0,
+// first_revolution < 0 or what AnalyzeRun refuses.
 std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
                                                  const std::vector<double>& theta_drive,
                                                  const std::vector<double>& omega,
                                                  const std::vector<double>& force, const AnalysisDef& def,
-                                                 double window_revolutions);
+                                                 double window_revolutions, double first_revolution = 0.0);
 
 }  // namespace ss

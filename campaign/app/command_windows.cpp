@@ -1,4 +1,4 @@
-// stickslip windows FILE.h5... [--window R] [--csv]: each run's statistics window by window of
+// stickslip windows FILE.h5... [--window R] [--from S] [--csv]: each run's statistics window by window of
 // drive revolutions, and how full the intruder's track is there (from its snapshots), to see
 // whether and when a steady state sets in. Reads run files, archives, and a running job's
 // checkpoint or a kept state (campaign --keep-states), which hold the series so far.
@@ -69,7 +69,7 @@ double TrackFraction(const Snapshots& s, double dt, double begin, double end, do
 
 }  // namespace
 
-int WindowsCommand(const std::vector<std::string>& paths, double window, bool csv) {
+int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution, bool csv) {
   const double orbit = CellDef{}.intruder_orbit_radius;
   const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
                         : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
@@ -85,7 +85,7 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, bool cs
       if (s.size() < 2) continue;
       const double dt = (s.time.back() - s.time.front()) / static_cast<double>(s.step.back() - s.step.front());
       for (const WindowStatistics& w :
-           StatisticsByWindow(s.time, s.theta_drive, s.omega_intruder, s.spring_force, def, window)) {
+           StatisticsByWindow(s.time, s.theta_drive, s.omega_intruder, s.spring_force, def, window, first_revolution)) {
         const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, orbit);
         std::printf(row, run.name.c_str(), w.revolution_begin, w.revolution_end, w.samples, w.n_sticks,
                     w.stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force,

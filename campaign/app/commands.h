@@ -13,7 +13,8 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
 // `changes`: the analysis keys given on the command line, with their values.
 int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes);
 // Each run's statistics window by window of `window` drive revolutions, as a table on stdout.
-int WindowsCommand(const std::vector<std::string>& paths, double window, bool csv);
+// The first window starts at `first_revolution`.
+int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution, bool csv);
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;
