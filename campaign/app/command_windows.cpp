@@ -4,6 +4,7 @@
 // checkpoint or a kept state (campaign --keep-states), which hold the series so far.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,9 @@ struct RunSeries {
   Snapshots snapshots;
 };
 
+// Each run is named by its file's name and its job id.
 std::vector<RunSeries> ReadRuns(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
   std::vector<RunSeries> runs;
   h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
@@ -38,7 +41,7 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
     for (const std::string& id : all.Children()) {
       const h5::Group run = all.OpenGroup(id);
       if (!run.Has("series")) continue;  // a slim copy's run: nothing to window
-      runs.push_back({id, ReadSeriesGroup(run), run.Has("snapshots") ? ReadSnapshotsGroup(run) : Snapshots{}});
+      runs.push_back({name + ":" + id, ReadSeriesGroup(run), run.Has("snapshots") ? ReadSnapshotsGroup(run) : Snapshots{}});
     }
     return runs;
   }
@@ -48,7 +51,7 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
   std::string problem;
   auto state = ReadCheckpoint(path, job, &problem);
   if (!state) throw std::runtime_error(path + ": " + problem);
-  runs.push_back({JobId(job) + " to step " + std::to_string(state->world.step), std::move(state->series),
+  runs.push_back({name + ":" + JobId(job) + " to step " + std::to_string(state->world.step), std::move(state->series),
                   std::move(state->snapshots)});
   return runs;
 }
