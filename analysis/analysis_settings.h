@@ -6,7 +6,22 @@
 
 namespace ss {
 
+// The paper's camera frame interval, 0.02 s (Sec. II: "the cameras capture images every 0.02 s"):
+// 0.02 / 0.036122 = 0.55368 time units. The value to give velocity_frame_interval to measure the
+// velocity as the experiment did.
+constexpr double kCameraFrameInterval = 0.55368;  // time units
+
 struct AnalysisDef {
+  // The velocity everything below that says omega uses: the stick detection, the creep velocity,
+  // the stuck fraction and the velocity PDF. 0: the recorded instantaneous omega_intruder, one
+  // value per recorded sample (the default, and how every archive before this setting was
+  // analysed). T > 0: the experiment's camera velocity, the intruder's angle at frames every T
+  // from the first kept sample, differenced between consecutive frames (CameraFrameVelocity in
+  // analysis/camera_frames.h); kCameraFrameInterval is the paper's. T must span at least one
+  // recorded interval. The force statistics stay on the recorded samples either way: the
+  // experiment's force has its own clock (a load cell read every 0.01 s, finer than the frames).
+  double velocity_frame_interval = 0.0;      // time units; 0 = recorded omega
+
   // A sample is "stuck" when |omega_intruder| is below this. The paper's 0.04 rad/s
   // (0.04 * 0.036122 = 0.0014449).
   double omega_threshold = 0.001444;         // rad per time unit
@@ -23,6 +38,16 @@ struct AnalysisDef {
   // Intruder angular velocity PDF. The drive runs at 0.00432; slips well above the range are
   // counted in Pdf::outside_fraction rather than silently dropped.
   // 0.04 is about 1.1 rad/s in the experiment's units, past the fastest slips in its Fig. 4.
+  // These bins are 0.0002 wide, a seventh of the stick threshold. The paper states neither its
+  // bins nor the cameras' spatial resolution, so the experiment's velocity step (the tracking's
+  // smallest angle over 0.02 s) cannot be derived from it. What the paper does state is the
+  // scale below which its analysis calls a velocity rest, the threshold 0.04 rad/s, and that
+  // "simulations provide a much higher resolution for velocities ... than those achieved in the
+  // experiments" (Sec. V). So for comparing the PDF's maximum with its Fig. 4, bins about one
+  // threshold wide are recommended, finer bins resolving the creep spike the experiment could
+  // not: 30 bins on [-0.00216, 0.04104] are 0.00144 wide, a third of the drive speed (0.04
+  // rad/s is 0.34 of the experiment's 0.119 rad/s drive), and put both zero and the drive speed
+  // at the middle of a bin.
   int velocity_bins = 210;
   double velocity_min = -0.002;              // rad per time unit
   double velocity_max = 0.040;               // rad per time unit

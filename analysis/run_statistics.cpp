@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "analysis/camera_frames.h"
 #include "analysis/statistics.h"
 
 namespace ss {
@@ -42,15 +44,17 @@ void ValidateAnalysisDef(const AnalysisDef& def) {
   Require(std::isfinite(def.force_max) && def.force_min < def.force_max, "force_max",
           "must be finite and > force_min");
   Require(def.min_sticks_for_statistics >= 0, "min_sticks_for_statistics", "must be >= 0");
+  Require(def.velocity_frame_interval >= 0.0 && std::isfinite(def.velocity_frame_interval),
+          "velocity_frame_interval", "must be finite and >= 0 (0: the recorded omega)");
 }
 
 RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<double>& theta_drive,
-                         const std::vector<double>& omega, const std::vector<double>& force,
-                         const AnalysisDef& def) {
+                         const std::vector<double>& theta_intruder, const std::vector<double>& omega,
+                         const std::vector<double>& force, const AnalysisDef& def) {
   ValidateAnalysisDef(def);
   const std::size_t n = time.size();
-  if (theta_drive.size() != n || omega.size() != n || force.size() != n) {
-    throw std::invalid_argument("AnalyzeRun: time, theta_drive, omega and force differ in length");
+  if (theta_drive.size() != n || theta_intruder.size() != n || omega.size() != n || force.size() != n) {
+    throw std::invalid_argument("AnalyzeRun: time, theta_drive, theta_intruder, omega and force differ in length");
   }
   for (std::size_t i = 1; i < n; ++i) {
     if (!(time[i] > time[i - 1])) {
@@ -60,6 +64,13 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
       throw std::invalid_argument("AnalyzeRun: theta_drive must be non-decreasing");
     }
   }
+  const bool frames = def.velocity_frame_interval > 0.0;
+  if (frames && !FramesSpanRecordedInterval(def.velocity_frame_interval, LongestRecordedInterval(time))) {
+    std::ostringstream what;
+    what << "AnalysisDef::velocity_frame_interval must be at least the longest recorded interval, "
+         << LongestRecordedInterval(time) << ", not " << def.velocity_frame_interval;
+    throw std::invalid_argument(what.str());
+  }
 
   // The transient cut.
   const double cut = def.skip_revolutions * kTwoPi;
@@ -67,12 +78,15 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
   while (begin < n && theta_drive[begin] < cut) ++begin;
 
   const std::vector<double> t = Tail(time, begin);
-  const std::vector<double> w = Tail(omega, begin);
   const std::vector<double> f = Tail(force, begin);
+  // The velocity samples, and where their indices start in the input series.
+  const VelocitySeries v = frames ? CameraFrameVelocity(t, Tail(theta_intruder, begin), def.velocity_frame_interval)
+                                  : VelocitySeries{t, Tail(omega, begin)};
+  const std::size_t index_offset = frames ? 0 : begin;
 
   RunStatistics r;
   r.analysed_samples = t.size();
-  r.velocity_pdf = NormalizedHistogram(w, def.velocity_bins, def.velocity_min, def.velocity_max);
+  r.velocity_pdf = NormalizedHistogram(v.omega, def.velocity_bins, def.velocity_min, def.velocity_max);
   r.force_pdf = NormalizedHistogram(f, def.force_bins, def.force_min, def.force_max);
 
   if (t.size() < 2) {
@@ -92,15 +106,15 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
   r.force_p10 = Percentile(f, 10.0);
   r.force_p90 = Percentile(f, 90.0);
 
-  const std::vector<Stick> local = DetectSticks(t, w, def.omega_threshold, def.min_stick_duration);
+  const std::vector<Stick> local = DetectSticks(v.time, v.omega, def.omega_threshold, def.min_stick_duration);
   double stuck_time = 0.0;
   std::vector<double> creeps, waits;  // one per stick, one per pair of consecutive sticks
   for (const Stick& s : local) {
     stuck_time += s.Duration();
     double sum = 0.0;
-    for (std::size_t i = s.first; i <= s.last; ++i) sum += w[i];
+    for (std::size_t i = s.first; i <= s.last; ++i) sum += v.omega[i];
     creeps.push_back(sum / static_cast<double>(s.last - s.first + 1));
-    r.sticks.push_back(Stick{s.first + begin, s.last + begin, s.t_begin, s.t_end});
+    r.sticks.push_back(Stick{s.first + index_offset, s.last + index_offset, s.t_begin, s.t_end});
   }
   for (std::size_t k = 1; k < local.size(); ++k) waits.push_back(local[k].t_begin - local[k - 1].t_end);
   // NaN means (no sticks, fewer than 2) and standard errors (fewer than 2 values) come with it.
@@ -111,7 +125,9 @@ RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<doub
   r.creep_velocity_se = creep.se;
   r.waiting_time = wait.mean;
   r.waiting_time_se = wait.se;
-  r.stuck_fraction = stuck_time / r.analysed_time;
+  // With the recorded omega v.time is t, and this is stuck_time / analysed_time.
+  const double velocity_span = v.time.size() < 2 ? 0.0 : v.time.back() - v.time.front();
+  r.stuck_fraction = velocity_span > 0.0 ? stuck_time / velocity_span : kNaN;
   r.few_sticks = r.n_sticks < def.min_sticks_for_statistics;
   return r;
 }

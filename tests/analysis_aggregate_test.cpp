@@ -101,7 +101,7 @@ TEST(AggregateSeeds, PooledPdfOfAnalysedRunsIntegratesToOne) {
       w.push_back(0.0001 * ((i * (seed + 3)) % 200));
       f.push_back(0.5 * ((i * (seed + 7)) % 150));
     }
-    runs.push_back(AnalyzeRun(t, theta, w, f, def));
+    runs.push_back(AnalyzeRun(t, theta, theta, w, f, def));
   }
   const PointAggregate p = AggregateSeeds(runs);
   for (const Pdf* pdf : {&p.velocity_pdf, &p.force_pdf}) {

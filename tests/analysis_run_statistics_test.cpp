@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "analysis/histogram.h"
 #include "analysis/run_statistics.h"
+#include "analysis/stick_detection.h"
 
 namespace ss {
 namespace {
@@ -16,16 +18,17 @@ constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kMoving = 0.00432;
 
 struct Series {
-  std::vector<double> time, theta, omega, force;
+  std::vector<double> time, theta, intruder, omega, force;  // theta: the drive's; intruder: its angle
 };
 
-// Samples every dt; theta_drive = drive * t; intruder moving at the drive speed; force ramp.
+// Samples every dt; theta_drive = drive * t; intruder moving at kMoving; force ramp.
 Series Make(std::size_t n, double dt, double drive) {
   Series s;
   for (std::size_t i = 0; i < n; ++i) {
     const double t = static_cast<double>(i) * dt;
     s.time.push_back(t);
     s.theta.push_back(drive * t);
+    s.intruder.push_back(kMoving * t);
     s.omega.push_back(kMoving);
     s.force.push_back(static_cast<double>(i));
   }
@@ -33,7 +36,7 @@ Series Make(std::size_t n, double dt, double drive) {
 }
 
 RunStatistics Analyze(const Series& s, const AnalysisDef& def) {
-  return AnalyzeRun(s.time, s.theta, s.omega, s.force, def);
+  return AnalyzeRun(s.time, s.theta, s.intruder, s.omega, s.force, def);
 }
 
 // No transient cut, sticks of at least 5 time units.
@@ -131,7 +134,7 @@ TEST(AnalyzeRun, TransientCutDropsExactlyTheFirstRevolution) {
   Stuck(s, first_kept - 200, first_kept + 199, 0.0);  // straddles the cut: kept part, 19.9
   Stuck(s, 20000, 20300, 0.0);                     // after: 30.0
 
-  const RunStatistics r = AnalyzeRun(s.time, s.theta, s.omega, s.force, AnalysisDef{});
+  const RunStatistics r = AnalyzeRun(s.time, s.theta, s.intruder, s.omega, s.force, AnalysisDef{});
   EXPECT_EQ(r.analysed_samples, n - first_kept);
   EXPECT_DOUBLE_EQ(r.analysed_time, s.time[n - 1] - s.time[first_kept]);
   EXPECT_EQ(r.mean_force, 2.0);  // no trace of the transient's 1000
@@ -151,8 +154,8 @@ TEST(AnalyzeRun, TransientCutDropsExactlyTheFirstRevolution) {
   AnalysisDef two = Plain();
   two.skip_revolutions = 2.0;
   const Series shorter = Make(29000, 0.1, drive);  // ends just before 4 pi
-  const RunStatistics none = AnalyzeRun(shorter.time, shorter.theta, shorter.omega,
-                                        shorter.force, two);
+  const RunStatistics none = AnalyzeRun(shorter.time, shorter.theta, shorter.intruder,
+                                        shorter.omega, shorter.force, two);
   EXPECT_EQ(none.analysed_samples, 0u);
   EXPECT_EQ(none.n_sticks, 0);
   EXPECT_TRUE(std::isnan(none.mean_force));
@@ -224,6 +227,11 @@ TEST(AnalyzeRun, BadSettingsThrowNamingTheField) {
       {"force_bins", [](AnalysisDef& d) { d.force_bins = -1; }},
       {"force_max", [](AnalysisDef& d) { d.force_max = -5.0; }},
       {"min_sticks_for_statistics", [](AnalysisDef& d) { d.min_sticks_for_statistics = -1; }},
+      {"velocity_frame_interval", [](AnalysisDef& d) { d.velocity_frame_interval = -0.5; }},
+      {"velocity_frame_interval", [](AnalysisDef& d) { d.velocity_frame_interval = std::nan(""); }},
+      {"velocity_frame_interval", [](AnalysisDef& d) { d.velocity_frame_interval = HUGE_VAL; }},
+      // Frames finer than the recorded samples (every 0.1 here) would only interpolate.
+      {"velocity_frame_interval", [](AnalysisDef& d) { d.velocity_frame_interval = 0.05; }},
   };
   for (const Case& c : cases) {
     AnalysisDef def;
@@ -238,17 +246,118 @@ TEST(AnalyzeRun, BadSettingsThrowNamingTheField) {
   EXPECT_NO_THROW(ValidateAnalysisDef(AnalysisDef{}));
 }
 
+// --- The camera velocity (AnalysisDef::velocity_frame_interval) --------------------------------
+
+// The intruder stands still until t = 30, then moves at 0.01 (7 thresholds): with frames every
+// 0.55368 the velocities 0..53 are zero (frame 54 at 29.899 is the last before 30), so the stick
+// lasts 53 frame intervals, wherever the recorded samples fall.
+TEST(AnalyzeRun, CameraFramesGiveASticksOfWholeFrameIntervals) {
+  Series s = Make(1000, 0.1, 0.0);  // t up to 99.9
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    s.intruder[i] = s.time[i] < 30.0 ? 1.5 : 1.5 + 0.01 * (s.time[i] - 30.0);
+    s.omega[i] = 1.0;  // never stuck: with frames the recorded omega must not count
+  }
+  AnalysisDef def = Plain();
+  def.velocity_frame_interval = kCameraFrameInterval;
+  const double T = kCameraFrameInterval;
+  const RunStatistics r = Analyze(s, def);
+  ASSERT_EQ(r.n_sticks, 1);
+  EXPECT_EQ(r.sticks[0].first, 0u);  // frame velocity indices
+  EXPECT_EQ(r.sticks[0].last, 53u);
+  EXPECT_NEAR(r.sticks[0].t_begin, 0.5 * T, 1e-12);
+  EXPECT_NEAR(r.sticks[0].Duration(), 53 * T, 1e-12);
+  EXPECT_EQ(r.creep_velocity, 0.0);
+  // 180 frames fit in [0, 99.9] (180 T = 99.66): 180 velocities spanning 179 T.
+  EXPECT_NEAR(r.stuck_fraction, 53.0 / 179.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.analysed_time, 99.9);  // still the recorded samples' span
+  EXPECT_EQ(r.analysed_samples, 1000u);
+  // The PDF is of the 180 frame velocities: 54 at zero, 126 at 0.01 (one straddles the start
+  // of the motion and is slower).
+  EXPECT_EQ(r.velocity_pdf.outside_fraction, 0.0);
+  const double width = r.velocity_pdf.edges[1] - r.velocity_pdf.edges[0];
+  double at_zero = 0.0;
+  for (std::size_t b = 0; b < r.velocity_pdf.density.size(); ++b)
+    if (r.velocity_pdf.edges[b] <= 0.0 && 0.0 < r.velocity_pdf.edges[b + 1]) at_zero = r.velocity_pdf.density[b] * width;
+  EXPECT_NEAR(at_zero, 54.0 / 180.0, 1e-12);
+  // The force is still every recorded sample's: the ramp 0..999.
+  EXPECT_DOUBLE_EQ(r.mean_force, 499.5);
+}
+
+// The frame grid starts at the first kept sample, after the transient cut.
+TEST(AnalyzeRun, CameraFramesStartAtTheFirstKeptSample) {
+  const double drive = 0.00432;
+  Series s = Make(20000, 0.1, drive);  // kept from i = 14545 (the cut test below)
+  AnalysisDef def = AnalysisDef{};
+  def.velocity_frame_interval = 0.5;
+  const RunStatistics r = Analyze(s, def);
+  EXPECT_EQ(r.n_sticks, 0);
+  // (1999.9 - 1454.5) / 0.5 = 1090.8: frames k = 0..1090, 1090 velocities, all at kMoving.
+  const double width = r.velocity_pdf.edges[1] - r.velocity_pdf.edges[0];
+  double total = 0.0;
+  for (double d : r.velocity_pdf.density) total += d * width;
+  EXPECT_NEAR(total, 1.0, 1e-12);
+  EXPECT_EQ(r.analysed_samples, 20000u - 14545u);
+}
+
+// The default is the recorded omega: the same statistics, bit for bit, as the stick detection and
+// the histogram of the recorded omega give, whatever theta_intruder holds.
+TEST(AnalyzeRun, RecordedOmegaByDefaultIgnoresTheIntruderAngle) {
+  Series s = Make(3000, 0.1, 0.0);
+  for (std::size_t i = 0; i < s.time.size(); ++i) {
+    s.omega[i] = (i / 150) % 2 ? 0.00432 + 1e-4 * std::sin(0.7 * i) : 2e-4 + 1e-4 * std::sin(1.3 * i);
+    s.intruder[i] = std::nan("");
+  }
+  const AnalysisDef def = Plain();
+  ASSERT_EQ(def.velocity_frame_interval, 0.0);
+  const RunStatistics r = Analyze(s, def);
+  const std::vector<Stick> sticks = DetectSticks(s.time, s.omega, def.omega_threshold, def.min_stick_duration);
+  ASSERT_EQ(r.sticks.size(), sticks.size());
+  ASSERT_GT(sticks.size(), 5u);
+  double stuck = 0.0;
+  for (std::size_t k = 0; k < sticks.size(); ++k) {
+    EXPECT_EQ(r.sticks[k].first, sticks[k].first);
+    EXPECT_EQ(r.sticks[k].t_end, sticks[k].t_end);
+    stuck += sticks[k].Duration();
+  }
+  EXPECT_EQ(r.stuck_fraction, stuck / (s.time.back() - s.time.front()));
+  const Pdf pdf = NormalizedHistogram(s.omega, def.velocity_bins, def.velocity_min, def.velocity_max);
+  EXPECT_EQ(r.velocity_pdf.density, pdf.density);
+  EXPECT_EQ(r.velocity_pdf.outside_fraction, pdf.outside_fraction);
+  EXPECT_FALSE(std::isnan(r.creep_velocity));
+
+  // And a real angle in theta_intruder changes nothing.
+  Series with_angle = s;
+  with_angle.intruder = with_angle.time;
+  const RunStatistics again = Analyze(with_angle, def);
+  EXPECT_EQ(again.stuck_fraction, r.stuck_fraction);
+  EXPECT_EQ(again.creep_velocity, r.creep_velocity);
+  EXPECT_EQ(again.waiting_time, r.waiting_time);
+  EXPECT_EQ(again.velocity_pdf.density, r.velocity_pdf.density);
+}
+
+TEST(AnalyzeRun, CameraFramesLongerThanTheKeptSpanMeasureNothing) {
+  const Series s = Make(50, 0.1, 0.0);  // 4.9 time units
+  AnalysisDef def = Plain();
+  def.velocity_frame_interval = 3.0;    // 2 frames, 1 velocity
+  const RunStatistics r = Analyze(s, def);
+  EXPECT_EQ(r.n_sticks, 0);
+  EXPECT_TRUE(std::isnan(r.stuck_fraction));
+  EXPECT_DOUBLE_EQ(r.mean_force, 24.5);
+}
+
 TEST(AnalyzeRun, BadSeriesThrow) {
   const Series s = Make(100, 0.1, 0.001);
   std::vector<double> short_force(s.force.begin(), s.force.end() - 1);
-  EXPECT_THROW(AnalyzeRun(s.time, s.theta, s.omega, short_force, Plain()),
+  EXPECT_THROW(AnalyzeRun(s.time, s.theta, s.intruder, s.omega, short_force, Plain()),
                std::invalid_argument);
+  std::vector<double> short_angle(s.intruder.begin(), s.intruder.end() - 1);
+  EXPECT_THROW(AnalyzeRun(s.time, s.theta, short_angle, s.omega, s.force, Plain()), std::invalid_argument);
   std::vector<double> theta = s.theta;
   theta[50] = theta[49] - 1e-6;
-  EXPECT_THROW(AnalyzeRun(s.time, theta, s.omega, s.force, Plain()), std::invalid_argument);
+  EXPECT_THROW(AnalyzeRun(s.time, theta, s.intruder, s.omega, s.force, Plain()), std::invalid_argument);
   std::vector<double> time = s.time;
   time[50] = time[49];
-  EXPECT_THROW(AnalyzeRun(time, s.theta, s.omega, s.force, Plain()), std::invalid_argument);
+  EXPECT_THROW(AnalyzeRun(time, s.theta, s.intruder, s.omega, s.force, Plain()), std::invalid_argument);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/sweep.h"
@@ -159,6 +160,23 @@ TEST(SweepExpansion, AnalysisBlockIsRead) {
   EXPECT_EQ(a.force_bins, 80);
   EXPECT_EQ(a.min_sticks_for_statistics, 3);
   EXPECT_EQ(a.omega_threshold, AnalysisDef{}.omega_threshold);  // untouched fields keep defaults
+  EXPECT_EQ(a.velocity_frame_interval, 0.0);                    // the recorded omega
+}
+
+// The camera velocity's setting goes through the sweep's block and back through its JSON (what
+// the master sends a worker, and what a re-analysed archive's sweep text holds).
+TEST(SweepExpansion, VelocityFrameIntervalRoundTrips) {
+  json sweep = ValidSweep();
+  sweep["analysis"] = {{"velocity_frame_interval", 0.55368}};
+  const AnalysisDef a = ParseSweep(sweep).analysis;
+  EXPECT_EQ(a.velocity_frame_interval, 0.55368);
+  EXPECT_EQ(a.velocity_frame_interval, kCameraFrameInterval);
+  const json text = AnalysisToJson(a);
+  EXPECT_EQ(text.at("velocity_frame_interval"), 0.55368);
+  std::vector<std::string> problems;
+  EXPECT_EQ(AnalysisFromJson(json::parse(text.dump()), problems).velocity_frame_interval, 0.55368);
+  EXPECT_TRUE(problems.empty());
+  EXPECT_NE(ParseSweep(sweep).hash, ParseSweep(ValidSweep()).hash);
 }
 
 TEST(SweepExpansion, CanonicalTextAndHashIgnoreKeyOrderAndWhitespace) {
@@ -342,6 +360,26 @@ TEST(SweepErrors, AnalysisBlock) {
   sweep["analysis"] = {{"force_min", 10.0}, {"force_max", 5.0}};
   problems = ProblemsOf(sweep);
   EXPECT_TRUE(Has(problems, "analysis.force_max: must be finite and > force_min")) << problems;
+  sweep["analysis"] = {{"velocity_frame_interval", -0.5}};
+  problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "analysis.velocity_frame_interval: must be finite and >= 0")) << problems;
+  sweep["analysis"] = {{"velocity_frame_interval", "camera"}};
+  EXPECT_TRUE(Has(ProblemsOf(sweep), "analysis.velocity_frame_interval: expected a number"));
+}
+
+// Frames finer than a job's recorded samples are refused with the sweep, not after the job ran.
+TEST(SweepErrors, VelocityFramesShorterThanAJobsRecordedInterval) {
+  json sweep = ValidSweep();
+  sweep["defaults"]["record_interval"] = 1000;  // a sample every 1.0 at dt 0.001
+  sweep["analysis"] = {{"velocity_frame_interval", 0.55368}};
+  const std::string problems = ProblemsOf(sweep);
+  EXPECT_TRUE(Has(problems, "analysis.velocity_frame_interval: 0.55368 is shorter than job ")) << problems;
+  EXPECT_TRUE(Has(problems, "record_interval x dt = 1.0")) << problems;
+  sweep["analysis"] = {{"velocity_frame_interval", 1.0}};  // exactly one recorded interval
+  EXPECT_EQ(ProblemsOf(sweep), "");
+  sweep["defaults"]["record_interval"] = 100;
+  sweep["analysis"] = {{"velocity_frame_interval", 0.1}};
+  EXPECT_EQ(ProblemsOf(sweep), "");
 }
 
 TEST(SweepErrors, EveryProblemIsReportedInOneGo) {

@@ -761,8 +761,8 @@ test_reanalysed_archive_equals_a_campaign_under_those_settings() {
   if "$bin" analyze c/a.h5 --skip-revolutions 0.2 > in_place.log 2>&1; then fail "analyze rewrote an archive in place"; fi
   grep -q "with -o OUT.h5" in_place.log || fail "no reason given: $(cat in_place.log)"
   if "$bin" analyze "$run_file" --skip-revolutions 0.2 > run_file.log 2>&1; then fail "analyze rewrote a campaign's run file"; fi
-  "$bin" analyze c/a.h5 -o re.h5 --skip-revolutions 0.2 --min-stick-duration 1 --force-bins 9 > re.log 2>&1 \
-    || fail "analyze -o: $(cat re.log)"
+  "$bin" analyze c/a.h5 -o re.h5 --skip-revolutions 0.2 --min-stick-duration 1 --force-bins 9 \
+    --velocity-frame-interval 0.3 > re.log 2>&1 || fail "analyze -o: $(cat re.log)"
   if "$bin" analyze c/a.h5 -o re.h5 > again.log 2>&1; then fail "analyze -o replaced an existing file"; fi
   fingerprint c > after.txt
   diff before.txt after.txt || fail "analyze changed the campaign's files"
@@ -781,6 +781,7 @@ open("held", "w"); time.sleep(30)' &
 import json, sys, h5py
 a = json.loads(h5py.File(sys.argv[1], "r")["campaign"].attrs["sweep_json"])["analysis"]
 assert (a["force_bins"], a["skip_revolutions"], a["min_stick_duration"]) == (7, 0, 0.5), a
+assert "velocity_frame_interval" not in a, a   # at its default: the sweep text older builds wrote
 PY
   if "$bin" analyze c/a.h5 -o bad.h5 --force-bins 0 > bad.log 2>&1; then fail "analyze took 0 force bins"; fi
   [[ ! -e bad.h5 ]] || fail "a refused analysis wrote bad.h5"
@@ -793,7 +794,8 @@ PY
 import json, sys, h5py
 print(h5py.File(sys.argv[1], "r")["campaign"].attrs["sweep_json"])
 PY
-  grep -q '"force_bins":9' re.json || fail "re.h5's sweep text does not carry the new settings: $(cat re.json)"
+  grep -q '"force_bins":9' re.json && grep -q '"velocity_frame_interval":0.3' re.json \
+    || fail "re.h5's sweep text does not carry the new settings: $(cat re.json)"
   campaign fresh.log re.json -o fresh.h5 || fail "the campaign under the new settings failed: $(tail -5 fresh.log)"
   assert_equal_archives fresh.h5 re.h5
 }

@@ -57,6 +57,30 @@ assert a.attrs["analysed_samples"] == 7, a.attrs["analysed_samples"]
 assert run["series/step"].shape == (7,)   # the series were not touched
 print("analyze ok")
 PY
+# The camera velocity: frames every 0.2 over t = 0..0.6 are 4 frames, 3 velocities; the setting
+# is stored with the analysis while it is set, and 0 (the recorded omega) leaves no trace.
+# Frames finer than the 0.1 between samples are refused, naming the key, with nothing written.
+"$bin" analyze "$dir/run.h5" --skip-revolutions 0 --velocity-frame-interval 0.2 --velocity-bins 5 > /dev/null
+/usr/bin/python3 - "$dir/run.h5" <<'PY'
+import sys, h5py
+(run,) = h5py.File(sys.argv[1], "r")["runs"].values()
+a = run["analysis"]
+assert a.attrs["velocity_frame_interval"] == 0.2, dict(a.attrs)
+assert a.attrs["min_stick_duration"] == 11.08, "options not given keep the defaults"
+assert a["velocity_pdf"].shape == (5,) and a.attrs["analysed_samples"] == 7, dict(a.attrs)
+PY
+before=$(md5sum < "$dir/run.h5")
+if "$bin" analyze "$dir/run.h5" --skip-revolutions 0 --velocity-frame-interval 0.05 2>"$dir/err"; then
+  echo "FAIL: frames finer than the recorded samples were taken"; exit 1
+fi
+grep -q "analysis.velocity_frame_interval: 0.05 is shorter than run .*recorded interval, 0.1;" "$dir/err" || { cat "$dir/err"; exit 1; }
+if "$bin" analyze "$dir/run.h5" --velocity-frame-interval -1 2>"$dir/err"; then echo "FAIL: took -1"; exit 1; fi
+grep -q "velocity_frame_interval must be finite and >= 0" "$dir/err" || { cat "$dir/err"; exit 1; }
+[[ $(md5sum < "$dir/run.h5") == "$before" ]] || { echo "FAIL: a refused analysis changed the file"; exit 1; }
+"$bin" analyze "$dir/run.h5" --skip-revolutions 0 --velocity-frame-interval 0 > /dev/null
+/usr/bin/python3 -c 'import sys, h5py; (r,) = h5py.File(sys.argv[1], "r")["runs"].values()
+assert "velocity_frame_interval" not in r["analysis"].attrs' "$dir/run.h5"
+echo "analyze --velocity-frame-interval ok"
 
 # The figure command draws this real file: non-empty PNGs.
 "$src/analysis/figures" "$dir/run.h5" -o "$dir/figures" > "$dir/figures.out"

@@ -56,6 +56,9 @@ int main(int argc, char** argv) {
   CLI::App* analyze = app.add_subcommand("analyze", "Recompute every run's analysis in a file");
   analyze->add_option("file", analyze_path, "run file or archive")->required()->check(CLI::ExistingFile);
   analyze->add_option("-o,--output", analyze_out, "write the re-analysed file here (required for an archive)");
+  analyze->add_option("--velocity-frame-interval", def.velocity_frame_interval,
+                      "velocity from the intruder's angle at camera frames this many time units apart (0.55368: the "
+                      "paper's 0.02 s); 0 = the recorded omega")->capture_default_str();
   analyze->add_option("--omega-threshold", def.omega_threshold, "stick threshold, rad per time unit")->capture_default_str();
   analyze->add_option("--min-stick-duration", def.min_stick_duration, "time units")->capture_default_str();
   analyze->add_option("--skip-revolutions", def.skip_revolutions, "transient excluded, drive revolutions")->capture_default_str();

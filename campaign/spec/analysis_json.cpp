@@ -21,6 +21,7 @@ void ForEachField(AnalysisDef& d, Visit visit) {
   visit("force_min", d.force_min);
   visit("force_max", d.force_max);
   visit("min_sticks_for_statistics", d.min_sticks_for_statistics);
+  visit("velocity_frame_interval", d.velocity_frame_interval);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "analysis/camera_frames.h"
 #include "analysis/run_statistics.h"
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
@@ -185,6 +186,20 @@ AnalysisDef ReadAnalysis(const json& sweep, Problems& problems) {
     problems.push_back(LocatedAnalysisProblem(e.what()));
   }
   return def;
+}
+
+// Camera frames must span a recorded interval of every job: checked here, since a job's run would
+// otherwise be refused only at its analysis, after all its steps.
+void CheckFramesFitJobs(const AnalysisDef& def, const std::vector<JobDef>& jobs, Problems& problems) {
+  if (!(def.velocity_frame_interval > 0.0)) return;
+  for (const JobDef& job : jobs) {
+    const double recorded = job.method.record_interval * job.method.dt;
+    if (FramesSpanRecordedInterval(def.velocity_frame_interval, recorded)) continue;
+    problems.push_back("analysis.velocity_frame_interval: " + Shown(json(def.velocity_frame_interval)) +
+                       " is shorter than job " + JobId(job) + "'s recorded interval, record_interval x dt = " +
+                       Shown(json(recorded)) + "; a frame must span at least one recorded interval");
+    return;  // one job says it
+  }
 }
 
 // --- Grids ----------------------------------------------------------------------------------
@@ -401,6 +416,7 @@ SweepDef ParseSweep(const json& sweep) {
   const std::vector<Grid> grids = ReadGrids(sweep, problems);
   def.analysis = ReadAnalysis(sweep, problems);
   def.jobs = ExpandJobs(defaults, grids, seeds, seeds_valid, problems);
+  CheckFramesFitJobs(def.analysis, def.jobs, problems);
   if (problems.empty() && def.jobs.empty()) problems.push_back("grids: the sweep has no jobs");
   if (!problems.empty()) throw SweepError(problems);
   def.canonical_text = sweep.dump();  // nlohmann::json keeps object keys sorted

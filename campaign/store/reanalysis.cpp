@@ -1,9 +1,11 @@
 #include "campaign/store/reanalysis.h"
 
+#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/camera_frames.h"
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
@@ -22,19 +24,46 @@ StoredFile KindOfStoredFile(const std::string& path) {
   return root.Has("campaign") ? StoredFile::kArchive : StoredFile::kRunFile;
 }
 
-AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes) {
-  nlohmann::json block = nlohmann::json::object();
-  {
-    h5::File file = h5::File::OpenReadOnly(path);
-    const h5::Group root = file.Root();
-    if (root.Has("campaign"))
-      block = nlohmann::json::parse(root.OpenGroup("campaign").GetAttrString("sweep_json")).value("analysis", block);
+namespace {
+
+// 0.1 rather than the 0.10000000000000003 of a recorded time's rounding.
+std::string Rounded(double value) {
+  std::ostringstream text;
+  text << value;
+  return text.str();
+}
+
+// Camera frames must span a recorded interval of every run (AnalyzeRun would refuse the first run
+// that has a longer one): said here, before any run is analysed.
+void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const AnalysisDef& def) {
+  if (!(def.velocity_frame_interval > 0.0)) return;
+  const h5::Group runs = root.OpenGroup("runs");
+  for (const std::string& id : runs.Children()) {
+    const h5::Group run = runs.OpenGroup(id);
+    if (!run.Has("series")) continue;  // refused on its own (RunsWithoutSeries)
+    const double recorded = LongestRecordedInterval(run.OpenGroup("series").ReadDoubles("time"));
+    if (!FramesSpanRecordedInterval(def.velocity_frame_interval, recorded))
+      throw std::runtime_error(path + ": analysis.velocity_frame_interval: " +
+                               Rounded(def.velocity_frame_interval) + " is shorter than run " + id +
+                               "'s recorded interval, " + Rounded(recorded) +
+                               "; a frame must span at least one recorded interval");
   }
+}
+
+}  // namespace
+
+AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes) {
+  h5::File file = h5::File::OpenReadOnly(path);
+  const h5::Group root = file.Root();
+  nlohmann::json block = nlohmann::json::object();
+  if (root.Has("campaign"))
+    block = nlohmann::json::parse(root.OpenGroup("campaign").GetAttrString("sweep_json")).value("analysis", block);
   block.update(changes);
   std::vector<std::string> problems;
   const AnalysisDef def = AnalysisFromJson(block, problems);
   if (!problems.empty()) throw std::runtime_error(path + ": " + problems.front());
   ValidateAnalysisDef(def);
+  CheckFramesFitRuns(path, root, def);
   return def;
 }
 
@@ -62,6 +91,9 @@ std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, cons
     h5::Group campaign = root.OpenGroup("campaign");
     nlohmann::json sweep_json = nlohmann::json::parse(campaign.GetAttrString("sweep_json"));
     sweep_json["analysis"] = AnalysisToJson(def);
+    // Left out at its default, as in the sweeps written before it: re-analysed under the
+    // defaults, an archive keeps its sweep text and hash, and older builds can still read it.
+    if (def.velocity_frame_interval == 0.0) sweep_json["analysis"].erase("velocity_frame_interval");
     const SweepDef sweep = ParseSweep(sweep_json);
     campaign.SetAttr("sweep_json", sweep.canonical_text);
     campaign.SetAttr("sweep_hash", sweep.hash);

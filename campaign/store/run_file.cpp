@@ -180,6 +180,9 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   a.SetAttr("min_stick_duration", def.min_stick_duration);
   a.SetAttr("skip_revolutions", def.skip_revolutions);
   a.SetAttr("min_sticks_for_statistics", def.min_sticks_for_statistics);
+  // Only when set: its absence means the recorded omega, as in every archive written before it,
+  // so that re-analysing one under the defaults leaves it as it was.
+  if (def.velocity_frame_interval > 0.0) a.SetAttr("velocity_frame_interval", def.velocity_frame_interval);
   std::vector<double> sticks;
   for (const Stick& s : st.sticks) sticks.insert(sticks.end(), {s.t_begin, s.t_end});
   a.WriteDataset("sticks", sticks, "sqrt(d/g)", {st.sticks.size(), 2});
@@ -210,7 +213,7 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
 
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
   h5::Group series = run.OpenGroup("series");
-  return AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"),
+  return AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"), series.ReadDoubles("theta_intruder"),
                     series.ReadDoubles("omega_intruder"), series.ReadDoubles("spring_force"), def);
 }
 
