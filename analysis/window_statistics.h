@@ -10,7 +10,8 @@ namespace ss {
 
 // Each window holds the samples with s + k w <= theta_drive / 2 pi < s + (k + 1) w, for w =
 // window_revolutions and s = first_revolution (earlier samples are left out), analysed alone (AnalyzeRun, no transient cut): a stick that crosses a
-// window's edge counts in each window for its part there, if that part is long enough.
+// window's edge counts in each window for its part there, if that part is long enough. With
+// def.velocity_frame_interval > 0 each window's camera frames start at its first sample.
 struct WindowStatistics {
   double revolution_begin = 0.0, revolution_end = 0.0;  // drive revolutions
   std::size_t samples = 0;
@@ -26,6 +27,7 @@ struct WindowStatistics {
 // first_revolution < 0 or what AnalyzeRun refuses.
 std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
                                                  const std::vector<double>& theta_drive,
+                                                 const std::vector<double>& theta_intruder,
                                                  const std::vector<double>& omega,
                                                  const std::vector<double>& force, const AnalysisDef& def,
                                                  double window_revolutions, double first_revolution = 0.0);

@@ -88,7 +88,8 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
       if (s.size() < 2) continue;
       const double dt = (s.time.back() - s.time.front()) / static_cast<double>(s.step.back() - s.step.front());
       for (const WindowStatistics& w :
-           StatisticsByWindow(s.time, s.theta_drive, s.omega_intruder, s.spring_force, def, window, first_revolution)) {
+           StatisticsByWindow(s.time, s.theta_drive, s.theta_intruder, s.omega_intruder, s.spring_force, def, window,
+                              first_revolution)) {
         const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, orbit);
         std::printf(row, run.name.c_str(), w.revolution_begin, w.revolution_end, w.samples, w.n_sticks,
                     w.stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force,
