@@ -102,6 +102,10 @@ assert abs(float(row["track_fraction"]) - rough) < 0.25 and 0.3 < float(row["tra
 print("windows ok:", row["track_fraction"], "rough", round(rough, 4))
 PY
 if "$bin" windows "$dir/run.h5" --window 0 2>"$dir/err"; then echo "accepted a zero window"; exit 1; fi
+# Camera frames shorter than the recorded interval (0.1) are refused by name; 0.3 runs.
+if "$bin" windows "$dir/run.h5" --velocity-frame-interval 0.05 2>"$dir/err"; then echo "accepted frames of 0.05"; exit 1; fi
+grep -q "velocity_frame_interval" "$dir/err"
+"$bin" windows "$dir/run.h5" --velocity-frame-interval 0.3 --csv | grep -q "^run.h5:"
 
 # The figure command draws this real file: non-empty PNGs.
 "$src/analysis/figures" "$dir/run.h5" -o "$dir/figures" > "$dir/figures.out"

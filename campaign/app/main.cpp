@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
                     "as its campaign run would have it")->check(CLI::ExistingFile);
 
   std::vector<std::string> windows_paths;
-  double window = 0.5, window_from = 0.0;
+  double window = 0.5, window_from = 0.0, window_frames = 0.0;
   bool windows_csv = false;
   CLI::App* windows = app.add_subcommand("windows", "Each run's statistics window by window of drive revolutions: "
                                                     "the stuck fraction, velocity mode, creep and how full the intruder's track is");
@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
   windows->add_option("--window", window, "drive revolutions per window")->capture_default_str()->check(kPositive);
   windows->add_option("--from", window_from, "drive revolution where the first window starts (earlier samples left out)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
+  windows->add_option("--velocity-frame-interval", window_frames,
+                      "time units between camera frames: the velocity from the angle's differences (0: the file's own)")
+      ->check(CLI::NonNegativeNumber);
   windows->add_flag("--csv", windows_csv, "comma-separated values instead of a Markdown table");
 
   ss::CampaignOptions c;
@@ -120,7 +123,7 @@ int main(int argc, char** argv) {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite, from_path);
     if (*analyze) return ss::AnalyzeCommand(analyze_path, analyze_out, GivenAnalysisKeys(*analyze, def));
     if (*bench) return ss::BenchCommand(b);
-    if (*windows) return ss::WindowsCommand(windows_paths, window, window_from, windows_csv);
+    if (*windows) return ss::WindowsCommand(windows_paths, window, window_from, window_frames, windows_csv);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
   } catch (const ss::StorageError& e) {

@@ -36,7 +36,7 @@ std::string Rounded(double value) {
 // Camera frames must span a recorded interval of every run (AnalyzeRun would refuse the first run
 // that has a longer one): said here, before any run is analysed.
 void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const AnalysisDef& def) {
-  if (!(def.velocity_frame_interval > 0.0)) return;
+  if (!(def.velocity_frame_interval > 0.0) || !root.Has("runs")) return;  // a checkpoint: AnalyzeRun checks
   const h5::Group runs = root.OpenGroup("runs");
   for (const std::string& id : runs.Children()) {
     const h5::Group run = runs.OpenGroup(id);
