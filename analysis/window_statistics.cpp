@@ -56,6 +56,11 @@ std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time
     w.velocity_mode = ModeOf(s.velocity_pdf);
     w.mean_force = s.mean_force;
     w.creep_velocity = s.creep_velocity;
+    std::size_t slack = 0;
+    for (const Stick& stick : s.sticks)  // by time: with camera frames a stick's indices are frames'
+      for (std::size_t i = begin; i < end; ++i)
+        slack += time[i] >= stick.t_begin && time[i] <= stick.t_end && force[i] <= 0.0;
+    w.slack_stuck_fraction = static_cast<double>(slack) / static_cast<double>(end - begin);
     windows.push_back(w);
     begin = end;
   }

@@ -20,6 +20,10 @@ struct WindowStatistics {
   double velocity_mode = 0.0;    // rad per time unit: the velocity PDF's fullest bin's centre
   double mean_force = 0.0;       // m g
   double creep_velocity = 0.0;   // rad per time unit; NaN without sticks
+  // The share of the window's samples that lie in a stick while the spring is slack (zero force):
+  // the intruder ran ahead of the drive in a slip and waits for it, held by nothing but the grains
+  // it stopped against. A part of stuck_fraction (as a share of samples, not of time).
+  double slack_stuck_fraction = 0.0;
 };
 
 // Windows from first_revolution up to the last sample; a last window shorter than w is kept and

@@ -45,10 +45,12 @@ TEST(WindowStatistics, HalfRevolutionWindowsSeparateAStickFromTheFlowAfterIt) {
   EXPECT_DOUBLE_EQ(w[0].stuck_fraction, 1.0);
   EXPECT_NEAR(w[0].velocity_mode, 0.0, bin);
   EXPECT_DOUBLE_EQ(w[0].creep_velocity, 0.0);
+  EXPECT_NEAR(w[0].slack_stuck_fraction, 1.0 / w[0].samples, 1e-12) << "the force is zero at t = 0 only";
   EXPECT_EQ(w[1].n_sticks, 0);
   EXPECT_DOUBLE_EQ(w[1].stuck_fraction, 0.0);
   EXPECT_NEAR(w[1].velocity_mode, kDrive, bin);
   EXPECT_DOUBLE_EQ(w[1].mean_force, 10.0);
+  EXPECT_EQ(w[1].slack_stuck_fraction, 0.0);
   EXPECT_TRUE(std::isnan(w[1].creep_velocity));
   EXPECT_EQ(w[0].samples + w[1].samples, s.time.size());
   EXPECT_NEAR(w[1].revolution_end, 1.0, 1e-4) << "the last window ends at the last sample";

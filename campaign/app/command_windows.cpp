@@ -75,13 +75,13 @@ double TrackFraction(const Snapshots& s, double dt, double begin, double end, do
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
                    double velocity_frame_interval, bool csv) {
   const double orbit = CellDef{}.intruder_orbit_radius;
-  const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
-                        : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
-  std::printf(csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,velocity_mode,"
+  const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
+                        : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
+  std::printf(csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,velocity_mode,"
                     "velocity_mode_over_drive,mean_force,creep_velocity,track_fraction\n"
-                  : "| run | from rev | to rev | samples | sticks | stuck fraction | velocity mode (rad/tu) | "
+                  : "| run | from rev | to rev | samples | sticks | stuck fraction | of it slack | velocity mode (rad/tu) | "
                     "mode / drive | mean F (m g) | creep (rad/tu) | track fraction |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|\n");
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : paths) {
     nlohmann::json changes = nlohmann::json::object();
     if (velocity_frame_interval > 0.0) changes["velocity_frame_interval"] = velocity_frame_interval;
@@ -95,7 +95,7 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
                               first_revolution)) {
         const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, orbit);
         std::printf(row, run.name.c_str(), w.revolution_begin, w.revolution_end, w.samples, w.n_sticks,
-                    w.stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force,
+                    w.stuck_fraction, w.slack_stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force,
                     w.creep_velocity, track);
       }
     }
