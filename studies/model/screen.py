@@ -35,6 +35,17 @@ def planned_jobs(sweep_path):
     return jobs
 
 
+def reference(runs_dir, job_id, end):
+    """The campaign's own run over the window: its run file once it is done, else the first kept
+    state at or after the window's end (a state holds the series to its step)."""
+    run = os.path.join(runs_dir, f"{job_id}.h5")
+    if os.path.exists(run):
+        return run
+    kept = sorted((int(m.group(1)), f) for f in os.listdir(runs_dir)
+                  if (m := re.match(rf"{job_id}\.state-(\d+)\.h5$", f)) and int(m.group(1)) >= end)
+    return os.path.join(runs_dir, kept[0][1]) if kept else run
+
+
 def job_of(sweep, seed, changes, steps):
     """The base sweep's job for `seed` (one grid), with the candidate's changes and length."""
     (grid,) = sweep["grids"]
@@ -63,8 +74,7 @@ def main():
     tasks, references, missing = [], [], []
     for job_id, seed in planned_jobs(base_path):
         state = os.path.join(runs_dir, f"{job_id}.state-{start}.h5")
-        run = os.path.join(runs_dir, f"{job_id}.h5")
-        references.append(run)
+        references.append(reference(runs_dir, job_id, end))
         if not os.path.exists(state):
             missing.append(state)
         for name, changes in screen["candidates"].items():
