@@ -20,12 +20,12 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 BIN = os.environ.get("STICKSLIP_BIN", os.path.join(os.path.dirname(os.path.dirname(HERE)), "build", "stickslip"))
 CANDIDATES = {
-    "as built": {},
-    "intruder_spin free": {"intruder_spin": "free"},
-    "hold spring 1e4": {"intruder_hold": "spring", "radial_stiffness": 1.0e4},
+    "as_built": {},
+    "intruder_spin_free": {"intruder_spin": "free"},
+    "hold_spring_1e4": {"intruder_hold": "spring", "radial_stiffness": 1.0e4},
     "sleeping": {"sleeping": True},
     "bullets": {"continuous": True, "bullets": True},
-    "stopped_grain_spin zeroed": {"stopped_grain_spin": "zeroed"},
+    "stopped_grain_spin_zeroed": {"stopped_grain_spin": "zeroed"},
 }
 
 
@@ -67,7 +67,7 @@ def main():
           f"median of {args.repeats})")
     print("|---|---|---|")
     for name, ms in per_tu.items():
-        print(f"| {name} | {ms:.0f} | {ms / per_tu['as built']:.2f} |")
+        print(f"| {name} | {ms:.0f} | {ms / per_tu['as_built']:.2f} |")
 
 
 if __name__ == "__main__":

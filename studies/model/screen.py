@@ -6,8 +6,9 @@ statistics (stickslip windows) over the same window for the candidates and the r
     studies/model/screen.py SCREEN.json CAMPAIGN_DIR [--lanes N] [--dry-run]
 
 Continuations land in CAMPAIGN_DIR/screen/NAME/CANDIDATE_sSEED.h5 (written whole by
-`stickslip run`, so a stopped screen resumes by running only what is missing); the table goes
-to stdout. Nothing here computes a statistic: the windows come from `stickslip windows`.
+`stickslip run`, so a stopped screen resumes by running only what is missing), beside
+as_built_sSEED.h5, a link to the reference; the windows go to stdout as CSV (screen_table.py
+makes the ranking table of them). Nothing here computes a statistic: the windows come from `stickslip windows`.
 """
 import argparse
 import concurrent.futures
@@ -71,10 +72,14 @@ def main():
     out_dir = os.path.join(args.campaign_dir, "screen", screen["name"])
     os.makedirs(out_dir, exist_ok=True)
 
-    tasks, references, missing = [], [], []
+    tasks, missing = [], []
     for job_id, seed in planned_jobs(base_path):
         state = os.path.join(runs_dir, f"{job_id}.state-{start}.h5")
-        references.append(reference(runs_dir, job_id, end))
+        # The reference under the name a candidate would have: as_built_sSEED.h5.
+        link = os.path.join(out_dir, f"as_built_s{seed}.h5")
+        if os.path.lexists(link):
+            os.remove(link)
+        os.symlink(os.path.abspath(reference(runs_dir, job_id, end)), link)
         if not os.path.exists(state):
             missing.append(state)
         for name, changes in screen["candidates"].items():
@@ -105,8 +110,8 @@ def main():
 
     # One window over the continuation's span, for every candidate and the reference.
     revolution = start / STEPS_PER_REVOLUTION
-    files = [r for r in references if os.path.exists(r)] + sorted(
-        os.path.join(out_dir, f) for f in os.listdir(out_dir) if f.endswith(".h5"))
+    files = sorted(os.path.join(out_dir, f) for f in os.listdir(out_dir)
+                   if f.endswith(".h5") and os.path.exists(os.path.join(out_dir, f)))
     subprocess.run([BIN, "windows", *files, "--from", f"{revolution:.6f}", "--window", str(screen["revolutions"]),
                     "--csv"], check=True)
 
