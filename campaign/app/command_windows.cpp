@@ -73,7 +73,7 @@ double TrackFraction(const Snapshots& s, double dt, double begin, double end, do
 }  // namespace
 
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
-                   double velocity_frame_interval, bool csv) {
+                   const nlohmann::json& changes, bool csv) {
   const double orbit = CellDef{}.intruder_orbit_radius;
   const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
                         : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
@@ -83,8 +83,6 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
                     "mode / drive | mean F (m g) | creep (rad/tu) | track fraction |\n"
                     "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : paths) {
-    nlohmann::json changes = nlohmann::json::object();
-    if (velocity_frame_interval > 0.0) changes["velocity_frame_interval"] = velocity_frame_interval;
     const AnalysisDef def = ReanalysisSettings(path, changes);
     for (const RunSeries& run : ReadRuns(path)) {
       const Series& s = run.series;

@@ -14,9 +14,10 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
 int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes);
 // Each run's statistics window by window of `window` drive revolutions, as a table on stdout.
 // The first window starts at `first_revolution`.
-// velocity_frame_interval > 0: the camera velocity (AnalysisDef), else the file's own setting.
+// `changes`: the analysis keys given on the command line (as AnalyzeCommand's); the rest are the
+// file's own.
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
-                   double velocity_frame_interval, bool csv);
+                   const nlohmann::json& changes, bool csv);
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;

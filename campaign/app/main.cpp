@@ -25,6 +25,23 @@ nlohmann::json GivenAnalysisKeys(const CLI::App& analyze, const ss::AnalysisDef&
   return given;
 }
 
+// The analysis settings as options, each named after its key in a sweep's analysis block.
+void AddAnalysisOptions(CLI::App* app, ss::AnalysisDef& def) {
+  app->add_option("--velocity-frame-interval", def.velocity_frame_interval,
+                      "velocity from the intruder's angle at camera frames this many time units apart (0.55368: the "
+                      "paper's 0.02 s); 0 = the recorded omega")->capture_default_str();
+  app->add_option("--omega-threshold", def.omega_threshold, "stick threshold, rad per time unit")->capture_default_str();
+  app->add_option("--min-stick-duration", def.min_stick_duration, "time units")->capture_default_str();
+  app->add_option("--skip-revolutions", def.skip_revolutions, "transient excluded, drive revolutions")->capture_default_str();
+  app->add_option("--velocity-bins", def.velocity_bins)->capture_default_str();
+  app->add_option("--velocity-min", def.velocity_min)->capture_default_str();
+  app->add_option("--velocity-max", def.velocity_max)->capture_default_str();
+  app->add_option("--force-bins", def.force_bins)->capture_default_str();
+  app->add_option("--force-min", def.force_min)->capture_default_str();
+  app->add_option("--force-max", def.force_max)->capture_default_str();
+  app->add_option("--min-sticks,--min-sticks-for-statistics", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
+}
+
 // CLI11's PositiveNumber reports its range as 0 to DBL_MAX, all 309 digits of it.
 const CLI::Validator kPositive(
     [](std::string& text) {
@@ -56,19 +73,7 @@ int main(int argc, char** argv) {
   CLI::App* analyze = app.add_subcommand("analyze", "Recompute every run's analysis in a file");
   analyze->add_option("file", analyze_path, "run file or archive")->required()->check(CLI::ExistingFile);
   analyze->add_option("-o,--output", analyze_out, "write the re-analysed file here (required for an archive)");
-  analyze->add_option("--velocity-frame-interval", def.velocity_frame_interval,
-                      "velocity from the intruder's angle at camera frames this many time units apart (0.55368: the "
-                      "paper's 0.02 s); 0 = the recorded omega")->capture_default_str();
-  analyze->add_option("--omega-threshold", def.omega_threshold, "stick threshold, rad per time unit")->capture_default_str();
-  analyze->add_option("--min-stick-duration", def.min_stick_duration, "time units")->capture_default_str();
-  analyze->add_option("--skip-revolutions", def.skip_revolutions, "transient excluded, drive revolutions")->capture_default_str();
-  analyze->add_option("--velocity-bins", def.velocity_bins)->capture_default_str();
-  analyze->add_option("--velocity-min", def.velocity_min)->capture_default_str();
-  analyze->add_option("--velocity-max", def.velocity_max)->capture_default_str();
-  analyze->add_option("--force-bins", def.force_bins)->capture_default_str();
-  analyze->add_option("--force-min", def.force_min)->capture_default_str();
-  analyze->add_option("--force-max", def.force_max)->capture_default_str();
-  analyze->add_option("--min-sticks,--min-sticks-for-statistics", def.min_sticks_for_statistics, "fewer sticks are flagged")->capture_default_str();
+  AddAnalysisOptions(analyze, def);
 
   ss::BenchOptions b;
   CLI::App* bench = app.add_subcommand("bench", "Time the product's loop against a bare Box2D loop");
@@ -84,7 +89,8 @@ int main(int argc, char** argv) {
                     "as its campaign run would have it")->check(CLI::ExistingFile);
 
   std::vector<std::string> windows_paths;
-  double window = 0.5, window_from = 0.0, window_frames = 0.0;
+  double window = 0.5, window_from = 0.0;
+  ss::AnalysisDef window_def;
   bool windows_csv = false;
   CLI::App* windows = app.add_subcommand("windows", "Each run's statistics window by window of drive revolutions: "
                                                     "the stuck fraction, velocity mode, creep and how full the intruder's track is");
@@ -92,9 +98,7 @@ int main(int argc, char** argv) {
   windows->add_option("--window", window, "drive revolutions per window")->capture_default_str()->check(kPositive);
   windows->add_option("--from", window_from, "drive revolution where the first window starts (earlier samples left out)")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
-  windows->add_option("--velocity-frame-interval", window_frames,
-                      "time units between camera frames: the velocity from the angle's differences (0: the file's own)")
-      ->check(CLI::NonNegativeNumber);
+  AddAnalysisOptions(windows, window_def);  // as analyze's: the rest keep the file's own settings
   windows->add_flag("--csv", windows_csv, "comma-separated values instead of a Markdown table");
 
   ss::CampaignOptions c;
@@ -123,7 +127,7 @@ int main(int argc, char** argv) {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite, from_path);
     if (*analyze) return ss::AnalyzeCommand(analyze_path, analyze_out, GivenAnalysisKeys(*analyze, def));
     if (*bench) return ss::BenchCommand(b);
-    if (*windows) return ss::WindowsCommand(windows_paths, window, window_from, window_frames, windows_csv);
+    if (*windows) return ss::WindowsCommand(windows_paths, window, window_from, GivenAnalysisKeys(*windows, window_def), windows_csv);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
   } catch (const ss::StorageError& e) {
