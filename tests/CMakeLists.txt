@@ -100,3 +100,10 @@ foreach(part core analysis spec store exec app)
   stickslip_fence(${part} hdf5)
   stickslip_fence(${part} mpi)
 endforeach()
+
+# Several hosts on one machine: network namespaces on a bridge of the test's own, with hostnames
+# of their own (as root; skipped, saying why, where they cannot be made). An mpirun campaign
+# across two hosts equal to a one-host one; a host lost, the master's and a worker's; resumed.
+add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(multi_host PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 4 SKIP_RETURN_CODE 77
+                     LABELS "slow;mpi")
