@@ -107,3 +107,8 @@ endforeach()
 add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(multi_host PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 4 SKIP_RETURN_CODE 77
                      LABELS "slow;mpi")
+# Slurm over two nodes of those hosts (slurmctld on one, a slurmd on each of two others):
+# sbatch --nodes 2 cut by its time limit, requeued, resumed on both nodes.
+add_test(NAME slurm_two_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_two_node_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(slurm_two_node PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 2 SKIP_RETURN_CODE 77
+                     LABELS "slow;mpi")
