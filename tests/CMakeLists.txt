@@ -112,3 +112,10 @@ set_tests_properties(multi_host PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSOR
 add_test(NAME slurm_two_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_two_node_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(slurm_two_node PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 2 SKIP_RETURN_CODE 77
                      LABELS "slow;mpi")
+# What a cluster's file system needs: one lock through two mounts of a folder, HDF5's locking off,
+# and a file system without flock (a shim that makes flock() fail as Lustre without -o flock does).
+add_library(flock_unsupported MODULE flock_unsupported.cpp)
+add_test(NAME shared_fs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shared_fs_test.sh $<TARGET_FILE:stickslip>
+         $<TARGET_FILE:flock_unsupported>)
+set_tests_properties(shared_fs PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 SKIP_RETURN_CODE 77
+                     LABELS "slow;mpi")

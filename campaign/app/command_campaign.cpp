@@ -161,6 +161,7 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   RequireWritableFolder(DirectoryOf(archive_path));
   if (FileExists(store.directory())) RequireWritableFolder(store.directory());
   CampaignLock lock(archive_path + ".lock");
+  if (!lock.warning().empty()) Log(lock.warning());
   store.RemoveLeftovers();
   RemoveTemporariesOf(archive_path);
   std::vector<StoredRun> runs = store.StoredRuns();  // the one scan of the run files

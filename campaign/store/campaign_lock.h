@@ -10,14 +10,18 @@ namespace ss {
 
 class CampaignLock {
  public:
-  // Throws std::runtime_error when another process holds the lock.
+  // Throws std::runtime_error when another process holds the lock, or when the file system
+  // cannot lock and HDF5_USE_FILE_LOCKING is not FALSE (then it goes on unlocked; warning()).
   explicit CampaignLock(const std::string& path);
   ~CampaignLock();
   CampaignLock(const CampaignLock&) = delete;
   CampaignLock& operator=(const CampaignLock&) = delete;
+  // Why the campaign runs without the lock; empty when it holds it.
+  const std::string& warning() const { return warning_; }
 
  private:
   int fd_ = -1;
+  std::string warning_;
 };
 
 // Whether a campaign holds the lock at `path` now (false when there is no lock file).
