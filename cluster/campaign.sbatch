@@ -15,10 +15,11 @@
 # 30 s below the time limit: Slurm sends the signal at its first time-limit check (every 30 s)
 # within that span of the limit, and one sent before this script starts is lost.
 #
-# Several nodes: the archive, its ARCHIVE.h5.runs/ folder and the executable must be on a
-# filesystem every node sees; only rank 0 writes the archive, each rank writes its own run and
-# checkpoint files. If HDF5's file locking fails on that filesystem, export
-# HDF5_USE_FILE_LOCKING=FALSE (the campaign's own lock is an flock on ARCHIVE.h5.lock).
+# Several nodes (sbatch --nodes N --ntasks-per-node M): the archive, its ARCHIVE.h5.runs/ folder
+# (run files and checkpoints) and the executable must be on a filesystem every node sees; only
+# rank 0 writes the archive, each rank writes its own run and checkpoint files. Where that
+# filesystem cannot lock (flock fails; HDF5's locking fails with it), the campaign refuses,
+# naming the error; export HDF5_USE_FILE_LOCKING=FALSE to run it unlocked (README, "Several hosts").
 #
 #SBATCH --job-name=stickslip
 #SBATCH --requeue
@@ -51,6 +52,9 @@ if [[ $rc -eq 3 && -n ${SLURM_JOB_ID:-} ]]; then
   scontrol requeue "$SLURM_JOB_ID"
 elif [[ $rc -eq 4 ]]; then
   echo "stickslip: a file could not be written (a full disk?); not requeued: make room, then submit again to resume"
+elif [[ $rc -eq 205 ]]; then
+  # Open MPI lost a node's daemon ("ORTE has lost communication with a remote daemon").
+  echo "stickslip: Open MPI lost a node (its log above names it); not requeued: submit again to resume"
 elif [[ $rc -gt 128 ]]; then
   # Open MPI ended the job because a rank died. Not requeued, so that a rank that dies every
   # time (out of memory, say) cannot loop; a failed node is Slurm's own to requeue.

@@ -69,7 +69,7 @@ for lost in b a; do
   done
   ((seen)) || { fail "host $lost: never a stored run with every rank mid-job"; wait $pid; continue; }
   stored_before=$(stored "$dir/a.h5.runs")
-  victims=$(ps -o comm= -p "$(host_pids "$lost" | paste -sd,)" | sort | uniq -c | awk '{printf "%s%s x%s", NR > 1 ? ", " : "", $2, $1}')
+  victims=$(ps -o comm= -p "$(host_pids "$lost" | paste -sd,)" | sort | uniq -c | awk '{printf "%s%s x%s", (NR > 1 ? ", " : ""), $2, $1}')
   t0=$(date +%s.%N)
   kill_host "$lost"
   timeout 120 tail --pid=$pid -s 0.05 -f /dev/null || fail "host $lost: mpirun had not ended 120 s after the host was lost"
