@@ -22,6 +22,8 @@ here=$(cd "$(dirname "$0")" && pwd)
 source "$here/fault_test_helpers.sh"
 fault_test_setup "$1" shared_fs
 shim=${2:?usage: shared_fs_test.sh BIN FLOCK_SHIM.so}
+# One host: Open MPI's traffic on loopback and shared memory only.
+export OMPI_MCA_btl=self,vader OMPI_MCA_oob_tcp_if_include=lo
 errno_text() { /usr/bin/python3 -c "import errno, os, sys; print(os.strerror(getattr(errno, sys.argv[1])))" "$1"; }
 mounts=()  # innermost last
 at_exit() { local i; for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do umount "${mounts[i]}" 2>/dev/null; done; }
