@@ -16,11 +16,7 @@ source "$here/fault_test_helpers.sh"
 source "$here/netns_hosts.sh"
 fault_test_setup "${1:?usage: host_faults_by_hand.sh BIN silent|mpirun-host|slurm-node}" host_faults
 fault=${2:?usage: host_faults_by_hand.sh BIN silent|mpirun-host|slurm-node}
-at_exit() {
-  [[ -n ${SLURM_CONF:-} ]] && on_host c scancel --full --quiet -u root 2>/dev/null
-  [[ $fault == slurm-node ]] && "$src/cluster/local-slurm" stop "$root/slurm"
-  hosts_down
-}
+at_exit() { hosts_down; }
 hosts_up c a b
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 small_cell_sweep "$root/sweep.json" host-faults '"steps": 20000, "save_interval": 1000' \
@@ -56,8 +52,7 @@ case $fault in
     "$python" "$here/runs_per_host.py" "$root/a.h5"
     ;;
   slurm-node)
-    export LOCAL_SLURM_AGENT=$src/cluster/netns-agent
-    eval "$("$src/cluster/local-slurm" start "$root/slurm" c="$(host_ip c)" a="$(host_ip a)" b="$(host_ip b)")"
+    slurm_up "$root/slurm" || exit 1
     cd "$root"
     job=$(on_host c sbatch --parsable --nodes=2 --ntasks-per-node=2 --time=5 --output="$log" \
       --export=ALL,STICKSLIP_BIN="$bin" "$src/cluster/campaign.sbatch" "$root/sweep.json" "$root/a.h5")

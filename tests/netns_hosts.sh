@@ -8,7 +8,10 @@
 #   on_host a CMD...        # CMD on host a (its namespace, hostname a)
 #   host_pids a             # the pids of every process on host a
 #   kill_host a             # SIGKILL to every process of host a at once, as a power cut would
-#   hosts_down              # every process on the hosts killed, namespaces and bridge removed
+#   slurm_up DIR            # a Slurm on the hosts (cluster/local-slurm): slurmctld on the first,
+#                           # a slurmd on each other; exports SLURM_CONF
+#   hosts_down              # Slurm's jobs cancelled and its daemons stopped, every process on
+#                           # the hosts killed, namespaces and bridge removed
 #   OMPI_MCA_...            # exported: Open MPI launches by the agent, TCP on the subnet only
 #
 # Names carry this shell's pid, so a second test beside this one gets hosts of its own.
@@ -52,8 +55,21 @@ kill_host() {
   return 1
 }
 
+slurm_up() {
+  local h conf nodes=()
+  for h in "${netns_hosts[@]}"; do nodes+=("$h=$(host_ip "$h")"); done
+  netns_slurm=$1
+  conf=$(LOCAL_SLURM_AGENT=$netns_src/cluster/netns-agent "$netns_src/cluster/local-slurm" start "$1" "${nodes[@]}") || return 1
+  eval "$conf"
+}
+
 hosts_down() {
   local h
+  if [[ -n ${netns_slurm:-} ]]; then
+    [[ -n ${SLURM_CONF:-} ]] && on_host "${netns_hosts[0]}" scancel --full --quiet -u root 2>/dev/null
+    "$netns_src/cluster/local-slurm" stop "$netns_slurm"
+    netns_slurm=""
+  fi
   for h in "${netns_hosts[@]}"; do
     kill_host "$h" > /dev/null
     ip link del "ssv$netns_tag$h" 2>/dev/null

@@ -13,17 +13,10 @@ src=$(cd "$here/.." && pwd)
 source "$here/fault_test_helpers.sh"
 source "$here/netns_hosts.sh"
 fault_test_setup "$1" slurm_two_node
-at_exit() {
-  [[ -n ${SLURM_CONF:-} ]] && on_host c scancel --full --quiet -u root 2>/dev/null
-  "$src/cluster/local-slurm" stop "$root/slurm"
-  hosts_down
-}
+at_exit() { hosts_down; }
 hosts_up c a b
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export LOCAL_SLURM_AGENT=$src/cluster/netns-agent
-conf=$("$src/cluster/local-slurm" start "$root/slurm" c="$(host_ip c)" a="$(host_ip a)" b="$(host_ip b)") \
-  || { fail "the two-node Slurm did not start"; fault_test_end ""; }
-eval "$conf"
+slurm_up "$root/slurm" || { fail "the two-node Slurm did not start"; fault_test_end ""; }
 on_host c sinfo -N
 
 # The sweep of the one-node slurm test (8 jobs of ~21-37 s on 2 ranks: they outlast the signal).
