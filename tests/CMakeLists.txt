@@ -146,3 +146,22 @@ file(WRITE ${CMAKE_BINARY_DIR}/dependency_fence.json "{
 add_test(NAME dependency_fence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dependency_fence.py
          ${CMAKE_BINARY_DIR}/dependency_fence.json)
 set_tests_properties(dependency_fence PROPERTIES TIMEOUT 60 LABELS unit)
+
+# Several hosts on one machine: network namespaces on a bridge of the test's own, with hostnames
+# of their own (as root; skipped, saying why, where they cannot be made). An mpirun campaign
+# across two hosts equal to a one-host one; a host lost, the master's and a worker's; resumed.
+add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(multi_host PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 4 SKIP_RETURN_CODE 77
+                     LABELS "slow;mpi")
+# Slurm over two nodes of those hosts (slurmctld on one, a slurmd on each of two others):
+# sbatch --nodes 2 cut by its time limit, requeued, resumed on both nodes.
+add_test(NAME slurm_two_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_two_node_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(slurm_two_node PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 2 SKIP_RETURN_CODE 77
+                     LABELS "slow;mpi")
+# What a cluster's file system needs: one lock through two mounts of a folder, HDF5's locking off,
+# and a file system without flock (a shim that makes flock() fail as Lustre without -o flock does).
+add_library(flock_unsupported MODULE flock_unsupported.cpp)
+add_test(NAME shared_fs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shared_fs_test.sh $<TARGET_FILE:stickslip>
+         $<TARGET_FILE:flock_unsupported>)
+set_tests_properties(shared_fs PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 SKIP_RETURN_CODE 77
+                     LABELS "slow;mpi")
