@@ -56,11 +56,9 @@ set_tests_properties(figures method_chart movie validation claims slim PROPERTIE
 # (2 tasks). Timing-dependent, so they run alone.
 add_test(NAME campaign COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_test.sh $<TARGET_FILE:stickslip>)
 add_test(NAME campaign_kill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_kill_resume_test.sh $<TARGET_FILE:stickslip>)
-add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh $<TARGET_FILE:stickslip>)
-set_tests_properties(campaign campaign_kill_resume slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(campaign campaign_kill_resume PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 set_tests_properties(campaign PROPERTIES PROCESSORS 3 LABELS "integration;mpi")
 set_tests_properties(campaign_kill_resume PROPERTIES PROCESSORS 3 LABELS "slow;mpi")
-set_tests_properties(slurm PROPERTIES PROCESSORS 2 LABELS "slow;mpi")
 
 # Faults a long campaign meets (README, "When a campaign meets a fault"): a full disk on tiny tmpfs
 # mounts (as root; skipped, saying why, where mounting is not allowed) and a read-only folder.
@@ -154,9 +152,10 @@ add_test(NAME multi_host COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/multi_host_test.sh 
 set_tests_properties(multi_host PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 4 SKIP_RETURN_CODE 77
                      LABELS "slow;mpi")
 # Slurm over two nodes of those hosts (slurmctld on one, a slurmd on each of two others):
-# sbatch --nodes 2 cut by its time limit, requeued, resumed on both nodes.
-add_test(NAME slurm_two_node COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_two_node_test.sh $<TARGET_FILE:stickslip>)
-set_tests_properties(slurm_two_node PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 2 SKIP_RETURN_CODE 77
+# sbatch --nodes 2 cut by its time limit, requeued, resumed on both nodes; where the hosts cannot
+# be made, the one-node cluster of tests/slurm_test.sh instead (tests/slurm_cluster_test.sh).
+add_test(NAME slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_cluster_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(slurm PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE PROCESSORS 2 SKIP_RETURN_CODE 77
                      LABELS "slow;mpi")
 # What a cluster's file system needs: one lock through two mounts of a folder, HDF5's locking off,
 # and a file system without flock (a shim that makes flock() fail as Lustre without -o flock does).

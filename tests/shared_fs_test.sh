@@ -55,9 +55,17 @@ rc=0
 echo "    a second campaign through mount 2: exit $rc: $(grep -o 'another campaign.*' "$root/second.log")"
 ((rc == 1)) && grep -q "another campaign is running on this archive" "$root/second.log" \
   || fail "a second campaign through the other mount was not refused: $(tail -2 "$root/second.log")"
-"$bin" status "$root/view/a.h5" > "$root/status.log" 2>&1
+# With HDF5's locking off the reader may open the archive mid-write and fail (seen once in a
+# loaded full suite, its output empty); a read again a moment later is what a user does.
+for try in 1 2 3; do
+  "$bin" status "$root/view/a.h5" > "$root/status.log" 2>&1
+  grep -qE '^(running|not running)' "$root/status.log" && break
+  echo "    status through mount 2, try $try, said: $(tail -2 "$root/status.log")"
+  sleep 0.5
+done
 echo "    status through mount 2: $(grep -E '^(running|not running)' "$root/status.log")"
-grep -q "^running (a campaign holds its lock)" "$root/status.log" || fail "status through the other mount does not see the campaign running"
+grep -q "^running (a campaign holds its lock)" "$root/status.log" \
+  || fail "status through the other mount does not see the campaign running: $(tail -3 "$root/status.log")"
 wait $pid || fail "the campaign with HDF5's locking off failed: $(tail -3 "$root/first.log")"
 "${compare[@]}" --campaign "$root/ref.h5" "$root/view/a.h5" || fail "the archive read through mount 2 differs from the reference"
 
