@@ -1,4 +1,4 @@
-// stickslip windows FILE.h5... [--window R] [--from S] [--csv]: each run's statistics window by window of
+// stickslip windows FILE.h5... [--window R] [--from S] [analysis options] [--csv]: each run's statistics window by window of
 // drive revolutions, and how full the intruder's track is there (from its snapshots), to see
 // whether and when a steady state sets in. Reads run files, archives, and a running job's
 // checkpoint or a kept state (campaign --keep-states), which hold the series so far.
@@ -11,7 +11,6 @@
 #include "analysis/track_occupancy.h"
 #include "analysis/window_statistics.h"
 #include "campaign/app/commands.h"
-#include "campaign/app/log.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/store/checkpoint_file.h"
 #include "campaign/store/h5file.h"
@@ -23,9 +22,10 @@ namespace ss {
 
 namespace {
 
-// A run's series and snapshots, with the name it is listed under.
+// A run's series and snapshots, with the name it is listed under and its intruder's orbit.
 struct RunSeries {
   std::string name;
+  double orbit;  // d: the track is the annulus of the intruder's radius about it
   Series series;
   Snapshots snapshots;
 };
@@ -41,7 +41,9 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
     for (const std::string& id : all.Children()) {
       const h5::Group run = all.OpenGroup(id);
       if (!run.Has("series")) continue;  // a slim copy's run: nothing to window
-      runs.push_back({name + ":" + id, ReadSeriesGroup(run), run.Has("snapshots") ? ReadSnapshotsGroup(run) : Snapshots{}});
+      const JobDef job = JobFromJson(nlohmann::json::parse(run.GetAttrString("job_json")));
+      runs.push_back({name + ":" + id, job.cell.intruder_orbit_radius, ReadSeriesGroup(run),
+                      run.Has("snapshots") ? ReadSnapshotsGroup(run) : Snapshots{}});
     }
     return runs;
   }
@@ -51,8 +53,8 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
   std::string problem;
   auto state = ReadCheckpoint(path, job, &problem);
   if (!state) throw std::runtime_error(path + ": " + problem);
-  runs.push_back({name + ":" + JobId(job) + " to step " + std::to_string(state->world.step), std::move(state->series),
-                  std::move(state->snapshots)});
+  runs.push_back({name + ":" + JobId(job) + " to step " + std::to_string(state->world.step),
+                  job.cell.intruder_orbit_radius, std::move(state->series), std::move(state->snapshots)});
   return runs;
 }
 
@@ -74,7 +76,6 @@ double TrackFraction(const Snapshots& s, double dt, double begin, double end, do
 
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
                    const nlohmann::json& changes, bool csv) {
-  const double orbit = CellDef{}.intruder_orbit_radius;
   const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
                         : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
   std::printf(csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,velocity_mode,"
@@ -91,7 +92,7 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
       for (const WindowStatistics& w :
            StatisticsByWindow(s.time, s.theta_drive, s.theta_intruder, s.omega_intruder, s.spring_force, def, window,
                               first_revolution)) {
-        const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, orbit);
+        const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, run.orbit);
         std::printf(row, run.name.c_str(), w.revolution_begin, w.revolution_end, w.samples, w.n_sticks,
                     w.stuck_fraction, w.slack_stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force,
                     w.creep_velocity, track);
