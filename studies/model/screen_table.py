@@ -5,7 +5,9 @@ same window, and the paired deviation with its 90% interval in the noise floor o
 built at the point (its seed-to-seed spread: the validation's 4 runs there,
 analysis/results/validation/validation_runs.csv, setting vi5).
 
-    studies/model/screen_table.py SCREEN.csv [--cost COST.md]
+    studies/model/screen_table.py SCREEN.csv [--point POINT] [--cost COST.md]
+
+POINT names the validation's point whose floors apply, as its CSV writes it (default: phi 0.648).
 """
 import argparse
 import csv
@@ -20,16 +22,16 @@ sys.path.insert(0, os.path.join(TOP, "analysis"))
 from stickslip_plots.stats.paired import noise_floor  # noqa: E402
 from stickslip_plots.validation.equivalence import paired_scalar  # noqa: E402
 
-POINT = "phi 0.648, mu_d_pb 0.36, mu_s_pb 1"
+POINTS = ["phi 0.648, mu_d_pb 0.36, mu_s_pb 1", "phi 0.7724, mu_d_pb 0.05, mu_s_pb 1", "phi 0.7724, mu_d_pb 0.36, mu_s_pb 1"]
 # (the windows' column, the validation's column, how to print a value)
 STATISTICS = [("stuck_fraction", "stuck_fraction", "{:.3f}"), ("creep_velocity", "creep_velocity", "{:.2e}"),
               ("mean_force", "mean_force", "{:.1f}")]
 REFERENCE = "as_built"
 
 
-def floors():
+def floors(point):
     rows = [r for r in csv.DictReader(open(os.path.join(TOP, "analysis/results/validation/validation_runs.csv")))
-            if r["point"] == POINT and r["setting"] == "vi5"]
+            if r["point"] == point and r["setting"] == "vi5"]
     return {w: noise_floor({int(r["seed"]): float(r[v]) for r in rows})[1] for w, v, _ in STATISTICS}
 
 
@@ -48,6 +50,7 @@ def screen_windows(path):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("screen_csv")
+    p.add_argument("--point", choices=POINTS, default=POINTS[0])
     p.add_argument("--cost", help="cost.py's table (ms of CPU per time unit)")
     args = p.parse_args()
     by, begin, end = screen_windows(args.screen_csv)
@@ -57,7 +60,7 @@ def main():
             m = re.match(r"\| ([^|]+) \| (\d+) \| ([\d.]+) \|", line)
             if m:
                 cost[m.group(1).strip()] = m.group(3)
-    floor = floors()
+    floor = floors(args.point)
     ref = {w: {s: float(r[w]) for s, r in by[REFERENCE].items()} for w, _, _ in STATISTICS}
     seeds = sorted(by[REFERENCE])
     print(f"Window: revolutions {begin:.3f}-{end:.3f}; packings (seeds) {seeds}; noise floors (the model as "
