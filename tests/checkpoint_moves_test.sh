@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A checkpoint outlives its campaign folder: copied alone into a new folder (no archive, no
 # sweep.json, no other run), the same sweep resumes the job from it, and the run ends bit for
-# bit like one never stopped. analysis/results/validation/rebuild.sh keeps long runs'
+# bit like one never stopped. studies/validation/rebuild.sh keeps long runs'
 # checkpoints in the repository this way, for a campaign folder that goes with its machine.
 #
 #   tests/checkpoint_moves_test.sh BUILD/stickslip

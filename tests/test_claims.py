@@ -227,7 +227,7 @@ def test_claims_takes_the_spread_from_json_and_refuses_a_bad_one(tmp_path):
 
 def test_the_committed_spread_is_readable():
     from stickslip_plots.claims.cli import read_spread
-    spread = read_spread(os.path.join(ROOT, "analysis/results/validation/packing_spread.json"))
+    spread = read_spread(os.path.join(ROOT, "studies/validation/packing_spread.json"))
     assert spread["mean_force"] == 0.53 and set(spread) == {"mean_force", "force_p10", "force_p90", "creep_velocity",
                                                              "waiting_time", "stuck_fraction"}
 

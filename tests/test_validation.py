@@ -25,7 +25,7 @@ from stickslip_plots.validation.equivalence import (MIN_SEEDS, Deviation, paired
                                                    pooled_pdf_distance, t95)
 
 EDGES = np.linspace(0.0, 1.0, 11)
-REBUILD = os.path.join(ROOT, "analysis/results/validation/rebuild.sh")
+REBUILD = os.path.join(ROOT, "studies/validation/rebuild.sh")
 
 
 def pdf(weights):
@@ -433,7 +433,7 @@ def test_rebuild_keeps_unfinished_jobs_checkpoints_and_resumes_a_lost_folder_fro
     assert not kept.exists()
 
 
-JAM_SWAP = os.path.join(ROOT, "analysis/results/validation/jam_swap/rebuild.sh")
+JAM_SWAP = os.path.join(ROOT, "studies/validation/jam_swap/rebuild.sh")
 JAM_SWAP_RUNS = ("7cae88103c1f2b1e", "325c90dbe66ce3cf", "8a91e255a8d8ee90", "8b1ff6b82a162a59", "a82a000264e2937c")
 
 
@@ -492,7 +492,7 @@ def test_jam_swap_makes_each_state_once_goes_on_from_a_kept_one_and_keeps_its_ta
 
 
 def jam_swap_module():
-    spec = importlib.util.spec_from_file_location("jam_swap", os.path.join(ROOT, "analysis/results/validation/jam_swap/jam_swap.py"))
+    spec = importlib.util.spec_from_file_location("jam_swap", os.path.join(ROOT, "studies/validation/jam_swap/jam_swap.py"))
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module

@@ -3,7 +3,7 @@
 `stickslip windows`): per candidate, each packing's value beside the model as built over the
 same window, and the paired deviation with its 90% interval in the noise floor of the model as
 built at the point (its seed-to-seed spread: the validation's 4 runs there,
-analysis/results/validation/validation_runs.csv, setting vi5).
+studies/validation/validation_runs.csv, setting vi5).
 
     studies/model/screen_table.py SCREEN.csv [--cost COST.md]
 """
@@ -28,7 +28,7 @@ REFERENCE = "as_built"
 
 
 def floors():
-    rows = [r for r in csv.DictReader(open(os.path.join(TOP, "analysis/results/validation/validation_runs.csv")))
+    rows = [r for r in csv.DictReader(open(os.path.join(TOP, "studies/validation/validation_runs.csv")))
             if r["point"] == POINT and r["setting"] == "vi5"]
     return {w: noise_floor({int(r["seed"]): float(r[v]) for r in rows})[1] for w, v, _ in STATISTICS}
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The stuck fraction and the share of samples near the drive speed, half revolution by half
 revolution, per run of a campaign archive (the full archive: its slim copy has no time series).
-  analysis/results/paper_reduced/stuck_by_half_revolution.py ../campaigns/mu_d_reduced.h5
+  studies/paper_reduced/stuck_by_half_revolution.py ../campaigns/mu_d_reduced.h5
 Stuck: the share of samples with |omega| below the run's own stick threshold (its analysis'
 omega_threshold, 0.04 rad/s in lab units), a little above the analysis' stuck fraction, which
 counts only the time in sticks that last its min_stick_duration; near the drive: within half the
@@ -15,7 +15,7 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "analysis"))
 from stickslip_plots.read.series import runs_with_series, without_series_note  # noqa: E402
 
 

@@ -7,12 +7,12 @@
 #  - the reference's seed 3 at t = 600, in a stick it leaves at t = 690: under 5 and 10.
 # Then the study that decides between them: the default's 4 runs at the save points t = 500 and
 # 1000 (chosen by time alone), each continued under 100 iterations: which lets go first.
-#   analysis/results/validation/jam_swap/rebuild.sh [CAMPAIGN_DIR]
+#   studies/validation/jam_swap/rebuild.sh [CAMPAIGN_DIR]
 # About 40 core-minutes for the two swaps (40 more to make the reference's state if it is not
 # kept in runs/), and 3.6 core-hours for the study: two lanes, each a swap and half the study.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-top=$(cd "$here/../../../.." && pwd)
+top=$(cd "$here/../../.." && pwd)
 bin=${STICKSLIP_BIN:-$top/build/stickslip}
 campaigns=${1:-$top/../campaigns}
 dir=$campaigns/jam_swap
@@ -68,7 +68,7 @@ wait "$second"
 {
   echo "# Jams and sticks, continued under other solvers"
   echo
-  echo "Made by \`analysis/results/validation/jam_swap/rebuild.sh ../campaigns\`. Over the 300 time units after the state: the fraction of samples below the stick threshold, how far the intruder advanced, the largest spring force, and when it first advanced more than 0.05 rad (released)."
+  echo "Made by \`studies/validation/jam_swap/rebuild.sh ../campaigns\`. Over the 300 time units after the state: the fraction of samples below the stick threshold, how far the intruder advanced, the largest spring force, and when it first advanced more than 0.05 rad (released)."
   echo
   /usr/bin/python3 "$here/jam_swap.py" swap "The default's jam (seed 4), from t = 1200" "$runs/8b1ff6b82a162a59.h5" \
     "$dir"/default_s4_t1200_vi{5,10,100}.h5

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Rebuilds analysis/results/paper_reduced from nothing: the paper's reduced sweeps as campaigns
+# Rebuilds studies/paper_reduced from nothing: the paper's reduced sweeps as campaigns
 # (resumable: the same command goes on where it stopped), then each one's figures and point
 # table, in simulation units and in the experiment's.
-#   analysis/results/paper_reduced/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
-#   analysis/results/paper_reduced/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
+#   studies/paper_reduced/rebuild.sh [CAMPAIGN_DIR [RANKS]]     run, then draw
+#   studies/paper_reduced/rebuild.sh --draw-only [CAMPAIGN_DIR]  draw what is stored
 set -euo pipefail
-top=$(cd "$(dirname "$0")/../../.." && pwd)
+top=$(cd "$(dirname "$0")/../.." && pwd)
 draw_only=false
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
 dir=${1:-$top/../campaigns}
@@ -14,7 +14,7 @@ ranks=${2:-$(nproc)}
 # bases at phi 0.7724, which three later sweeps reuse; seeds 2 and 3 at mu_d_pb 0.02 and 0.05
 # (added 2026-12-20, for claim 13) run first when it resumes.
 sweeps=(mu_d_reduced phi_frictional_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
-results=$top/analysis/results/paper_reduced
+results=$top/studies/paper_reduced
 # Each sweep's slim copy (analysis/slim: the archive without its time series) is committed
 # here, so the claims can be rebuilt when the campaign folder is gone.
 slim=$results/archives
@@ -62,7 +62,7 @@ for s in "${sweeps[@]}"; do
 done
 # Without the validation's archive (lost with the campaign folder on 2026-12-20), the spread it
 # gave, as committed.
-validation=(--spread "$top/analysis/results/validation/packing_spread.json")
+validation=(--spread "$top/studies/validation/packing_spread.json")
 [[ -f $dir/validation.h5 ]] && validation=(--validation "$dir/validation.h5")
 if ((${#archives[@]})); then
   "$top/analysis/claims" "${archives[@]}" -o "$results" "${validation[@]}"

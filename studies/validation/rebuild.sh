@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Rebuilds analysis/results/validation from nothing: sweeps/validation.json as campaigns
+# Rebuilds studies/validation from nothing: sweeps/validation.json as campaigns
 # (resumable: the same command goes on where it stopped), stage by stage, then the table and
 # figure from every stage's archive read as one.
-#   analysis/results/validation/rebuild.sh [CAMPAIGN_DIR [RANKS [LANES]]]   run, then draw
-#   analysis/results/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]        draw what is stored
+#   studies/validation/rebuild.sh [CAMPAIGN_DIR [RANKS [LANES]]]   run, then draw
+#   studies/validation/rebuild.sh --draw-only [CAMPAIGN_DIR]        draw what is stored
 # LANES (default 1) runs that many of stage 2's archives at once, each on RANKS / LANES ranks. A
 # stage's reference takes about 60% of its core-time, so a stage on 2 ranks leaves one idle for
 # its last hour; 2 lanes of 1 rank each keep both busy. Stage 1's archive (40 jobs) runs after
@@ -29,7 +29,7 @@ set -euo pipefail
 # Read whole before anything runs: bash reads a script as it goes, and this one runs for hours,
 # so an edit meanwhile would have it run whatever then stands at its place in the file.
 {
-top=$(cd "$(dirname "$0")/../../.." && pwd)
+top=$(cd "$(dirname "$0")/../.." && pwd)
 draw_only=false
 [[ ${1:-} == --draw-only ]] && { draw_only=true; shift; }
 dir=${1:-$top/../campaigns}
@@ -37,7 +37,7 @@ ranks=${2:-$(nproc)}
 lanes=${3:-1}
 [[ $lanes =~ ^[1-9][0-9]*$ ]] && ((ranks % lanes == 0)) \
   || { echo "rebuild: LANES ($lanes) must divide RANKS ($ranks)" >&2; exit 2; }
-results=${VALIDATION_RESULTS:-$top/analysis/results/validation}
+results=${VALIDATION_RESULTS:-$top/studies/validation}
 mkdir -p "$dir"
 # The stages, in the order they run: each line a stage's sweep (cut from the whole one, written
 # to $dir) and the archive it extends.

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How fast the grains come to rest after a slip, per run of a campaign archive or run file (the
 full archive: its slim copy has no time series).
-  analysis/results/paper_reduced/slip_ringdown.py ../campaigns/mu_d_reduced.h5
+  studies/paper_reduced/slip_ringdown.py ../campaigns/mu_d_reduced.h5
 Between two consecutive sticks of the run's analysis, the ring-down of the grains' kinetic energy
 (stickslip_plots/stats/slip_ringdown.py), set beside the gap between the sticks, the share of
 the gaps' samples with the intruder within half the drive speed of it, and 1/mu_d_pb, the time
@@ -14,7 +14,7 @@ import sys
 import h5py
 import numpy as np
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2]))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "analysis"))
 from stickslip_plots.read.series import runs_with_series, without_series_note  # noqa: E402
 from stickslip_plots.stats.slip_ringdown import slip_ringdowns  # noqa: E402
 
