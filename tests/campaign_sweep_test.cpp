@@ -6,6 +6,8 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
@@ -445,7 +447,21 @@ TEST(SweepCost, MeasuredOverEstimatedWeighsTheMeasuredJobsOnly) {
 
 // --- The shipped sweep files ----------------------------------------------------------------
 
-const std::string kSweepsDir = std::string(STICKSLIP_SOURCE_DIR) + "/sweeps";
+// The product's sweeps (the demo, the paper's full sweeps, the method sweep) and those of the
+// studies that run them (studies/*/sweeps; the model study's screens are not sweep files).
+const std::vector<std::string> kSweepDirs = {std::string(STICKSLIP_SOURCE_DIR) + "/sweeps",
+                                             std::string(STICKSLIP_SOURCE_DIR) + "/studies/paper_reduced/sweeps",
+                                             std::string(STICKSLIP_SOURCE_DIR) + "/studies/method_reduced/sweeps",
+                                             std::string(STICKSLIP_SOURCE_DIR) + "/studies/validation/sweeps",
+                                             std::string(STICKSLIP_SOURCE_DIR) + "/studies/implicit_screen/sweeps"};
+
+// The shipped sweep file NAME.json, in whichever of those folders holds it.
+std::string SweepFile(const std::string& name) {
+  for (const std::string& dir : kSweepDirs)
+    if (std::filesystem::exists(dir + "/" + name + ".json")) return dir + "/" + name + ".json";
+  ADD_FAILURE() << "no shipped sweep " << name << ".json";
+  return kSweepDirs.front() + "/" + name + ".json";
+}
 
 // Single-core seconds of a sweep, and the wall time on `cores` cores when each core takes the
 // longest job left (a bound good enough for "does it finish overnight").
@@ -460,24 +476,26 @@ double WallSeconds(const SweepDef& sweep, int cores) {
 
 TEST(SweepFiles, EveryShippedFileParses) {
   std::size_t sweeps = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kSweepsDir)) {
-    const std::string path = entry.path().string();
-    if (entry.path().extension() != ".json") continue;
-    SCOPED_TRACE(path);
-    // A single job for `stickslip run` may live here too; it is named *_job.json.
-    if (path.size() >= 9 && path.compare(path.size() - 9, 9, "_job.json") == 0) {
-      EXPECT_NO_THROW(ReadJobFile(path));
-      continue;
-    }
-    try {
-      const SweepDef def = ReadSweepFile(path);
-      EXPECT_EQ(def.name + ".json", entry.path().filename().string()) << "name the file after the sweep";
-      ++sweeps;
-    } catch (const SweepError& e) {
-      ADD_FAILURE() << e.what();
+  for (const std::string& dir : kSweepDirs) {
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      const std::string path = entry.path().string();
+      if (entry.path().extension() != ".json") continue;
+      SCOPED_TRACE(path);
+      // A single job for `stickslip run` may live here too; it is named *_job.json.
+      if (path.size() >= 9 && path.compare(path.size() - 9, 9, "_job.json") == 0) {
+        EXPECT_NO_THROW(ReadJobFile(path));
+        continue;
+      }
+      try {
+        const SweepDef def = ReadSweepFile(path);
+        EXPECT_EQ(def.name + ".json", entry.path().filename().string()) << "name the file after the sweep";
+        ++sweeps;
+      } catch (const SweepError& e) {
+        ADD_FAILURE() << e.what();
+      }
     }
   }
-  EXPECT_GE(sweeps, 9u);
+  EXPECT_GE(sweeps, 14u);
 }
 
 TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
@@ -493,7 +511,7 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
       {"validation", (10 + 5 + 5) * 4}, {"implicit_screen", 32}};
   for (const auto& [name, count] : jobs) {
     SCOPED_TRACE(name);
-    const SweepDef def = ReadSweepFile(kSweepsDir + "/" + name + ".json");
+    const SweepDef def = ReadSweepFile(SweepFile(name));
     EXPECT_EQ(def.jobs.size(), count);
   }
 }
@@ -504,7 +522,7 @@ TEST(SweepFiles, MethodSweepsPinTheReferenceToThePapersMethod) {
   for (const char* name : {"method", "method_reduced"}) {
     SCOPED_TRACE(name);
     std::map<double, int> reference_runs;
-    for (const JobDef& job : ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json").jobs) {
+    for (const JobDef& job : ReadSweepFile(SweepFile(name)).jobs) {
       const MethodDef& m = job.method;
       if (m.dt == 0.001 && m.velocity_iterations == 100 && m.position_iterations == 100 &&
           m.intruder_hold == IntruderHold::kJoint && !m.sleeping && m.restitution_threshold == 0.0)
@@ -519,13 +537,13 @@ TEST(SweepFiles, MethodSweepsPinTheReferenceToThePapersMethod) {
 TEST(SweepFiles, ReducedSweepsFinishOvernightOnFourCores) {
   for (const char* name : {"phi_frictional_reduced", "phi_frictionless_reduced", "mu_d_reduced", "mu_s_reduced"}) {
     SCOPED_TRACE(name);
-    const SweepDef def = ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json");
+    const SweepDef def = ReadSweepFile(SweepFile(name));
     EXPECT_LT(WallSeconds(def, 4), 10 * 3600.0);
   }
 }
 
 TEST(SweepFiles, DemoTakesAFewMinutesOnTwoCores) {
-  const SweepDef demo = ReadSweepFile(kSweepsDir + "/demo.json");
+  const SweepDef demo = ReadSweepFile(SweepFile("demo"));
   EXPECT_LT(WallSeconds(demo, 2), 180.0);
   EXPECT_LT(demo.analysis.skip_revolutions, 0.1);  // the demo is far shorter than a revolution
 }
@@ -537,7 +555,7 @@ TEST(SweepFiles, DemoTakesAFewMinutesOnTwoCores) {
 TEST(SweepFiles, ValidationPairsEverySettingWithTheReference) {
   std::map<std::pair<double, double>, std::map<std::string, std::set<std::uint64_t>>> seeds;
   int references = 0;
-  for (const JobDef& job : ReadSweepFile(kSweepsDir + "/validation.json").jobs) {
+  for (const JobDef& job : ReadSweepFile(SweepFile("validation")).jobs) {
     const MethodDef& m = job.method;
     const bool reference = m.dt == 0.001 && m.velocity_iterations == 100 && m.position_iterations == 100 &&
                            m.basal_friction == BasalFrictionModel::kPaper && m.intruder_hold == IntruderHold::kJoint &&
@@ -564,11 +582,11 @@ TEST(SweepFiles, ValidationPairsEverySettingWithTheReference) {
 // named variant.
 TEST(SweepFiles, FrictionlessBaseIsThePapers) {
   for (const char* name : {"phi_frictionless", "phi_frictionless_reduced"})
-    for (const JobDef& job : ReadSweepFile(kSweepsDir + "/" + std::string(name) + ".json").jobs) {
+    for (const JobDef& job : ReadSweepFile(SweepFile(name)).jobs) {
       EXPECT_EQ(job.mu_d_pb, 0.0);
       EXPECT_EQ(job.mu_s_pb, 1.0);
     }
-  for (const JobDef& job : ReadSweepFile(kSweepsDir + "/phi_frictionless_mu_s0.json").jobs) {
+  for (const JobDef& job : ReadSweepFile(SweepFile("phi_frictionless_mu_s0")).jobs) {
     EXPECT_EQ(job.mu_d_pb, 0.0);
     EXPECT_EQ(job.mu_s_pb, 0.0);
   }
@@ -584,7 +602,7 @@ TEST(SweepFiles, ThePapersSweepsPinEveryMethodSetting) {
   for (const char* name : {"phi_frictional", "phi_frictional_reduced", "phi_frictionless", "phi_frictionless_reduced",
                            "phi_frictionless_mu_s0", "mu_d", "mu_d_reduced", "mu_s", "mu_s_reduced"}) {
     SCOPED_TRACE(name);
-    std::ifstream in(kSweepsDir + "/" + name + ".json");
+    std::ifstream in(SweepFile(name));
     const nlohmann::json sweep = nlohmann::json::parse(in);
     for (const std::string& key : method_keys) EXPECT_TRUE(sweep["defaults"].contains(key)) << key;
   }

@@ -25,7 +25,7 @@ if ! $draw_only; then
   done_before=()
   for s in "${sweeps[@]}"; do
     # Done means every job of the sweep as it is now (it may have grown since its slim copy).
-    if [[ ! -e $dir/$s.h5.runs ]] && "${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$top/sweeps/$s.json" \
+    if [[ ! -e $dir/$s.h5.runs ]] && "${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$results/sweeps/$s.json" \
          -o "$dir/$s.h5" --dry-run | grep -oE '^[0-9a-f]{16} ' \
          | "$top/analysis/slim" --all-done "$slim/$s.h5" --jobs - 2> /dev/null; then
       echo "rebuild: $s: every job is done in $slim/$s.h5 and $dir holds none of it: not run again" \
@@ -36,7 +36,7 @@ if ! $draw_only; then
     # again; they come without their series (stickslip campaign --reuse).
     from_slim=()
     [[ -f $slim/$s.h5 ]] && from_slim=(--reuse "$slim/$s.h5")
-    "$top/cluster/run-campaign" "$top/sweeps/$s.json" "$dir/$s.h5" "$ranks" "${done_before[@]}" "${from_slim[@]}"
+    "$top/cluster/run-campaign" "$results/sweeps/$s.json" "$dir/$s.h5" "$ranks" "${done_before[@]}" "${from_slim[@]}"
     done_before+=(--reuse "$dir/$s.h5")
   done
 fi

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Rebuilds studies/validation from nothing: sweeps/validation.json as campaigns
+# Rebuilds studies/validation from nothing: studies/validation/sweeps/validation.json as campaigns
 # (resumable: the same command goes on where it stopped), stage by stage, then the table and
 # figure from every stage's archive read as one.
 #   studies/validation/rebuild.sh [CAMPAIGN_DIR [RANKS [LANES]]]   run, then draw
@@ -41,7 +41,7 @@ results=${VALIDATION_RESULTS:-$top/studies/validation}
 mkdir -p "$dir"
 # The stages, in the order they run: each line a stage's sweep (cut from the whole one, written
 # to $dir) and the archive it extends.
-mapfile -t stages < <(python3 - "$top/sweeps/validation.json" "$dir" <<'PY'
+mapfile -t stages < <(python3 - "$top/studies/validation/sweeps/validation.json" "$dir" <<'PY'
 import json, sys
 whole = json.load(open(sys.argv[1]))
 
@@ -66,7 +66,7 @@ cut(0.7724, 0.36, [1, 2], "validation_stage1a", "validation", "Stage 1a of the v
 cut(0.7724, 0.36, [1, 2, 3, 4], "validation_stage1", "validation", "Stage 1 of the validation: its stick-slip point only.")
 PY
 )
-((${#stages[@]})) || { echo "rebuild: no stages cut from $top/sweeps/validation.json" >&2; exit 1; }
+((${#stages[@]})) || { echo "rebuild: no stages cut from $top/studies/validation/sweeps/validation.json" >&2; exit 1; }
 archives=$(printf '%s\n' "${stages[@]}" | cut -d' ' -f2 | awk '!seen[$0]++')
 # Keeps the checkpoints of each archive's unfinished jobs in $results/checkpoints/<archive>/, in
 # place of those kept before; an archive with no run files here keeps what it had.

@@ -1,2 +1,2 @@
 """The validation of a method against the reference: deviations with their uncertainty and an
-equivalence verdict (stickslip-validation; sweeps/validation.json)."""
+equivalence verdict (stickslip-validation; studies/validation/sweeps/validation.json)."""

@@ -1,6 +1,6 @@
 """stickslip-validation ARCHIVE.h5 [ARCHIVE.h5 ...] -o OUTDIR [--margin M]
 
-The validation of methods against the reference (sweeps/validation.json), from a campaign's
+The validation of methods against the reference (studies/validation/sweeps/validation.json), from a campaign's
 archive, or from the archives of its stages read as one: per point and setting, each statistic's
 paired deviation in noise floors with its 90% interval, and an equivalence verdict
 (stickslip_plots/validation/equivalence.py defines them).
