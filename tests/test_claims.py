@@ -1,16 +1,22 @@
-"""analysis/claims on synthetic phi sweeps whose answers are known: the paper's claims 2-10 hold by
+"""The paper-reduced study's claims (studies/paper_reduced/claims) on synthetic phi sweeps whose answers are known: the paper's claims 2-10 hold by
 construction, and a creep that grows with phi breaks claim 8 alone."""
 
 import os
 import re
+import sys
 
 import numpy as np
 import pytest
 
-from conftest import ROOT, launcher, run
+from conftest import ROOT, run
 from stickslip_fixtures import CONSTANTS, job, new_file, write_campaign, write_run
-from stickslip_plots.claims.points import read_sweeps, seed_error
-from stickslip_plots.claims.rules import evaluate, log_trend, velocity_mode, weighted_slope
+
+# The claim rules are the study's, not the package's: its folder holds the claims package.
+STUDY = os.path.join(ROOT, "studies", "paper_reduced")
+sys.path.insert(0, STUDY)
+CLAIMS = os.path.join(STUDY, "measure_claims")
+from claims.points import read_sweeps, seed_error  # noqa: E402
+from claims.rules import evaluate, log_trend, velocity_mode, weighted_slope  # noqa: E402
 
 DRIVE = CONSTANTS["drive_omega"]
 PHIS = [0.648, 0.6691, 0.6899, 0.7104, 0.7724]
@@ -158,18 +164,18 @@ def test_the_pdf_shapes_wait_for_a_low_phi(tmp_path):
 @pytest.mark.integration
 def test_claims_command_writes_the_table(tmp_path):
     paths = paper_like(tmp_path)
-    r = run([launcher("claims"), *paths, "-o", str(tmp_path / "out")])
+    r = run([CLAIMS, *paths, "-o", str(tmp_path / "out")])
     assert r.returncode == 0, r.stderr
     text = (tmp_path / "out" / "claims.md").read_text()
     assert re.search(r"\| 9 \| waiting-time ratio of the bases \| at phi 0.7724: frictionless / frictional waiting "
                      r"time 10 ± [0-9.]+ \(5 and 25 sticks\) \| \*\*reproduced\*\*", text)
-    r = run([launcher("claims"), str(tmp_path / "missing.h5"), "-o", str(tmp_path / "out")])
+    r = run([CLAIMS, str(tmp_path / "missing.h5"), "-o", str(tmp_path / "out")])
     assert r.returncode == 2
 
 
 @pytest.mark.integration
 def test_packing_spread_pools_the_reference_and_the_default_only(tmp_path):
-    from stickslip_plots.claims.points import packing_spread
+    from claims.points import packing_spread
     path = tmp_path / "validation.h5"
     method = dict(phi=0.7724, mu_d_pb=0.36, dt=0.001, basal_friction="paper", intruder_spin="fixed",
                   save_interval=100000)
@@ -205,7 +211,7 @@ def test_the_frictionless_base_takes_its_own_spread_where_it_has_seeds(tmp_path)
     assert lone.errors["mean_force"] == pytest.approx(np.sqrt(0.08 / 3) * 5)
     assert sweeps.points[(0.648, 0.36, 1.0)].errors["mean_force"] == pytest.approx(0.5 * 20)
     assert not read_sweeps([frictional, frictionless], validation).frictionless_spread
-    r = run([launcher("claims"), frictional, str(seeded), "-o", str(tmp_path / "out")])
+    r = run([CLAIMS, frictional, str(seeded), "-o", str(tmp_path / "out")])
     assert r.returncode == 0, r.stderr
     assert "(phi 0.7724, mu_s_pb 1, 4 seeds; relative: mean force 16%" in (tmp_path / "out" / "claims.md").read_text()
 
@@ -215,18 +221,18 @@ def test_claims_takes_the_spread_from_json_and_refuses_a_bad_one(tmp_path):
     paths = paper_like(tmp_path)
     good = tmp_path / "spread.json"
     good.write_text('{"spread": {"mean_force": 0.5, "stuck_fraction": 0.075}}')
-    r = run([launcher("claims"), *paths, "-o", str(tmp_path / "out"), "--spread", str(good)])
+    r = run([CLAIMS, *paths, "-o", str(tmp_path / "out"), "--spread", str(good)])
     assert r.returncode == 0, r.stderr
     assert "(relative: mean force 50%, stuck fraction 8%)" in (tmp_path / "out" / "claims.md").read_text()
     bad = tmp_path / "bad.json"
     bad.write_text('{"spread": {"mean_forse": 0.5}}')
-    r = run([launcher("claims"), *paths, "-o", str(tmp_path / "bad_out"), "--spread", str(bad)])
+    r = run([CLAIMS, *paths, "-o", str(tmp_path / "bad_out"), "--spread", str(bad)])
     assert r.returncode == 2 and "mean_forse" in r.stderr
     assert not (tmp_path / "bad_out").exists()
 
 
 def test_the_committed_spread_is_readable():
-    from stickslip_plots.claims.cli import read_spread
+    from claims.cli import read_spread
     spread = read_spread(os.path.join(ROOT, "studies/validation/packing_spread.json"))
     assert spread["mean_force"] == 0.53 and set(spread) == {"mean_force", "force_p10", "force_p90", "creep_velocity",
                                                              "waiting_time", "stuck_fraction"}

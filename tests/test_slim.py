@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from conftest import launcher, run
-from test_claims import paper_like
+from test_claims import CLAIMS, paper_like
 
 pytestmark = pytest.mark.integration
 
@@ -34,7 +34,7 @@ def test_slim_keeps_the_analysis_drops_the_series_and_gives_the_same_claims(tmp_
             assert dict(a.attrs) == dict(b.attrs)
             assert np.array_equal(a["force_pdf"][()], b["force_pdf"][()])
     for name, sources in (("full", paths), ("slim", slim)):
-        r = run([launcher("claims"), *sources, "-o", str(tmp_path / name)])
+        r = run([CLAIMS, *sources, "-o", str(tmp_path / name)])
         assert r.returncode == 0, r.stderr
     full_text = (tmp_path / "full" / "claims.md").read_text()
     slim_text = (tmp_path / "slim" / "claims.md").read_text().replace("slim0.h5", "fr.h5").replace("slim1.h5", "fl.h5")

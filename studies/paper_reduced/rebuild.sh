@@ -65,5 +65,5 @@ done
 validation=(--spread "$top/studies/validation/packing_spread.json")
 [[ -f $dir/validation.h5 ]] && validation=(--validation "$dir/validation.h5")
 if ((${#archives[@]})); then
-  "$top/analysis/claims" "${archives[@]}" -o "$results" "${validation[@]}"
+  "$results/measure_claims" "${archives[@]}" -o "$results" "${validation[@]}"
 fi

@@ -24,8 +24,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..figures.summaries import summary_of
-from ..read.points import read_campaign
+from stickslip_plots.figures.summaries import summary_of
+from stickslip_plots.read.points import read_campaign
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity", "waiting_time")
 

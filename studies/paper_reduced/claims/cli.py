@@ -1,7 +1,7 @@
-"""stickslip-claims ARCHIVE.h5... -o OUTDIR [--validation VALIDATION.h5]
+"""studies/paper_reduced/measure_claims ARCHIVE.h5... -o OUTDIR [--validation VALIDATION.h5]
 
 The paper's claims (Carlevaro et al. 2020, Secs. IV-V), each measured on the points of the
-given campaign archives and judged by a stated rule (stickslip_plots/claims/rules.py). Writes
+given campaign archives and judged by a stated rule (studies/paper_reduced/claims/rules.py). Writes
 claims.md into OUTDIR and prints its path. With --validation, a one-seed point's error bar is at
 least the packing-to-packing spread that the validation's reference and default runs show; on
 the frictionless base, where the archives hold points of 3 seeds or more, that base's own."""
@@ -11,8 +11,8 @@ import json
 import os
 import sys
 
-from ..plotting import announce
-from ..read.archive import ArchiveError
+from stickslip_plots.plotting import announce
+from stickslip_plots.read.archive import ArchiveError
 from .points import packing_spread, read_sweeps
 from .rules import evaluate
 
@@ -37,7 +37,7 @@ def write_claims(path, claims, sweeps, sources):
              *([f"On the frictionless base (mu_d_pb 0) the floor is that base's own spread, pooled over its "
                 f"points of 3 seeds or more ({where}; relative: {frictionless})."] if frictionless else []),
              "A difference counts beyond 1.645 combined errors; the rules are in "
-             "`analysis/stickslip_plots/claims/rules.py`.", "",
+             "`studies/paper_reduced/claims/rules.py`.", "",
              "| # | claim | measured | verdict | by the rule |", "|---|---|---|---|---|"]
     for c in claims:
         lines.append(f"| {c.number} | {c.title} | {c.measured or '—'} | **{c.verdict}** | {c.why} |")
@@ -60,7 +60,7 @@ def read_spread(path):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="claims", description=__doc__.split("\n\n")[1])
+    parser = argparse.ArgumentParser(prog="measure_claims", description=__doc__.split("\n\n")[1])
     parser.add_argument("archives", nargs="+", help="campaign archives of the paper sweeps")
     parser.add_argument("-o", "--outdir", default=".", help="output folder (default: .)")
     given = parser.add_mutually_exclusive_group()

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..figures.point_table import number as fmt, with_error
+from stickslip_plots.figures.point_table import number as fmt, with_error
 
 Z = 1.645
 FRICTIONAL, FRICTIONLESS = 0.36, 0.0

@@ -1,1 +1,0 @@
-"""The paper's claims checked on the reduced sweeps' archives (analysis/claims)."""
