@@ -1,5 +1,6 @@
-"""The paper-reduced study's claims (studies/paper_reduced/claims) on synthetic phi sweeps whose answers are known: the paper's claims 2-10 hold by
-construction, and a creep that grows with phi breaks claim 8 alone."""
+"""The paper-reduced study's claims (studies/paper_reduced/claims) on synthetic phi sweeps whose
+answers are known: the paper's claims 2-10 hold by construction, and a creep that grows with phi
+breaks claim 8 alone."""
 
 import os
 import re
