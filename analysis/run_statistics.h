@@ -6,7 +6,10 @@
 
 #include "analysis/analysis_settings.h"
 #include "analysis/histogram.h"
+#include "analysis/slip_ringdown.h"
 #include "analysis/stick_detection.h"
+#include "analysis/stick_release.h"
+#include "analysis/stick_rise.h"
 
 namespace ss {
 
@@ -56,6 +59,14 @@ struct RunStatistics {
   std::vector<Stick> sticks;      // indices relative to the full input series
   Pdf velocity_pdf;               // density per (rad per time unit)
   Pdf force_pdf;                  // density per m g
+  // What the run's events show beyond the above, from series AnalyzeRun does not read (the
+  // kinetic energy, the steps) and the run's own cell and save interval: filled by the code that
+  // reads a stored run (campaign/store, AnalyzeSeries). stick_rises_stored is false for a run
+  // whose stored analysis predates the rises (then they are empty, which is not "no rise").
+  bool stick_rises_stored = true;
+  std::vector<StickRise> stick_rises;        // StickRises over `sticks`
+  std::vector<SlipRingdown> slip_ringdowns;  // SlipRingdowns over `sticks`
+  std::vector<StickRelease> releases;        // ReleasesFromSavePoints
 };
 
 // Throws std::invalid_argument naming the first bad field of def: bins > 0, min < max (finite),

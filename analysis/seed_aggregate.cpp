@@ -49,7 +49,47 @@ Pdf Pool(const std::vector<RunStatistics>& runs, const Pdf RunStatistics::*membe
   return pooled;
 }
 
+// All sticks' rises of the runs that have them stored.
+void AddStickRises(const std::vector<RunStatistics>& runs, PointAggregate& p) {
+  std::vector<double> ratios, r2;
+  for (const RunStatistics& r : runs) {
+    if (!r.stick_rises_stored) {
+      ++p.runs_without_stick_rises;
+      continue;
+    }
+    for (const StickRise& s : r.stick_rises) {
+      ratios.push_back(s.ratio);
+      r2.push_back(s.r2);
+    }
+  }
+  p.stick_rise = Aggregate(ratios);
+  p.stick_rise_r2_median = Percentile(r2, 50.0);
+}
+
 }  // namespace
+
+Pdf PoolAllSamples(const std::vector<Pdf>& runs) {
+  Pdf pooled;
+  pooled.outside_fraction = kNaN;
+  if (runs.empty()) return pooled;
+  pooled.edges = runs.front().edges;
+  pooled.density.assign(pooled.edges.empty() ? 0 : pooled.edges.size() - 1, 0.0);
+  int counted = 0;
+  double outside = 0.0;
+  for (const Pdf& p : runs) {
+    if (p.edges != pooled.edges || p.density.size() != pooled.density.size())
+      throw std::invalid_argument("PoolAllSamples: runs have different edges");
+    if (std::isnan(p.outside_fraction)) continue;  // no samples
+    const double inside = 1.0 - p.outside_fraction;
+    for (std::size_t i = 0; i < p.density.size(); ++i) pooled.density[i] += p.density[i] * inside;
+    outside += p.outside_fraction;
+    ++counted;
+  }
+  if (counted == 0) return pooled;
+  for (double& d : pooled.density) d /= counted;
+  pooled.outside_fraction = outside / counted;
+  return pooled;
+}
 
 PointAggregate AggregateSeeds(const std::vector<RunStatistics>& runs) {
   PointAggregate p;
@@ -67,6 +107,14 @@ PointAggregate AggregateSeeds(const std::vector<RunStatistics>& runs) {
   }
   p.velocity_pdf = Pool(runs, &RunStatistics::velocity_pdf, "velocity_pdf");
   p.force_pdf = Pool(runs, &RunStatistics::force_pdf, "force_pdf");
+  std::vector<Pdf> velocity, force;
+  for (const RunStatistics& r : runs) {
+    velocity.push_back(r.velocity_pdf);
+    force.push_back(r.force_pdf);
+  }
+  p.velocity_pdf_pooled = PoolAllSamples(velocity);
+  p.force_pdf_pooled = PoolAllSamples(force);
+  AddStickRises(runs, p);
   return p;
 }
 

@@ -113,6 +113,52 @@ TEST(AggregateSeeds, PooledPdfOfAnalysedRunsIntegratesToOne) {
   }
 }
 
+TEST(PoolAllSamples, AJammedRunKeepsItsWeightOutsideTheRange) {
+  // The bug the one rule fixes: run 2 jammed past the range and the in-range pool dropped it, so
+  // the point's PDF looked like a free run's. Here every run weighs 1/3.
+  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0),
+                                     MakeRun(1.0, 0.0, 0.0, 0)};
+  runs[1].force_pdf = NormalizedHistogram({0.25, 0.25, 0.25, 2.0}, 2, 0.0, 1.0);
+  runs[2].force_pdf = NormalizedHistogram({5.0}, 2, 0.0, 1.0);
+  const Pdf p = AggregateSeeds(runs).force_pdf_pooled;
+  ASSERT_EQ(p.density.size(), 2u);
+  // Run 0: all in bin 1 (density 2); run 1: 3 of 4 in bin 0 (density 2, in range 3/4); run 2: none.
+  EXPECT_DOUBLE_EQ(p.density[0], (0.0 + 2.0 * 0.75 + 0.0) / 3.0);
+  EXPECT_DOUBLE_EQ(p.density[1], (2.0 + 0.0 + 0.0) / 3.0);
+  EXPECT_DOUBLE_EQ(p.outside_fraction, (0.0 + 0.25 + 1.0) / 3.0);
+  // Bins and outside share together hold all samples.
+  EXPECT_NEAR(0.5 * (p.density[0] + p.density[1]) + p.outside_fraction, 1.0, 1e-15);
+  EXPECT_EQ(p.edges, runs[0].force_pdf.edges);
+}
+
+TEST(PoolAllSamples, RunsWithoutSamplesAreLeftOutAndNoneLeavesNoPool) {
+  const Pdf empty = NormalizedHistogram({}, 2, 0.0, 1.0), one = NormalizedHistogram({0.75}, 2, 0.0, 1.0);
+  const Pdf p = PoolAllSamples({empty, one});
+  EXPECT_DOUBLE_EQ(p.density[1], 2.0);
+  EXPECT_DOUBLE_EQ(p.outside_fraction, 0.0);
+  const Pdf none = PoolAllSamples({empty, empty});
+  EXPECT_EQ(none.density, std::vector<double>(2, 0.0));
+  EXPECT_TRUE(std::isnan(none.outside_fraction));
+  EXPECT_THROW(PoolAllSamples({one, NormalizedHistogram({0.5}, 3, 0.0, 1.0)}), std::invalid_argument);
+}
+
+TEST(AggregateSeeds, PercentileErrorsAndStickRisesOverAllSticks) {
+  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(2.0, 0.0, 0.0, 0),
+                                     MakeRun(4.0, 0.0, 0.0, 0)};
+  runs[0].stick_rises = {{0.9, 0.99}, {1.0, 0.98}};
+  runs[1].stick_rises = {{0.8, 0.97}};
+  runs[2].stick_rises_stored = false;  // stored before the rises: left out, counted
+  const PointAggregate p = AggregateSeeds(runs);
+  // force_p10 = mean_force - 1: 0, 1, 3.
+  EXPECT_DOUBLE_EQ(p.force_p10.se, Aggregate({0.0, 1.0, 3.0}).se);
+  EXPECT_DOUBLE_EQ(p.force_p90.se, Aggregate({2.0, 3.0, 5.0}).se);
+  EXPECT_EQ(p.stick_rise.n, 3);
+  EXPECT_DOUBLE_EQ(p.stick_rise.mean, 0.9);
+  EXPECT_DOUBLE_EQ(p.stick_rise.se, Aggregate({0.9, 1.0, 0.8}).se);
+  EXPECT_DOUBLE_EQ(p.stick_rise_r2_median, 0.98);
+  EXPECT_EQ(p.runs_without_stick_rises, 1);
+}
+
 TEST(AggregateSeeds, DifferentEdgesThrow) {
   std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0)};
   runs[1].velocity_pdf = NormalizedHistogram({0.5}, 2, 0.0, 2.0);
