@@ -27,8 +27,10 @@ struct Column {
 // A pooled PDF's rows, [points, bins]: NaN for a point without a done run.
 struct PdfColumn {
   std::vector<double> edges, rows;
+  std::vector<double> outside;  // per point, the pool's outside_fraction
   void Add(const Pdf& pooled) {
     const std::size_t bins = edges.size() - 1;
+    outside.push_back(pooled.density.empty() ? std::numeric_limits<double>::quiet_NaN() : pooled.outside_fraction);
     if (pooled.density.empty()) {
       rows.insert(rows.end(), bins, std::numeric_limits<double>::quiet_NaN());
     } else if (pooled.density.size() == bins && pooled.edges == edges) {
@@ -59,10 +61,15 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
       {"force_p90", "m g", {}}, {"creep_velocity", "rad/sqrt(d/g)", {}},
       {"creep_velocity_se", "rad/sqrt(d/g)", {}}, {"waiting_time", "sqrt(d/g)", {}},
       {"waiting_time_se", "sqrt(d/g)", {}}, {"stuck_fraction", "1", {}}, {"stuck_fraction_se", "1", {}},
-      {"total_sticks", "1", {}}, {"few_stick_runs", "1", {}}};
+      {"total_sticks", "1", {}}, {"few_stick_runs", "1", {}},
+      // Added after format 1's first table, after its columns (readers of it find them unchanged).
+      {"force_p10_se", "m g", {}}, {"force_p90_se", "m g", {}}, {"stick_rise", "1", {}},
+      {"stick_rise_se", "1", {}}, {"stick_rise_sticks", "1", {}}, {"stick_rise_r2_median", "1", {}},
+      {"runs_without_stick_rises", "1", {}}};
   const AnalysisDef& def = sweep.analysis;
-  PdfColumn velocity{NormalizedHistogram({}, def.velocity_bins, def.velocity_min, def.velocity_max).edges, {}};
-  PdfColumn force{NormalizedHistogram({}, def.force_bins, def.force_min, def.force_max).edges, {}};
+  PdfColumn velocity{NormalizedHistogram({}, def.velocity_bins, def.velocity_min, def.velocity_max).edges, {}, {}};
+  PdfColumn force{NormalizedHistogram({}, def.force_bins, def.force_min, def.force_max).edges, {}, {}};
+  PdfColumn velocity_pooled{velocity.edges, {}, {}}, force_pooled{force.edges, {}, {}};
   std::vector<std::string> point_ids, point_texts;
   for (const std::string& point : order) {
     std::vector<RunStatistics> done;
@@ -84,12 +91,17 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
                           double(unstable), double(failed), a.mean_force.mean, a.mean_force.se,
                           a.force_p10.mean, a.force_p90.mean, a.creep_velocity.mean, a.creep_velocity.se,
                           a.waiting_time.mean, a.waiting_time.se, a.stuck_fraction.mean,
-                          a.stuck_fraction.se, double(a.total_sticks), double(a.few_stick_runs)};
+                          a.stuck_fraction.se, double(a.total_sticks), double(a.few_stick_runs),
+                          a.force_p10.se, a.force_p90.se, a.stick_rise.mean, a.stick_rise.se,
+                          double(a.stick_rise.n), a.stick_rise_r2_median, double(a.runs_without_stick_rises)};
+    static_assert(sizeof row / sizeof row[0] == 30, "one value per column");
     for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
     point_ids.push_back(point);
     point_texts.push_back(PointJson(job).dump());
     velocity.Add(a.velocity_pdf);
     force.Add(a.force_pdf);
+    velocity_pooled.Add(a.velocity_pdf_pooled);
+    force_pooled.Add(a.force_pdf_pooled);
   }
   if (campaign.Has("table")) campaign.Remove("table");
   h5::Group table = campaign.CreateGroup("table");
@@ -101,6 +113,11 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
   table.WriteDataset("velocity_pdf_edges", velocity.edges, "rad/sqrt(d/g)");
   table.WriteDataset("force_pdf", force.rows, "1/(m g)", {rows, force.edges.size() - 1});
   table.WriteDataset("force_pdf_edges", force.edges, "m g");
+  // The one pooling rule (PoolAllSamples): the bins of all samples, and the share outside them.
+  table.WriteDataset("velocity_pdf_pooled", velocity_pooled.rows, "sqrt(d/g)/rad", {rows, velocity.edges.size() - 1});
+  table.WriteDataset("velocity_pdf_pooled_outside", velocity_pooled.outside, "1");
+  table.WriteDataset("force_pdf_pooled", force_pooled.rows, "1/(m g)", {rows, force.edges.size() - 1});
+  table.WriteDataset("force_pdf_pooled_outside", force_pooled.outside, "1");
   table.SetAttr("runs_hash", PointTableRunsHash(status));
   WriteContentDigest(campaign);  // the table and the planned jobs, checked as the runs are
 }

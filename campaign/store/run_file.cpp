@@ -12,6 +12,7 @@
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/build_info.h"
 #include "campaign/store/storage_error.h"
+#include "campaign/spec/json_text.h"
 #include "core/units.h"
 
 namespace ss {
@@ -168,6 +169,74 @@ const std::pair<const char*, double RunStatistics::*> kStoredStatistics[] = {
 
 }  // namespace
 
+namespace {
+
+// Per stick, per gap between sticks, per save point: one 1-D dataset per quantity, each with its
+// unit, rows in the order of the events (analysis/stick_rise.h, slip_ringdown.h, stick_release.h).
+template <typename Event>
+void WriteColumn(h5::Group& a, const char* name, const std::vector<Event>& events, double Event::*member,
+                 const char* unit) {
+  std::vector<double> values;
+  values.reserve(events.size());
+  for (const Event& e : events) values.push_back(e.*member);
+  a.WriteDataset(name, values, unit);
+}
+
+template <typename Event>
+void ReadColumn(const h5::Group& a, const char* name, std::vector<Event>& events, double Event::*member) {
+  const std::vector<double> values = a.ReadDoubles(name);
+  events.resize(values.size());
+  for (std::size_t i = 0; i < values.size(); ++i) events[i].*member = values[i];
+}
+
+void WriteEvents(h5::Group& a, const RunStatistics& st) {
+  WriteColumn(a, "stick_rise_ratio", st.stick_rises, &StickRise::ratio, "1");
+  WriteColumn(a, "stick_rise_r2", st.stick_rises, &StickRise::r2, "1");
+  WriteColumn(a, "ringdown_time", st.slip_ringdowns, &SlipRingdown::ringdown, "sqrt(d/g)");
+  WriteColumn(a, "ringdown_gap", st.slip_ringdowns, &SlipRingdown::gap, "sqrt(d/g)");
+  WriteColumn(a, "ringdown_peak_energy", st.slip_ringdowns, &SlipRingdown::peak_energy, "m g d");
+  WriteColumn(a, "ringdown_near_drive", st.slip_ringdowns, &SlipRingdown::near_drive, "1");
+  const RingdownSummary s = SummarizeRingdowns(st.slip_ringdowns);
+  a.SetAttr("ringdown_q1", s.ringdown_q1);
+  a.SetAttr("ringdown_median", s.ringdown_median);
+  a.SetAttr("ringdown_q3", s.ringdown_q3);
+  a.SetAttr("ringdown_gap_q1", s.gap_q1);
+  a.SetAttr("ringdown_gap_median", s.gap_median);
+  a.SetAttr("ringdown_gap_q3", s.gap_q3);
+  a.SetAttr("ringdown_peak_energy_median", s.peak_energy_median);
+  a.SetAttr("ringdown_near_drive_share", s.near_drive);
+  WriteColumn(a, "release_start", st.releases, &StickRelease::start, "sqrt(d/g)");
+  WriteColumn(a, "release_time", st.releases, &StickRelease::time, "sqrt(d/g)");
+  WriteColumn(a, "release_force", st.releases, &StickRelease::force, "m g");
+}
+
+// An analysis stored before the events has none of their datasets. A slim copy made by the
+// Python tool kept the rises beside the analysis, as rows (ratio, R^2) of the run's stick_rise.
+void ReadEvents(const h5::Group& run, const h5::Group& a, RunStatistics& st) {
+  if (a.Has("stick_rise_ratio")) {
+    ReadColumn(a, "stick_rise_ratio", st.stick_rises, &StickRise::ratio);
+    ReadColumn(a, "stick_rise_r2", st.stick_rises, &StickRise::r2);
+  } else if (run.Has("stick_rise")) {
+    const std::vector<double> rows = run.ReadDoubles("stick_rise");
+    for (std::size_t i = 0; i + 1 < rows.size(); i += 2) st.stick_rises.push_back({rows[i], rows[i + 1]});
+  } else {
+    st.stick_rises_stored = false;
+  }
+  if (a.Has("ringdown_time")) {
+    ReadColumn(a, "ringdown_time", st.slip_ringdowns, &SlipRingdown::ringdown);
+    ReadColumn(a, "ringdown_gap", st.slip_ringdowns, &SlipRingdown::gap);
+    ReadColumn(a, "ringdown_peak_energy", st.slip_ringdowns, &SlipRingdown::peak_energy);
+    ReadColumn(a, "ringdown_near_drive", st.slip_ringdowns, &SlipRingdown::near_drive);
+  }
+  if (a.Has("release_start")) {
+    ReadColumn(a, "release_start", st.releases, &StickRelease::start);
+    ReadColumn(a, "release_time", st.releases, &StickRelease::time);
+    ReadColumn(a, "release_force", st.releases, &StickRelease::force);
+  }
+}
+
+}  // namespace
+
 void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& def) {
   if (run.Has("analysis")) run.Remove("analysis");
   h5::Group a = run.CreateGroup("analysis");
@@ -193,6 +262,7 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   // The share of the analysed samples beyond each PDF's range, which its density leaves out.
   a.SetAttr("velocity_outside_fraction", st.velocity_pdf.outside_fraction);
   a.SetAttr("force_outside_fraction", st.force_pdf.outside_fraction);
+  WriteEvents(a, st);
 }
 
 RunStatistics ReadAnalysis(const h5::Group& run) {
@@ -208,13 +278,22 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
   st.velocity_pdf = {a.ReadDoubles("velocity_pdf_edges"), a.ReadDoubles("velocity_pdf"),
                      a.GetAttrDouble("velocity_outside_fraction")};
   st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"), a.GetAttrDouble("force_outside_fraction")};
+  ReadEvents(run, a, st);
   return st;
 }
 
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
   h5::Group series = run.OpenGroup("series");
-  return AnalyzeRun(series.ReadDoubles("time"), series.ReadDoubles("theta_drive"), series.ReadDoubles("theta_intruder"),
-                    series.ReadDoubles("omega_intruder"), series.ReadDoubles("spring_force"), def);
+  const std::vector<double> time = series.ReadDoubles("time"), force = series.ReadDoubles("spring_force"),
+                            theta = series.ReadDoubles("theta_intruder"), omega = series.ReadDoubles("omega_intruder");
+  RunStatistics st = AnalyzeRun(time, series.ReadDoubles("theta_drive"), theta, omega, force, def);
+  // The run's own cell and save points: what its job says, as it was run.
+  const JobDef job = JobFromJson(ParseJsonText(run.GetAttrString("job_json")));
+  const double stuck_rate = kSpringConstant * kDriveOmega / job.cell.intruder_orbit_radius;  // m g per time unit
+  st.stick_rises = StickRises(time, force, st.sticks, stuck_rate);
+  st.slip_ringdowns = SlipRingdowns(time, series.ReadDoubles("kinetic_energy"), omega, kDriveOmega, st.sticks);
+  st.releases = ReleasesFromSavePoints(series.ReadInt64s("step"), time, theta, force, job.method.save_interval);
+  return st;
 }
 
 RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
