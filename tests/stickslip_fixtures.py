@@ -89,9 +89,10 @@ def new_file(path, constants=CONSTANTS):
 
 def write_run(h5, job_dict, status="done", reason="", reason_code="", wall_seconds=60.0,
               steps_done=None, series=None, analysis=None, sticks=None, pdfs=None,
-              string=lambda s: s):
+              string=lambda s: s, events=None):
     """/runs/<job_id>: attributes, series {name: (values, unit)}, analysis attributes, sticks
-    [n, 2] and pdfs {name: (density, edges)}. string() may turn text into fixed-length bytes."""
+    [n, 2], pdfs {name: (density, edges)} and events {"stick_rise_ratio": ..., "stick_rise_r2":
+    ...}, per stick. string() may turn text into fixed-length bytes."""
     job_id = job_id_of(job_dict)
     g = h5["runs"].create_group(job_id)
     text = json.dumps(job_dict, sort_keys=True, separators=(",", ":"))
@@ -117,6 +118,9 @@ def write_run(h5, job_dict, status="done", reason="", reason_code="", wall_secon
         for name, (density, edges) in (pdfs or {}).items():
             dataset(a, name, density, units[name][0])
             dataset(a, f"{name}_edges", edges, units[name][1])
+        for name in ("stick_rise_ratio", "stick_rise_r2"):
+            if name in (events or {}):
+                dataset(a, name, events[name], "1")
     return job_id
 
 
@@ -164,6 +168,7 @@ def write_campaign(h5, jobs, name="test"):
     for k in SCALARS:
         columns[k], columns[f"{k}_se"] = [], []
     pooled = {"velocity_pdf": [], "force_pdf": []}
+    all_samples = {"velocity_pdf": [], "force_pdf": []}
     edges = {}
     for _, ids, stored in rows:
         status = [as_text(g.attrs["status"]) for g in stored]
@@ -182,10 +187,23 @@ def write_campaign(h5, jobs, name="test"):
             columns[f"{k}_se"].append(se)
         for name in pooled:
             densities = [g["analysis"][name][()] for g in done if name in g["analysis"]]
+            shares = [float(g["analysis"].attrs.get(name.replace("_pdf", "_outside_fraction"), 0.0))
+                      for g in done if name in g["analysis"]]
             if done and name in done[0]["analysis"]:
                 edges[name] = done[0]["analysis"][f"{name}_edges"][()]
             nonzero = [d for d in densities if np.any(d > 0)]
             pooled[name].append(np.mean(nonzero, axis=0) if nonzero else None)
+            # C++'s one rule (PoolAllSamples): every run's density of all its samples, and the
+            # share beyond the range.
+            all_samples[name].append((np.mean([d * (1 - s) for d, s in zip(densities, shares)], axis=0),
+                                      float(np.mean(shares))) if densities else None)
+        ratios = [x for g in done if "stick_rise_ratio" in g["analysis"] for x in g["analysis"]["stick_rise_ratio"][()]]
+        r2 = [x for g in done if "stick_rise_r2" in g["analysis"] for x in g["analysis"]["stick_rise_r2"][()]]
+        mean, se = mean_se(ratios)
+        for k, v in (("stick_rise", mean), ("stick_rise_se", se), ("stick_rise_sticks", len(ratios)),
+                     ("stick_rise_r2_median", float(np.median(r2)) if r2 else math.nan),
+                     ("runs_without_stick_rises", sum("stick_rise_ratio" not in g["analysis"] for g in done))):
+            columns.setdefault(k, []).append(v)
     for k, values in columns.items():
         dataset(table, k, values, "1")
     for name, values in pooled.items():
@@ -193,6 +211,9 @@ def write_campaign(h5, jobs, name="test"):
         matrix = np.array([v if v is not None else np.zeros(bins) for v in values]).reshape(-1, bins)
         dataset(table, name, matrix, "1")
         dataset(table, f"{name}_edges", edges.get(name, np.zeros(bins + 1)), "1")
+        dataset(table, f"{name}_pooled", np.array([v[0] if v is not None else np.full(bins, np.nan)
+                                                   for v in all_samples[name]]).reshape(-1, bins), "1")
+        dataset(table, f"{name}_pooled_outside", [v[1] if v is not None else np.nan for v in all_samples[name]], "1")
 
 
 def png_ok(path):

@@ -82,7 +82,13 @@ def toy_analysis(t, theta_d, omega, force):
                  analysed_time=float(t[steady][-1] - t[steady][0]) if steady.any() else 0.0)
     velocity = np.histogram(omega[steady], bins=np.linspace(-0.005, 0.06, 131), density=True)
     forces = np.histogram(f, bins=np.linspace(0, 400, 161), density=True)
-    return attrs, sticks, {"velocity_pdf": velocity, "force_pdf": forces}
+    # The force's rise in each stick, as C++ stores it (analysis/stick_rise.h): the slope over
+    # K omega / r and R^2.
+    rises = [(np.polyfit(t[(t >= a) & (t <= b)], force[(t >= a) & (t <= b)], 1)[0] * ORBIT / (K * OMEGA),
+              np.corrcoef(t[(t >= a) & (t <= b)], force[(t >= a) & (t <= b)])[0, 1] ** 2)
+             for a, b in sticks if ((t >= a) & (t <= b)).sum() >= 3]
+    events = {"stick_rise_ratio": [r[0] for r in rises], "stick_rise_r2": [r[1] for r in rises]}
+    return attrs, sticks, {"velocity_pdf": velocity, "force_pdf": forces}, events
 
 
 def toy_job(phi, mu_d, mu_s, seed, revolutions, dt):
@@ -102,15 +108,16 @@ def write_toy_run(h5, phi, mu_d, mu_s, seed, status="done", revolutions=2.0, dt=
                   theta_intruder=(theta_i, "rad"), omega_intruder=(omega, "rad/sqrt(d/g)"),
                   spring_force=(force, "m g"), max_overlap=(np.full(t.size, 0.004), "d"),
                   intruder_radius=(np.full(t.size, ORBIT), "d"))
-    analysis, sticks, pdfs = None, None, None
+    analysis, sticks, pdfs, events = None, None, None, None
     if status == "done" and with_analysis:
-        analysis, sticks, pdfs = toy_analysis(t, theta_d, omega, force)
+        analysis, sticks, pdfs, events = toy_analysis(t, theta_d, omega, force)
         analysis.update(analysis_attrs or {})
     string = (lambda s: np.bytes_(s.encode())) if fixed_length_strings else (lambda s: s)
     return x, write_run(h5, x, status=status,
                         reason="" if status == "done" else "overlap 0.31 d above the limit 0.1 d",
                         reason_code="" if status == "done" else "overlap",
-                        series=series, analysis=analysis, sticks=sticks, pdfs=pdfs, string=string)
+                        series=series, analysis=analysis, sticks=sticks, pdfs=pdfs, string=string,
+                        events=events)
 
 
 PHIS = [0.6998, 0.7203, 0.7414, 0.7619, 0.7724]
@@ -235,10 +242,10 @@ def test_campaign_writes_each_points_numbers_and_what_stands_behind_them(files, 
     assert md.count("\n") == len(rows) + 2 and "revolutions analysed" in md
 
 
-def test_a_slim_copy_keeps_the_force_rise_its_series_gave(files, tmp_path):
-    """The rise needs the series: the slim copy keeps it per run, so the points' table drawn
-    from the copy (or from a campaign that reused its runs) is the archive's; a copy without
-    it (an older one) leaves the rise out and says so."""
+def test_the_force_rise_is_the_tables_and_a_table_without_it_says_so(files, tmp_path):
+    """The rise in sticks is stored by C++ in the table: the points' table drawn from a slim copy
+    (no series) is the archive's, and from a table written before the rise the column is empty
+    and a note says how to add it."""
     slim = str(tmp_path / "slim.h5")
     assert run([launcher("slim"), files["campaign"], "-o", slim]).returncode == 0
     tables = {}
@@ -250,12 +257,12 @@ def test_a_slim_copy_keeps_the_force_rise_its_series_gave(files, tmp_path):
     assert any(not math.isnan(float(r["stick_rise"])) for r in tables["full"])
     assert tables["slim"] == tables["full"]
     with h5py.File(slim, "a") as h5:
-        for group in h5["runs"].values():
-            if "stick_rise" in group:
-                del group["stick_rise"]
+        for name in ("stick_rise", "stick_rise_se", "stick_rise_sticks", "stick_rise_r2_median",
+                     "runs_without_stick_rises"):
+            del h5["campaign/table"][name]
     proc = run([FIGURES, slim, "-o", str(tmp_path / "older")])
     assert proc.returncode == 0, proc.stderr
-    assert "have neither series nor the rises a slim copy keeps" in proc.stderr
+    assert "the archive's table predates the force rise in sticks" in proc.stderr
     with open(tmp_path / "older" / "points.csv") as f:
         assert all(math.isnan(float(r["stick_rise"])) for r in csv.DictReader(f))
 

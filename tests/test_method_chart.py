@@ -219,27 +219,28 @@ def test_unstable_runs_are_grouped_by_reason_code_with_one_full_message(full):
     assert "intruder_radius 9.3 d off its circle" in spring and "(and 2 similar)" in spring
 
 
-def test_pooled_pdfs_count_the_samples_outside_the_range(tmp_path):
-    """The PDFs are pooled from the runs, each run's share outside the stored range as one more
-    bin: vi5's runs, with half their forces beyond 400 m g, deviate by that half; vi10's, whose
-    table row is shifted but whose runs are the reference's, do not deviate."""
+def test_pooled_pdfs_are_the_tables_with_the_samples_outside_the_range(tmp_path):
+    """The points' PDFs are the table's, pooled by C++ over all samples, the share beyond the range
+    as one more bin: vi5's row, half its density with half beyond 400 m g, deviates by that half;
+    vi10's row, shifted while its runs are the reference's, deviates though its runs do not."""
     archive = make_archive(tmp_path / "a.h5", all_jobs())
     with h5py.File(archive, "r+") as h5:
         def runs_pdfs(setting):
             return [h5["runs"][job_id_of(method_job(setting, 0.36, s))]["analysis"] for s in (1, 2, 3)]
-        for a in runs_pdfs("vi5"):
-            a.attrs["force_outside_fraction"] = 0.5
         vi5 = np.mean([a["force_pdf"][()] for a in runs_pdfs("vi5")], axis=0)
         ref_pdfs = [a["force_pdf"][()] for a in runs_pdfs("reference")]
         table = h5["campaign/table"]
         ids = [p.decode() for p in table["point_id"][()]]
-        table["force_pdf"][ids.index(point_id_of(method_job("vi10", 0.36, 1)))] = density(FORCE_EDGES, 160.0, 30.0)
+        row = ids.index(point_id_of(method_job("vi5", 0.36, 1)))
+        table["force_pdf_pooled"][row] = 0.5 * vi5
+        table["force_pdf_pooled_outside"][row] = 0.5
+        table["force_pdf_pooled"][ids.index(point_id_of(method_job("vi10", 0.36, 1)))] = density(FORCE_EDGES, 160.0, 30.0)
     dx = np.diff(FORCE_EDGES)
     pairs = [np.sum(np.abs(a - b) * dx) for i, a in enumerate(ref_pdfs) for b in ref_pdfs[i + 1:]]
     expected = (np.sum(np.abs(0.5 * vi5 - np.mean(ref_pdfs, axis=0)) * dx) + 0.5) / np.mean(pairs)
     table_md, _ = chart(archive, tmp_path / "out")
     assert abs(value(table_rows(table_md, "mu_d_pb = 0.36")["vi5"]["F PDF"]) - expected) < 0.01
-    assert value(table_rows(table_md, "mu_d_pb = 0.36")["vi10"]["F PDF"]) == 0.0
+    assert value(table_rows(table_md, "mu_d_pb = 0.36")["vi10"]["F PDF"]) > 1.0
 
 
 def test_partial_campaign_one_regime_pending_runs(tmp_path):

@@ -15,7 +15,7 @@ from stickslip_plots.read.constants import read_constants
 from stickslip_plots.read.points import read_points
 from stickslip_plots.read.runs import read_runs
 from stickslip_plots.stats.paired import noise_floor, paired_deviation, unpaired_deviation
-from stickslip_plots.stats.pdf import Pdf, l1_distance, mean_pairwise_l1
+from stickslip_plots.stats.pdf import Pdf, l1_distance, mean_pairwise_l1, point_pdf
 
 EDGES = np.linspace(0.0, 4.0, 5)
 
@@ -105,10 +105,42 @@ def test_pooled_pdfs_are_read_from_the_table_not_recomputed(tmp_path):
                                       (x2, analysed(20.0, [0, 1, 0, 0]))], [x1, x2])
     h5.close()
     with h5py.File(tmp_path / "a.h5", "r+") as h5:
+        h5["campaign/table/force_pdf_pooled"][0] = [0.0, 0.0, 0.0, 0.5]
+        h5["campaign/table/force_pdf_pooled_outside"][0] = 0.25
+    with h5py.File(tmp_path / "a.h5", "r") as h5:
+        (point,) = read_points(h5, read_runs(h5))
+    np.testing.assert_array_equal(point.pdfs["force_pdf"].density, [0, 0, 0, 0.5])
+    assert point.outside["force_pdf"] == 0.25
+    # In the L1 comparisons' form: the share beyond the range as one more bin, as wide as the last.
+    full = point_pdf(point, "force_pdf")
+    assert full.edges.size == point.pdfs["force_pdf"].edges.size + 1
+    assert full.density[-1] * np.diff(full.edges)[-1] == pytest.approx(0.25)
+
+
+def test_a_table_pooled_before_the_one_rule_reads_its_in_range_pool_with_no_outside_share(tmp_path):
+    x1, x2 = job(seed=1), job(seed=2)
+    h5 = campaign(tmp_path / "a.h5", [(x1, analysed(10.0, [1, 0, 0, 0])),
+                                      (x2, analysed(20.0, [0, 1, 0, 0]))], [x1, x2])
+    h5.close()
+    with h5py.File(tmp_path / "a.h5", "r+") as h5:
+        for name in ("force_pdf_pooled", "force_pdf_pooled_outside"):
+            del h5["campaign/table"][name]
         h5["campaign/table/force_pdf"][0] = [0.0, 0.0, 0.0, 1.0]
     with h5py.File(tmp_path / "a.h5", "r") as h5:
         (point,) = read_points(h5, read_runs(h5))
     np.testing.assert_array_equal(point.pdfs["force_pdf"].density, [0, 0, 0, 1])
+    assert math.isnan(point.outside["force_pdf"])
+
+
+def test_a_runs_events_are_read_as_stored(tmp_path):
+    x = job(seed=1)
+    campaign(tmp_path / "a.h5", [(x, analysed(10.0, [1, 0, 0, 0]))], [x]).close()
+    with h5py.File(tmp_path / "a.h5", "r+") as h5:
+        h5["runs"][job_id_of(x)]["analysis"].create_dataset("stick_rise_ratio", data=[0.9, 0.8])
+    with h5py.File(tmp_path / "a.h5", "r") as h5:
+        (run,) = read_runs(h5)
+    np.testing.assert_array_equal(run.events["stick_rise_ratio"], [0.9, 0.8])
+    assert "ringdown_time" not in run.events
 
 
 def test_a_run_file_is_one_point_of_its_runs(tmp_path):

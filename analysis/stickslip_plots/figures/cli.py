@@ -26,7 +26,6 @@ from ..read.archive import ArchiveError, is_campaign, open_file
 from ..read.constants import read_constants
 from ..read.points import read_points
 from ..read.runs import read_runs
-from ..read.stick_rise import run_stick_rises
 from . import note
 from .pdfs import pdf_friction_figure, pdf_phi_figure
 from .point_table import write_point_table
@@ -65,20 +64,6 @@ def note_undrawn(runs):
         note(f"{len(ids)} run(s) with status {status!r} not drawn ({shown})")
 
 
-def point_rises(h5, point, constants):
-    """(slope ratios, R^2) over the sticks of the point's done runs, and how many runs had
-    neither series nor kept rises."""
-    ratios, r2, unknown = [], [], 0
-    for run in point.done_runs:
-        rises = run_stick_rises(h5["runs"][run.job_id], constants)
-        if rises is None:
-            unknown += 1
-            continue
-        ratios.extend(rises[0])
-        r2.extend(rises[1])
-    return ratios, r2, unknown
-
-
 def draw(h5, args, written):
     constants = read_constants(h5)
     units = Units(constants, args.lab_units)
@@ -106,13 +91,14 @@ def draw(h5, args, written):
         note(f"the archive's point table shows {in_table:g} of its {n_done} done runs: a running "
              "campaign rewrites it every 10 minutes and when its session ends")
     if pooled:
-        rises = {p.point_id: point_rises(h5, p, constants) for p in pooled}
-        unknown = sum(n for _, _, n in rises.values())
+        if any("stick_rise" not in p.table for p in pooled):
+            note("the archive's table predates the force rise in sticks: its column is empty; "
+                 "`stickslip analyze FILE -o NEW` adds it")
+        unknown = sum(p.table.get("runs_without_stick_rises", 0) for p in pooled)
         if unknown:
-            note(f"{unknown} done run(s) have neither series nor the rises a slim copy keeps "
+            note(f"{unknown:g} done run(s) have neither series nor the rises a slim copy keeps "
                  "(taken from an older slim copy): the force rise in sticks leaves them out")
-        rises = {p: (a, b) for p, (a, b, _) in rises.items()}
-        write_point_table(pooled, units, units.revolution_time, rises, args.outdir, written)
+        write_point_table(pooled, units, units.revolution_time, args.outdir, written)
     if not is_campaign(h5):
         note("a run file is one parameter point only: no PDF or summary figure (each needs a "
              "campaign sweeping phi, mu_d_pb or mu_s_pb)")

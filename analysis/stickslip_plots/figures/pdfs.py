@@ -1,6 +1,9 @@
 """Figs. 4, 5, 7, 10: the seed-pooled velocity and force PDFs of points along a sweep.
 
-The pooled PDFs are the archive's (/campaign/table), pooled by the C++ side."""
+The pooled PDFs are the archive's (/campaign/table), pooled by the C++ side over all samples, each
+seed weighing alike: a point whose samples partly lie beyond the range has its density there
+lower by that share, which the plot states. A table pooled before that rule (in range only, a
+run wholly beyond it dropped) is drawn as it is, with a note."""
 
 import math
 
@@ -13,16 +16,13 @@ from . import note
 from .curves import FILE_NAME, PHYSICS, SYMBOL, base_name, drawn_curves, label, varying_keys
 
 PDF_NAME = {"velocity": "velocity_pdf", "force": "force_pdf"}
-OUTSIDE = {"velocity": "velocity_outside_fraction", "force": "force_outside_fraction"}
-SHOWN_OUTSIDE = 0.01         # a PDF missing more of its samples than this says so on the plot
+SHOWN_OUTSIDE = 0.01         # a PDF with more of its samples beyond its range says so on the plot
 
 
 def outside_share(point, kind):
-    """The mean share of the point's analysed samples beyond the PDF's range, which its density
-    leaves out; NaN when its runs predate the attribute."""
-    shares = [r.stats[OUTSIDE[kind]] for r in point.done_runs
-              if math.isfinite(r.stats.get(OUTSIDE[kind], math.nan))]
-    return sum(shares) / len(shares) if shares else math.nan
+    """The share of the point's samples beyond the PDF's range (the table's, seed-pooled by C++);
+    NaN from a table pooled before it was stored."""
+    return point.outside.get(PDF_NAME[kind], math.nan)
 
 
 def colour_scale(values):
@@ -41,7 +41,7 @@ def pdf_values(pdf, kind, units):
 
 
 def draw_pdfs(ax, points, swept, kind, units, mappable, log_force=False):
-    lo, hi, positive, beyond = math.inf, -math.inf, False, []
+    lo, hi, positive, beyond, old_pool = math.inf, -math.inf, False, [], []
     smallest = math.inf
     for point in points:
         pdf = point.pdfs.get(PDF_NAME[kind])
@@ -55,15 +55,21 @@ def draw_pdfs(ax, points, swept, kind, units, mappable, log_force=False):
             lo, hi = min(lo, x[nonzero[0]]), max(hi, x[nonzero[-1]])
             smallest = min(smallest, y[nonzero].min())
         share = outside_share(point, kind)
-        if share > SHOWN_OUTSIDE:
+        if not math.isfinite(share):
+            old_pool.append(f"{swept} {point.value(swept):g}")
+        elif share > SHOWN_OUTSIDE:
             beyond.append(f"{swept} {point.value(swept):g}: {100 * share:.0f}%")
+    if old_pool:
+        note(f"{kind} PDF: the archive's table pooled {', '.join(old_pool)} in range only (written "
+             "before the pooled PDFs of all samples were stored); `stickslip analyze FILE -o NEW` "
+             "pools them again")
     if beyond:
-        # The density is of the samples within the range; these points have many beyond it.
+        # The density is of all samples; these points have many beyond the range.
         # Top right, under the legend: the curves' tails run along the bottom.
         ax.text(0.98, 0.85, "samples beyond the range:\n" + "\n".join(beyond), transform=ax.transAxes,
                 ha="right", va="top", fontsize=8, color="0.25")
-        note(f"{kind} PDF: samples beyond its range (the analysis' {kind}_min/max), left out of the "
-             f"density: {'; '.join(beyond)}")
+        note(f"{kind} PDF: samples beyond its range (the analysis' {kind}_min/max), not in its "
+             f"bins: {'; '.join(beyond)}")
     if kind == "velocity":
         ax.axvline(units.drive, color="0.2", ls=":", lw=1.2)
         ax.set_xlabel(units.angvel_label("intruder angular velocity"))

@@ -10,8 +10,6 @@ import csv
 import math
 import os
 
-import numpy as np
-
 from ..plotting import announce
 from .summaries import summary_of
 
@@ -21,18 +19,15 @@ COLUMNS = ("phi", "mu_d_pb", "mu_s_pb", "seeds_done", "analysed_revolutions", "s
            "stick_rise", "stick_rise_se", "stick_rise_r2_median")
 
 
-def rise_of(ratios, r2):
-    """The force's rise in the point's sticks (stats/stick_rise.py): mean slope over K omega / r
-    with its standard error over the sticks, and the median R^2."""
-    n = len(ratios)
-    if n == 0:
-        return {"stick_rise": math.nan, "stick_rise_se": math.nan, "stick_rise_r2_median": math.nan}
-    se = float(np.std(ratios, ddof=1) / math.sqrt(n)) if n > 1 else math.nan
-    return {"stick_rise": float(np.mean(ratios)), "stick_rise_se": se,
-            "stick_rise_r2_median": float(np.median(r2))}
+def rise_of(point):
+    """The force's rise in the point's sticks, as C++ stored it in the table (analysis/stick_rise.h):
+    mean slope over K omega / r over all sticks of its seeds, its standard error over the sticks,
+    and the median R^2; NaN from a table written before it."""
+    return {name: point.table.get(name, math.nan)
+            for name in ("stick_rise", "stick_rise_se", "stick_rise_r2_median")}
 
 
-def row_of(point, units, revolution_time, rise):
+def row_of(point, units, revolution_time):
     s = summary_of(point)
     done = point.done_runs
     analysed = sum(r.stats.get("analysed_time", 0.0) for r in done) / revolution_time
@@ -46,7 +41,7 @@ def row_of(point, units, revolution_time, rise):
             "stuck_fraction": t.get("stuck_fraction", math.nan), "stuck_fraction_se": stuck_se,
             "creep_velocity": s.creep * units.angvel, "creep_velocity_se": s.creep_err * units.angvel,
             "waiting_time": s.waiting * units.time, "waiting_time_se": s.waiting_err * units.time,
-            **rise}
+            **rise_of(point)}
 
 
 def number(x, digits=4):
@@ -61,10 +56,9 @@ def with_error(value, error):
     return number(value) + ("" if not math.isfinite(error) else f" ± {number(error, 2)}")
 
 
-def write_point_table(points, units, revolution_time, rises, outdir, written):
-    """points.csv and points.md in outdir; revolution_time in sqrt(d/g); rises[point_id]: the
-    (slope ratios, R^2) of its sticks."""
-    rows = sorted((row_of(p, units, revolution_time, rise_of(*rises[p.point_id])) for p in points),
+def write_point_table(points, units, revolution_time, outdir, written):
+    """points.csv and points.md in outdir; revolution_time in sqrt(d/g)."""
+    rows = sorted((row_of(p, units, revolution_time) for p in points),
                   key=lambda r: (-r["mu_d_pb"], r["mu_s_pb"], r["phi"]))
     csv_path = os.path.join(outdir, "points.csv")
     with open(csv_path, "w", newline="") as f:

@@ -10,9 +10,10 @@ Definitions (what the table and charts show):
               differences / sqrt(n), in noise floors. With fewer than 2 shared seeds: |mean of
               the setting's runs - mean of the reference's| / noise floor, without an error.
               Of a PDF (force, velocity): the L1 distance (sum |p - q| dx) between the setting's
-              and the reference's seed-pooled PDFs (the mean of their runs' densities, each run's
-              share outside the stored range as one more bin), over the noise floor = the mean
-              pairwise L1 distance between the reference's seeds. NaN
+              and the reference's seed-pooled PDFs (the archive's table, pooled over all samples
+              by C++, the share outside the stored range as one more bin), over the noise floor =
+              the mean pairwise L1 distance between the reference's seeds' PDFs (each run's
+              share outside as one more bin). NaN
               values (no sticks) are left out; a statistic whose reference has fewer than two
               finite values or a zero spread is not usable in that regime.
   accuracy    the largest usable deviation; <= 1 is "within the noise floor". An unstable
@@ -25,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..stats.paired import noise_floor, paired_deviation, unpaired_deviation
-from ..stats.pdf import l1_distance, mean_pairwise_l1, pooled, run_pdf
+from ..stats.pdf import l1_distance, mean_pairwise_l1, point_pdf, run_pdf
 
 SCALARS = ("mean_force", "stuck_fraction", "creep_velocity", "waiting_time")
 PDFS = ("force_pdf", "velocity_pdf")
@@ -78,9 +79,12 @@ def noise_floors(reference_point):
         if len(pdfs) < 2:
             floors[name] = Floor(False, n=len(pdfs), why=f"{len(pdfs)} reference PDF(s); 2 needed")
         else:
-            spread = mean_pairwise_l1(pdfs)
+            spread, pool = mean_pairwise_l1(pdfs), point_pdf(reference_point, name)
+            if pool is None:
+                floors[name] = Floor(False, n=len(pdfs), why="no pooled PDF in the archive's table")
+                continue
             floors[name] = Floor(spread > 0, 0.0, spread, len(pdfs),
-                                 "" if spread > 0 else "identical reference PDFs", pooled(pdfs))
+                                 "" if spread > 0 else "identical reference PDFs", pool)
     return floors
 
 
@@ -171,8 +175,9 @@ def evaluate(setting, regime_key, floors, errors_of):
         row.finite[name] = len(pdfs)
         f = floors.get(name) if floors else None
         row.values[name] = row.deviations[name] = math.nan
-        if pdfs and f is not None and f.usable:
-            row.values[name] = l1_distance(f.pooled, pooled(pdfs))
+        pool = point_pdf(point, name)
+        if pdfs and pool is not None and f is not None and f.usable:
+            row.values[name] = l1_distance(f.pooled, pool)
             row.deviations[name] = row.values[name] / f.floor
     usable = [d for d in row.deviations.values() if np.isfinite(d)]
     if usable:

@@ -4,6 +4,7 @@ A campaign archive lists its planned jobs in /campaign/jobs and its seed-pooled 
 point in /campaign/table; a run file holds one run, hence one point and no table."""
 
 import json
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,7 +34,12 @@ class Point:
     job_ids: list = field(default_factory=list)    # its planned jobs, in sweep order
     runs: list = field(default_factory=list)       # its stored runs
     table: dict = field(default_factory=dict)      # its /campaign/table row; empty without one
-    pdfs: dict = field(default_factory=dict)       # seed-pooled PDFs from the table
+    # Seed-pooled PDFs from the table, pooled by C++ under one rule (analysis/seed_aggregate.h,
+    # PoolAllSamples): the density of all the point's samples, so its bins integrate to the share
+    # in range, and outside[name] the share beyond the range. A table written before that rule
+    # holds only the in-range pool: its PDFs integrate to 1 in range and outside is NaN.
+    pdfs: dict = field(default_factory=dict)
+    outside: dict = field(default_factory=dict)
 
     @property
     def done_runs(self):
@@ -51,8 +57,16 @@ def read_planned_jobs(h5):
             in zip(strings(group["job_id"]), strings(group["job_json"]), strings(group["point_id"]))]
 
 
+def pooled_datasets(table, name):
+    """(density rows, outside shares or None) of the pooled PDF `name`: the one rule's datasets
+    (`<name>_pooled`, `<name>_pooled_outside`), or in a table written before them the in-range pool."""
+    if f"{name}_pooled" in table and f"{name}_pooled_outside" in table:
+        return table[f"{name}_pooled"][()], np.asarray(table[f"{name}_pooled_outside"][()], dtype=float)
+    return table[name][()], None
+
+
 def read_table(h5):
-    """{point_id: (scalar columns, pooled PDFs)} from /campaign/table."""
+    """{point_id: (scalar columns, pooled PDFs, their shares outside)} from /campaign/table."""
     names = ["point_id"] + [f"{p}{suffix}" for p in POOLED_PDFS for suffix in ("", "_edges")]
     require(h5, [f"{TABLE}/{n}" for n in names], "campaign archive")
     table = h5[TABLE]
@@ -60,19 +74,22 @@ def read_table(h5):
     if not ids:
         return {}
     columns = {name: np.asarray(ds[()], dtype=float) for name, ds in table.items()
-               if ds.ndim == 1 and ds.dtype.kind in "iuf" and not name.endswith("_edges")}
+               if ds.ndim == 1 and ds.dtype.kind in "iuf" and not name.endswith("_edges")
+               and not name.endswith("_outside")}
     edges = {p: np.asarray(table[f"{p}_edges"][()], dtype=float) for p in POOLED_PDFS}
-    densities = {p: np.asarray(table[p][()], dtype=float).reshape(len(ids), -1) for p in POOLED_PDFS}
+    stored = {p: pooled_datasets(table, p) for p in POOLED_PDFS}
+    densities = {p: np.asarray(stored[p][0], dtype=float).reshape(len(ids), -1) for p in POOLED_PDFS}
     rows = {}
     for i, point_id in enumerate(ids):
         scalars = {name: float(values[i]) for name, values in columns.items()}
-        pdfs = {}
+        pdfs, outside = {}, {}
         for p in POOLED_PDFS:
             density = densities[p][i]
-            # A point without done runs, or none with a sample in range, pools to zeros.
-            if np.all(np.isfinite(density)) and np.any(density > 0):
-                pdfs[p] = Pdf(edges[p], density)
-        rows[point_id] = (scalars, pdfs)
+            share = math.nan if stored[p][1] is None else float(stored[p][1][i])
+            # A point without done runs pools to NaN; one with no samples in range, to zeros.
+            if np.all(np.isfinite(density)) and (np.any(density > 0) or share > 0):
+                pdfs[p], outside[p] = Pdf(edges[p], density), share
+        rows[point_id] = (scalars, pdfs, outside)
     return rows
 
 
@@ -88,9 +105,10 @@ def read_points(h5, runs):
             point = points.setdefault(planned.point_id,
                                       Point(planned.point_id, without_seed(planned.job)))
             point.job_ids.append(planned.job_id)
-        for point_id, (scalars, pdfs) in read_table(h5).items():
+        for point_id, (scalars, pdfs, outside) in read_table(h5).items():
             if point_id in points:
-                points[point_id].table, points[point_id].pdfs = scalars, pdfs
+                point = points[point_id]
+                point.table, point.pdfs, point.outside = scalars, pdfs, outside
     for run in runs:
         point = points.setdefault(run.point_id, Point(run.point_id, without_seed(run.job)))
         point.runs.append(run)
@@ -124,7 +142,7 @@ def read_campaigns(paths):
                 merged[point.point_id] = point
                 continue
             into = merged[point.point_id]
-            into.table, into.pdfs = {}, {}
+            into.table, into.pdfs, into.outside = {}, {}, {}
             into.job_ids += [j for j in point.job_ids if j not in into.job_ids]
             stored = {r.job_id: i for i, r in enumerate(into.runs)}
             for run in point.runs:

@@ -13,6 +13,12 @@ from .attributes import number, text
 # Attributes every reader relies on; a run stored without them predates this reader.
 REQUIRED = ("job_json", "point_id", "status", "reason", "reason_code")
 PDFS = ("velocity_pdf", "force_pdf")
+# Per-event datasets of a run's analysis, computed by C++ (analysis/stick_rise.h, slip_ringdown.h,
+# stick_release.h): per stick, per gap between sticks, per save point. Absent from analyses
+# stored before them.
+EVENTS = ("stick_rise_ratio", "stick_rise_r2", "ringdown_time", "ringdown_gap",
+          "ringdown_peak_energy", "ringdown_near_drive", "release_start", "release_time",
+          "release_force")
 
 
 @dataclass
@@ -28,6 +34,7 @@ class Run:
     stats: dict = field(default_factory=dict)    # analysis attributes; empty without analysis
     sticks: np.ndarray = None                    # [n, 2] start and end time of each stick
     pdfs: dict = field(default_factory=dict)     # "velocity_pdf" / "force_pdf" -> Pdf
+    events: dict = field(default_factory=dict)   # EVENTS name -> 1-D array, those stored
 
     @property
     def seed(self):
@@ -68,6 +75,9 @@ def read_run(job_id, group):
             pdf = read_pdf(analysis, name)
             if pdf is not None:
                 run.pdfs[name] = pdf
+        for name in EVENTS:
+            if name in analysis:
+                run.events[name] = np.asarray(analysis[name][()], dtype=float).reshape(-1)
     return run
 
 

@@ -52,8 +52,27 @@ def run_pdf(run, name):
     return pdf if np.any(pdf.density > 0) else None
 
 
+def with_outside_share(pdf, share):
+    """A PDF of all samples (its bins integrating to the share in range) with one more bin, as wide
+    as the last, holding `share`, the share beyond the range: the form with_outside_bin gives a
+    run's PDF. A share not stored (NaN: a table pooled before the one rule) counts as none."""
+    width = np.diff(pdf.edges)
+    share = share if np.isfinite(share) else 0.0
+    return Pdf(np.append(pdf.edges, pdf.edges[-1] + width[-1]), np.append(pdf.density, share / width[-1]))
+
+
+def point_pdf(point, name):
+    """The point's seed-pooled PDF `name` as the archive's table holds it (pooled by C++, every run
+    weighing alike, analysis/seed_aggregate.h PoolAllSamples), its share beyond the range as one
+    more bin; None if the table has none."""
+    pdf = point.pdfs.get(name)
+    return None if pdf is None else with_outside_share(pdf, point.outside.get(name, float("nan")))
+
+
 def pooled(pdfs):
-    """The seed-pooled PDF: the mean of the runs' densities (the same bins)."""
+    """The pool of a subset of seeds (the validation's shared seeds and its jackknife), by the
+    archive's rule: the mean of the runs' PDFs over all their samples (run_pdf), the same bins.
+    A point's pool over all its seeds is stored: point_pdf."""
     return Pdf(pdfs[0].edges, np.mean([p.density for p in pdfs], axis=0))
 
 
