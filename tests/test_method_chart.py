@@ -243,6 +243,16 @@ def test_pooled_pdfs_are_the_tables_with_the_samples_outside_the_range(tmp_path)
     assert value(table_rows(table_md, "mu_d_pb = 0.36")["vi10"]["F PDF"]) > 1.0
 
 
+def test_a_table_pooled_before_the_one_rule_is_named(tmp_path):
+    archive = make_archive(tmp_path / "a.h5", all_jobs())
+    with h5py.File(archive, "r+") as h5:
+        for name in ("force_pdf_pooled", "force_pdf_pooled_outside"):
+            del h5["campaign/table"][name]
+    proc = run([CHART, archive, "-o", str(tmp_path / "out")])
+    assert proc.returncode == 0, proc.stderr
+    assert "pooled the PDFs of" in proc.stderr and "in range only" in proc.stderr
+
+
 def test_partial_campaign_one_regime_pending_runs(tmp_path):
     present = [j for j in all_jobs() if j[1] == 0.36 and not (j[0] == "vi10" and j[2] > 1)]
     table, _ = chart(make_archive(tmp_path / "a.h5", present), tmp_path / "out")

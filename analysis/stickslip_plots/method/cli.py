@@ -20,6 +20,7 @@ into OUTDIR, printing each path on stdout (notes go to stderr):
 """
 
 import argparse
+import math
 import os
 import sys
 
@@ -69,6 +70,11 @@ def main(argv=None):
         print(f"method_chart: error: {error}", file=sys.stderr)
         return 2
     os.makedirs(args.outdir, exist_ok=True)
+    old_pool = [p for p in points if any(not math.isfinite(s) for s in p.outside.values())]
+    if old_pool:
+        note(f"the archive's table pooled the PDFs of {len(old_pool)} point(s) in range only (written "
+             "before the pooled PDFs of all samples were stored): their PDF deviations leave out the "
+             "samples beyond the range; `stickslip analyze FILE -o NEW` pools them again")
     settings = make_settings(points, PAPER_METHOD)
     reference = pick_reference(settings, note)
     name_settings(settings, reference, PAPER_METHOD)
