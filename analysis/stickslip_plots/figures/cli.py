@@ -24,7 +24,7 @@ import sys
 
 from ..read.archive import ArchiveError, is_campaign, open_file
 from ..read.constants import read_constants
-from ..read.points import read_points
+from ..read.points import REWRITE_TABLE, read_points
 from ..read.runs import read_runs
 from . import note
 from .pdfs import pdf_friction_figure, pdf_phi_figure
@@ -93,7 +93,7 @@ def draw(h5, args, written):
     if pooled:
         if any("stick_rise" not in p.table for p in pooled):
             note("the archive's table predates the force rise in sticks: its column is empty; "
-                 "`stickslip analyze FILE -o NEW` adds it")
+                 + REWRITE_TABLE)
         unknown = sum(p.table.get("runs_without_stick_rises", 0) for p in pooled)
         if unknown:
             note(f"{unknown:g} done run(s) have neither series nor the rises a slim copy keeps "

@@ -12,6 +12,7 @@ import numpy as np
 from matplotlib.lines import Line2D
 
 from ..plotting import plt, save
+from ..read.points import REWRITE_TABLE
 from . import note
 from .curves import FILE_NAME, PHYSICS, SYMBOL, base_name, drawn_curves, label, varying_keys
 
@@ -61,8 +62,7 @@ def draw_pdfs(ax, points, swept, kind, units, mappable, log_force=False):
             beyond.append(f"{swept} {point.value(swept):g}: {100 * share:.0f}%")
     if old_pool:
         note(f"{kind} PDF: the archive's table pooled {', '.join(old_pool)} in range only (written "
-             "before the pooled PDFs of all samples were stored); `stickslip analyze FILE -o NEW` "
-             "pools them again")
+             "before the pooled PDFs of all samples were stored); " + REWRITE_TABLE)
     if beyond:
         # The density is of all samples; these points have many beyond the range.
         # Top right, under the legend: the curves' tails run along the bottom.

@@ -27,7 +27,7 @@ import sys
 from ..plotting import announce
 from ..read.archive import ArchiveError, is_campaign, open_file
 from ..read.constants import read_constants
-from ..read.points import read_points
+from ..read.points import REWRITE_TABLE, read_points
 from ..read.runs import read_runs
 from . import note
 from .accuracy import build_regimes
@@ -74,7 +74,7 @@ def main(argv=None):
     if old_pool:
         note(f"the archive's table pooled the PDFs of {len(old_pool)} point(s) in range only (written "
              "before the pooled PDFs of all samples were stored): their PDF deviations leave out the "
-             "samples beyond the range; `stickslip analyze FILE -o NEW` pools them again")
+             "samples beyond the range; " + REWRITE_TABLE)
     settings = make_settings(points, PAPER_METHOD)
     reference = pick_reference(settings, note)
     name_settings(settings, reference, PAPER_METHOD)
