@@ -20,13 +20,14 @@ into OUTDIR, printing each path on stdout (notes go to stderr):
 """
 
 import argparse
+import math
 import os
 import sys
 
 from ..plotting import announce
 from ..read.archive import ArchiveError, is_campaign, open_file
 from ..read.constants import read_constants
-from ..read.points import read_points
+from ..read.points import REWRITE_TABLE, read_points
 from ..read.runs import read_runs
 from . import note
 from .accuracy import build_regimes
@@ -69,6 +70,11 @@ def main(argv=None):
         print(f"method_chart: error: {error}", file=sys.stderr)
         return 2
     os.makedirs(args.outdir, exist_ok=True)
+    old_pool = [p for p in points if any(not math.isfinite(s) for s in p.outside.values())]
+    if old_pool:
+        note(f"the archive's table pooled the PDFs of {len(old_pool)} point(s) in range only (written "
+             "before the pooled PDFs of all samples were stored): their PDF deviations leave out the "
+             "samples beyond the range; " + REWRITE_TABLE)
     settings = make_settings(points, PAPER_METHOD)
     reference = pick_reference(settings, note)
     name_settings(settings, reference, PAPER_METHOD)
