@@ -17,8 +17,8 @@ import sys
 
 
 def objects_of_build(build_dir):
-    """(target, object path) for every compile of the build, from compile_commands.json, so
-    objects left behind by a file since moved or deleted are not read."""
+    """(target, object path, compile directory) for every compile of the build, from
+    compile_commands.json, so objects left behind by a file since moved or deleted are not read."""
     with open(os.path.join(build_dir, "compile_commands.json")) as f:
         commands = json.load(f)
     objects = []
@@ -29,18 +29,20 @@ def objects_of_build(build_dir):
         dirs = [p for p in parts if p.endswith(".dir")]
         if "CMakeFiles" not in parts or not dirs:
             raise SystemExit(f"dependency_fence: cannot tell the target of {output}")
-        objects.append((dirs[-1][: -len(".dir")], output))
+        objects.append((dirs[-1][: -len(".dir")], output, c["directory"]))
     return objects
 
 
-def read_depfile(path):
-    """The source and the headers of one GCC dependency file, in the order the compile met them."""
+def read_depfile(path, directory):
+    """The source and the headers of one GCC dependency file, in the order the compile met them.
+    A relative path is relative to the compile's directory (ccache's CCACHE_BASEDIR writes them
+    so), not to where the fence runs."""
     with open(path) as f:
         text = f.read().replace("\\\n", " ")
     rule = text.split("\n\n")[0]  # later rules are -MP's empty ones, one per header
     _, _, prerequisites = rule.partition(": ")
     words = [w.replace("\\ ", " ") for w in prerequisites.replace("\\ ", "\0").split()]
-    words = [w.replace("\0", " ") for w in words]
+    words = [os.path.normpath(os.path.join(directory, w.replace("\0", " "))) for w in words]
     return words[0], words[1:]
 
 
@@ -58,13 +60,13 @@ def violations(rules):
     folders = {dep: [os.path.realpath(d) for d in dirs] for dep, dirs in rules["dependencies"].items()}
     owns = rules["owners"]
     found, unbuilt, seen = [], [], set()
-    for target, obj in objects_of_build(rules["build_dir"]):
+    for target, obj, directory in objects_of_build(rules["build_dir"]):
         depfile = obj + ".d"
         if not os.path.exists(depfile):
             unbuilt.append(obj)
             continue
         seen.add(target)
-        source, headers = read_depfile(depfile)
+        source, headers = read_depfile(depfile, directory)
         touched = {}
         for h in headers:
             dep = owner_of(h, folders)
