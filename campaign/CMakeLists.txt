@@ -2,8 +2,8 @@
 # library owns at most one dependency and links it PRIVATE; STICKSLIP_OWNS names it for the
 # dependency fence (tests/dependency_fence.py), which fails when a target's code touches the
 # headers of a dependency it does not own, whatever the include path:
-#   spec           jobs, sweeps and analysis settings as JSON. nlohmann's json is the type of
-#                  spec's interface (PUBLIC), so the parts that use spec may see it too
+#   spec           jobs, sweeps and analysis settings as JSON (nlohmann-json). Its public headers
+#                  take and give structs and text; json_values.h and json_text.h are its own
 #   store          the archive, run files, checkpoints, locks: the only part that sees HDF5
 #   exec           the master loop, the in-process transport, one job's execution
 #   mpi_transport  exec/mpi_transport.cpp: the only file that sees MPI
@@ -17,7 +17,7 @@ function(stickslip_part name)
 endfunction()
 
 stickslip_part(spec)
-target_link_libraries(stickslip_spec PUBLIC stickslip_core stickslip_analysis nlohmann_json::nlohmann_json)
+target_link_libraries(stickslip_spec PUBLIC stickslip_core stickslip_analysis PRIVATE nlohmann_json::nlohmann_json)
 set_property(TARGET stickslip_spec PROPERTY STICKSLIP_OWNS nlohmann)
 
 add_custom_target(stickslip_git_commit
@@ -28,14 +28,13 @@ stickslip_part(store)
 add_dependencies(stickslip_store stickslip_git_commit)
 target_include_directories(stickslip_store PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(stickslip_store PUBLIC stickslip_spec PRIVATE ${HDF5_C_LIBRARIES})
-set_property(TARGET stickslip_store PROPERTY STICKSLIP_OWNS hdf5 nlohmann)
+set_property(TARGET stickslip_store PROPERTY STICKSLIP_OWNS hdf5)
 target_compile_definitions(stickslip_store PRIVATE
   STICKSLIP_VERSION="${PROJECT_VERSION}"
   STICKSLIP_BOX2D_VERSION="${box2d_VERSION}")
 
 stickslip_part(exec)
 target_link_libraries(stickslip_exec PUBLIC stickslip_store)
-set_property(TARGET stickslip_exec PROPERTY STICKSLIP_OWNS nlohmann)
 
 add_library(stickslip_mpi_transport STATIC exec/mpi_transport.cpp)
 target_include_directories(stickslip_mpi_transport PUBLIC ${CMAKE_SOURCE_DIR})
@@ -44,11 +43,11 @@ set_property(TARGET stickslip_mpi_transport PROPERTY STICKSLIP_OWNS mpi)
 
 stickslip_part(app)
 target_link_libraries(stickslip_app PUBLIC stickslip_exec stickslip_mpi_transport PRIVATE spdlog::spdlog)
-set_property(TARGET stickslip_app PROPERTY STICKSLIP_OWNS spdlog nlohmann)
+set_property(TARGET stickslip_app PROPERTY STICKSLIP_OWNS spdlog)
 
 add_executable(stickslip app/main.cpp)
 target_link_libraries(stickslip PRIVATE stickslip_app CLI11::CLI11)
-set_property(TARGET stickslip PROPERTY STICKSLIP_OWNS cli11 nlohmann)
+set_property(TARGET stickslip PROPERTY STICKSLIP_OWNS cli11)
 set_target_properties(stickslip PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # cmake --install BUILD --prefix P gives P/bin/stickslip (it links the system's shared libraries).
 install(TARGETS stickslip RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

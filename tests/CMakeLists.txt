@@ -24,11 +24,15 @@ stickslip_test_module(core stickslip_core)
 target_link_libraries(core_tests PRIVATE box2d::box2d)
 set_property(TARGET core_tests PROPERTY STICKSLIP_OWNS box2d)
 stickslip_test_module(analysis stickslip_analysis)
+# Spec's tests write jobs and sweeps as JSON values (campaign/spec/json_values.h).
+stickslip_test_module(spec stickslip_spec)
+target_link_libraries(spec_tests PRIVATE nlohmann_json::nlohmann_json)
+set_property(TARGET spec_tests PROPERTY STICKSLIP_OWNS nlohmann)
 stickslip_test_module(campaign stickslip_app)
 # Some store tests damage a file as only the HDF5 C API can (a link renamed, say).
 target_include_directories(campaign_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(campaign_tests PRIVATE ${HDF5_C_LIBRARIES})
-set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5 nlohmann)
+set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5)
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})

@@ -27,14 +27,14 @@ namespace fs = std::filesystem;
 
 // 2 points x 2 seeds on the small cell, 400 steps each.
 SweepDef TinySweep() {
-  return ParseSweep(nlohmann::json::parse(R"({
+  return ParseSweepText(R"({
     "name": "archive_test", "seeds": 2,
     "defaults": {"phi": 0.75, "mu_s_pb": 0.8, "steps": 400, "velocity_iterations": 10, "position_iterations": 5,
       "record_interval": 10,
       "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
                "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
     "grids": [{"mu_d_pb": [0.2, 0.3]}],
-    "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5, "velocity_bins": 12, "force_bins": 9}})"));
+    "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5, "velocity_bins": 12, "force_bins": 9}})");
 }
 
 fs::path TestFolder() {
@@ -83,7 +83,7 @@ TEST_F(ArchiveTest, HoldsThePlannedJobsTheConstantsAndPooledPdfs) {
   ASSERT_EQ(ids.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(ids[i], JobId(sweep_.jobs[i]));
-    EXPECT_EQ(texts[i], CanonicalJson(sweep_.jobs[i]).dump());
+    EXPECT_EQ(texts[i], CanonicalJsonText(sweep_.jobs[i]));
     EXPECT_EQ(points[i], PointId(sweep_.jobs[i]));
   }
   EXPECT_EQ(points[0], points[1]) << "two seeds, one point";
@@ -103,7 +103,7 @@ TEST_F(ArchiveTest, HoldsThePlannedJobsTheConstantsAndPooledPdfs) {
   // Two rows (each point has a stored run); the first pools both seeds the way AggregateSeeds does.
   const h5::Group table = root.OpenGroup("campaign/table");
   EXPECT_EQ(table.ReadStrings("point_id"), (std::vector<std::string>{points[0], points[2]}));
-  EXPECT_EQ(table.ReadStrings("point_json")[0], PointJson(sweep_.jobs[0]).dump());
+  EXPECT_EQ(table.ReadStrings("point_json")[0], PointJsonText(sweep_.jobs[0]));
   EXPECT_EQ(table.DatasetDims("velocity_pdf"), (std::vector<std::uint64_t>{2, 12}));
   EXPECT_EQ(table.DatasetDims("force_pdf"), (std::vector<std::uint64_t>{2, 9}));
   const PointAggregate pooled = AggregateSeeds(first_point);

@@ -28,7 +28,7 @@ void PrintStatistics(const std::map<std::string, RunStatistics>& stats) {
 
 }  // namespace
 
-int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes) {
+int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisChanges& changes) {
   // First: the running master may hold the archive for writing, which the whole-file check of
   // KindOfStoredFile would take for damage.
   if (CampaignLockHeld(path + ".lock")) {

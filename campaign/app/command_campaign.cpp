@@ -13,7 +13,6 @@
 #include "campaign/exec/scheduler.h"
 #include "campaign/exec/stop_request.h"
 #include "campaign/spec/analysis_json.h"
-#include "campaign/spec/json_text.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
@@ -25,12 +24,10 @@ namespace ss {
 
 namespace {
 
-using json = nlohmann::json;
-
 // The sweep the stored runs belong to (ARCHIVE.runs/sweep.json), its file named if damaged.
 SweepDef StoredSweep(const RunStore& store, const std::string& text) {
   try {
-    return ParseSweep(ParseJsonText(text));
+    return ParseSweepText(text);
   } catch (const std::exception& e) {
     throw std::runtime_error(store.directory() + "/sweep.json (the sweep of the stored runs) is damaged: " + e.what());
   }
@@ -45,19 +42,11 @@ std::string Incompatibility(const SweepDef& stored, const SweepDef& sweep, const
     if (!ids.count(JobId(job))) lost.insert(JobId(job));
   for (const StoredRun& run : runs)
     if (!ids.count(run.job_id)) lost.insert(run.job_id);
-  const bool analysis_changed = AnalysisToJson(stored.analysis) != AnalysisToJson(sweep.analysis);
+  const bool analysis_changed = !SameAnalysis(stored.analysis, sweep.analysis);
   if (lost.empty() && !analysis_changed) return {};
 
   std::string why = "this sweep is not the stored campaign's, nor an extension of it:\n";
-  const json before = json::parse(stored.canonical_text), after = json::parse(sweep.canonical_text);
-  for (const json& op : json::diff(before, after)) {
-    const std::string path = op.at("path");
-    const json::json_pointer pointer(path);
-    why += "  " + op.at("op").get<std::string>() + " " + path;
-    if (before.contains(pointer)) why += ": " + before.at(pointer).dump();
-    if (op.contains("value")) why += " -> " + op.at("value").dump();
-    why += "\n";
-  }
+  why += SweepDifferences(stored.canonical_text, sweep.canonical_text);
   if (!lost.empty())
     why += "  " + std::to_string(lost.size()) + " stored job(s) would no longer belong to the campaign\n";
   if (analysis_changed) why += "  the analysis settings changed (use `stickslip analyze` to recompute)\n";

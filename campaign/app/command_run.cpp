@@ -41,7 +41,7 @@ std::optional<RunState> StateToGoOnFrom(const std::string& path, const JobDef& g
     *problem = "the state is of another packing (phi, seed or grain counts differ)";
     return std::nullopt;
   }
-  if (CanonicalJson(saved_job)["cell"] != CanonicalJson(job)["cell"]) {
+  if (!SameCell(saved_job, job)) {
     *problem = "the state is of another cell (its rings or the intruder's orbit differ)";
     return std::nullopt;
   }

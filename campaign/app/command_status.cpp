@@ -40,10 +40,8 @@ void PrintTable(const h5::Group& table, std::size_t stored) {
     std::printf("(the table counts %.0f of the %zu stored runs: a running campaign rewrites it every 10 minutes, "
                 "and at its end)\n", counted, stored);
   // Whatever else sets points apart (a save interval, the intruder's spin) ends the row.
-  std::vector<nlohmann::json> points;
-  for (const std::string& text : table.ReadStrings("point_json")) points.push_back(nlohmann::json::parse(text));
   const std::vector<std::string> method =
-      PointDifferences(points, {"phi", "mu_d_pb", "mu_s_pb", "dt", "velocity_iterations"});
+      PointDifferences(table.ReadStrings("point_json"), {"phi", "mu_d_pb", "mu_s_pb", "dt", "velocity_iterations"});
   const bool labelled = std::any_of(method.begin(), method.end(), [](const std::string& m) { return !m.empty(); });
   std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s%s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
               "runs", "force", "+-", "stuck", "sticks", "waiting", labelled ? "  also" : "");

@@ -41,7 +41,7 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
     for (const std::string& id : all.Children()) {
       const h5::Group run = all.OpenGroup(id);
       if (!run.Has("series")) continue;  // a slim copy's run: nothing to window
-      const JobDef job = JobFromJson(nlohmann::json::parse(run.GetAttrString("job_json")));
+      const JobDef job = JobFromJsonText(run.GetAttrString("job_json"));
       runs.push_back({name + ":" + id, job.cell.intruder_orbit_radius, ReadSeriesGroup(run),
                       run.Has("snapshots") ? ReadSnapshotsGroup(run) : Snapshots{}});
     }
@@ -75,7 +75,7 @@ double TrackFraction(const Snapshots& s, double dt, double begin, double end, do
 }  // namespace
 
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
-                   const nlohmann::json& changes, bool csv) {
+                   const AnalysisChanges& changes, bool csv) {
   const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
                         : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
   std::printf(csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,velocity_mode,"

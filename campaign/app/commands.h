@@ -4,20 +4,20 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
+#include "campaign/spec/analysis_json.h"
 
 namespace ss {
 
 // from_path: a saved state of the same packing and dt (bench --make-state) the job goes on from.
 int RunCommand(const std::string& job_path, const std::string& out_path, bool overwrite, const std::string& from_path);
 // `changes`: the analysis keys given on the command line, with their values.
-int AnalyzeCommand(const std::string& path, const std::string& out_path, const nlohmann::json& changes);
+int AnalyzeCommand(const std::string& path, const std::string& out_path, const AnalysisChanges& changes);
 // Each run's statistics window by window of `window` drive revolutions, as a table on stdout.
 // The first window starts at `first_revolution`.
 // `changes`: the analysis keys given on the command line (as AnalyzeCommand's); the rest are the
 // file's own.
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
-                   const nlohmann::json& changes, bool csv);
+                   const AnalysisChanges& changes, bool csv);
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;

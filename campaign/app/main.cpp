@@ -13,14 +13,14 @@
 
 // The analysis options given, as the keys of the sweep's analysis block (an option is named
 // after its key): the rest keep the file's own settings.
-nlohmann::json GivenAnalysisKeys(const CLI::App& analyze, const ss::AnalysisDef& values) {
-  const nlohmann::json all = ss::AnalysisToJson(values);
-  nlohmann::json given = nlohmann::json::object();
+ss::AnalysisChanges GivenAnalysisKeys(const CLI::App& analyze, const ss::AnalysisDef& values) {
+  const std::vector<std::string>& all = ss::AnalysisKeys();
+  ss::AnalysisChanges given{values, {}};
   for (const CLI::Option* option : analyze.get_options()) {
     if (!option->count() || option->get_lnames().empty()) continue;
     std::string key = option->get_lnames().back();
     std::replace(key.begin(), key.end(), '-', '_');
-    if (all.contains(key)) given[key] = all[key];
+    if (std::find(all.begin(), all.end(), key) != all.end()) given.keys.push_back(key);
   }
   return given;
 }

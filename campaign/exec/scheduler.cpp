@@ -9,8 +9,8 @@
 
 #include "campaign/exec/local_worker.h"
 #include "campaign/exec/stop_request.h"
-#include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/job_message.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
 
@@ -21,7 +21,6 @@ namespace {
 constexpr auto kPollInterval = std::chrono::milliseconds(20);
 constexpr auto kProgressInterval = std::chrono::seconds(10);
 
-using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
 
 // "<job id> <rest>" -> both parts.
@@ -54,8 +53,6 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
   board.pending = queue.size();
   std::size_t interrupted = 0;
   const Clock::time_point start = Clock::now();
-  const json settings = {{"analysis", AnalysisToJson(def.analysis)}, {"checkpoint_seconds", def.checkpoint_seconds},
-                       {"keep_states_every", def.keep_states_every}};
 
   int stopped_workers = 0;
   LocalWorker local(run, def);
@@ -117,9 +114,8 @@ std::size_t RunMaster(Transport& transport, const std::vector<JobDef>& pending_i
           transport.Send(m->source, Tag::kStop, "");
           ++stopped_workers;
         } else {
-          json message = settings;
-          message["job"] = CanonicalJson(take_next());
-          transport.Send(m->source, Tag::kJob, message.dump());
+          const JobMessage message{take_next(), def.analysis, def.checkpoint_seconds, def.keep_states_every};
+          transport.Send(m->source, Tag::kJob, JobMessageText(message));
         }
       } else {
         handle(*m);
@@ -156,14 +152,13 @@ void RunWorker(Transport& transport, const JobRunner& run) {
     std::optional<Message> m;
     while (!(m = transport.Poll(0))) std::this_thread::sleep_for(kPollInterval);
     if (m->tag == Tag::kStop) return;
-    const json message = json::parse(m->text);
-    const JobDef job = JobFromJson(message.at("job"));
+    const JobMessage message = ParseJobMessage(m->text);
+    const JobDef& job = message.job;
     const std::string id = JobId(job);
     ScheduleDef def;
-    std::vector<std::string> problems;  // none: the master sends what it parsed
-    def.analysis = AnalysisFromJson(message.at("analysis"), problems);
-    def.checkpoint_seconds = message.at("checkpoint_seconds");
-    def.keep_states_every = message.at("keep_states_every");
+    def.analysis = message.analysis;
+    def.checkpoint_seconds = message.checkpoint_seconds;
+    def.keep_states_every = message.keep_states_every;
     auto last = Clock::time_point{};  // the first report (where the job starts) always goes
     std::optional<RunStatus> status;
     try {

@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "campaign/spec/json_text.h"
+#include "campaign/spec/json_values.h"
 
 namespace ss {
 
@@ -55,6 +56,27 @@ AnalysisDef AnalysisFromJson(const nlohmann::json& j, std::vector<std::string>& 
                          ", got " + v.dump());
   });
   return def;
+}
+
+const std::vector<std::string>& AnalysisKeys() {
+  static const std::vector<std::string> keys = [] {
+    const nlohmann::json defaults = AnalysisToJson(AnalysisDef{});
+    std::vector<std::string> k;
+    for (const auto& item : defaults.items()) k.push_back(item.key());
+    return k;
+  }();
+  return keys;
+}
+
+bool SameAnalysis(const AnalysisDef& a, const AnalysisDef& b) { return AnalysisToJson(a) == AnalysisToJson(b); }
+
+AnalysisDef AnalysisWithChanges(const std::string& sweep_text, const AnalysisChanges& changes,
+                                std::vector<std::string>& problems) {
+  nlohmann::json block = nlohmann::json::object();
+  if (!sweep_text.empty()) block = nlohmann::json::parse(sweep_text).value("analysis", block);
+  const nlohmann::json values = AnalysisToJson(changes.values);
+  for (const std::string& key : changes.keys) block[key] = values.at(key);
+  return AnalysisFromJson(block, problems);
 }
 
 }  // namespace ss

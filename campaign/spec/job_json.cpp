@@ -5,6 +5,7 @@
 
 #include "campaign/spec/fnv1a64.h"
 #include "campaign/spec/json_text.h"
+#include "campaign/spec/json_values.h"
 #include "core/run.h"
 
 namespace ss {
@@ -203,6 +204,8 @@ JobDef JobFromJson(const json& j) {
   return job;
 }
 
+JobDef JobFromJsonText(const std::string& text) { return JobFromJson(ParseJsonText(text)); }
+
 JobDef ReadJobFile(const std::string& path) {
   json j;
   try {
@@ -247,6 +250,27 @@ std::string Fnv1a64Hex(const std::string& text) {
   return hash.Hex();
 }
 
-std::string JobId(const JobDef& job) { return Fnv1a64Hex(CanonicalJson(job).dump()); }
+std::string CanonicalJsonText(const JobDef& job) { return CanonicalJson(job).dump(); }
+
+std::string JobId(const JobDef& job) { return Fnv1a64Hex(CanonicalJsonText(job)); }
+
+bool SameCell(const JobDef& a, const JobDef& b) { return CanonicalJson(a)["cell"] == CanonicalJson(b)["cell"]; }
+
+std::vector<CanonicalScalar> CanonicalScalars(const JobDef& job) {
+  std::vector<CanonicalScalar> scalars;
+  const json canonical = CanonicalJson(job);
+  for (auto it = canonical.begin(); it != canonical.end(); ++it) {
+    const json& v = it.value();
+    CanonicalScalar s;
+    s.key = it.key();
+    if (v.is_boolean()) s.kind = CanonicalScalar::Kind::kFlag, s.integer = v.get<bool>() ? 1 : 0;
+    else if (v.is_number_integer()) s.kind = CanonicalScalar::Kind::kInteger, s.integer = v.get<std::int64_t>();
+    else if (v.is_number()) s.kind = CanonicalScalar::Kind::kNumber, s.number = v.get<double>();
+    else if (v.is_string()) s.kind = CanonicalScalar::Kind::kText, s.text = v.get<std::string>();
+    else continue;
+    scalars.push_back(s);
+  }
+  return scalars;
+}
 
 }  // namespace ss

@@ -4,6 +4,9 @@
 // dump() (a message quoting a bad value), diff(), copies. A job or sweep of 100 000 nested
 // brackets overflowed the stack in dump() and crashed with SIGSEGV. The parse is refused at
 // the first bracket past the limit, so nothing deeper is ever built, let alone walked.
+//
+// Spec's own: its public headers take and give text (JobFromJsonText, ParseSweepText, ...), so
+// no other part sees nlohmann's headers (tests/dependency_fence.py).
 #pragma once
 
 #include <cmath>

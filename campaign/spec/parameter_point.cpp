@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_values.h"
 
 namespace ss {
 
@@ -12,10 +13,14 @@ nlohmann::json PointJson(const JobDef& job) {
   return j;
 }
 
-std::string PointId(const JobDef& job) { return Fnv1a64Hex(PointJson(job).dump()); }
+std::string PointJsonText(const JobDef& job) { return PointJson(job).dump(); }
 
-std::vector<std::string> PointDifferences(const std::vector<nlohmann::json>& points,
+std::string PointId(const JobDef& job) { return Fnv1a64Hex(PointJsonText(job)); }
+
+std::vector<std::string> PointDifferences(const std::vector<std::string>& point_texts,
                                           const std::vector<std::string>& shown) {
+  std::vector<nlohmann::json> points;
+  for (const std::string& text : point_texts) points.push_back(nlohmann::json::parse(text));
   std::vector<std::string> labels(points.size());
   if (points.empty()) return labels;
   std::vector<std::string> keys;

@@ -5,23 +5,21 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "core/job.h"
 
 namespace ss {
 
-// CanonicalJson(job) without "seed".
-nlohmann::json PointJson(const JobDef& job);
-// 16 hex digits: FNV-1a 64 of PointJson(job).dump(), as JobId is of the whole job.
+// CanonicalJsonText(job) without "seed": the point_json of the archive's point table.
+std::string PointJsonText(const JobDef& job);
+// 16 hex digits: FNV-1a 64 of PointJsonText(job), as JobId is of the whole job.
 std::string PointId(const JobDef& job);
 
-// Per point, what sets it apart from the others beyond the keys in `shown`: "key=value" (a string
+// Per point (its PointJsonText), what sets it apart from the others beyond the keys in `shown`: "key=value" (a string
 // unquoted) for each top-level key whose value is not the same at every point, in key order,
 // joined by spaces; empty where nothing else differs. Two validation settings at one (phi, mu,
 // dt, iterations), e.g. "save_interval=0" and "intruder_spin=free", would otherwise print as
 // identical rows.
-std::vector<std::string> PointDifferences(const std::vector<nlohmann::json>& points,
+std::vector<std::string> PointDifferences(const std::vector<std::string>& point_texts,
                                           const std::vector<std::string>& shown);
 
 }  // namespace ss

@@ -8,6 +8,7 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/json_text.h"
+#include "campaign/spec/json_values.h"
 
 namespace ss {
 
@@ -424,6 +425,8 @@ SweepDef ParseSweep(const json& sweep) {
   return def;
 }
 
+SweepDef ParseSweepText(const std::string& text) { return ParseSweep(ParseJsonText(text)); }
+
 SweepDef ReadSweepFile(const std::string& path) {
   json sweep;
   try {
@@ -432,6 +435,29 @@ SweepDef ReadSweepFile(const std::string& path) {
     throw SweepError({path + ": " + e.what()});
   }
   return ParseSweep(sweep);
+}
+
+SweepDef SweepWithAnalysis(const std::string& sweep_text, const AnalysisDef& def) {
+  json sweep = json::parse(sweep_text);
+  sweep["analysis"] = AnalysisToJson(def);
+  // Left out at its default, as in the sweeps written before it: re-analysed under the
+  // defaults, an archive keeps its sweep text and hash, and older builds can still read it.
+  if (def.velocity_frame_interval == 0.0) sweep["analysis"].erase("velocity_frame_interval");
+  return ParseSweep(sweep);
+}
+
+std::string SweepDifferences(const std::string& before_text, const std::string& after_text) {
+  const json before = json::parse(before_text), after = json::parse(after_text);
+  std::string lines;
+  for (const json& op : json::diff(before, after)) {
+    const std::string path = op.at("path");
+    const json::json_pointer pointer(path);
+    lines += "  " + op.at("op").get<std::string>() + " " + path;
+    if (before.contains(pointer)) lines += ": " + before.at(pointer).dump();
+    if (op.contains("value")) lines += " -> " + op.at("value").dump();
+    lines += "\n";
+  }
+  return lines;
 }
 
 // Box2D's step costs about (bodies + velocity iterations x touching contacts), and the contacts

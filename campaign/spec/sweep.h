@@ -7,8 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/analysis_settings.h"
 #include "core/job.h"
 
@@ -36,10 +34,17 @@ struct SweepDef {
 // The keys a sweep file may hold at its top level.
 const std::vector<std::string>& SweepKeys();
 
-// Validates the whole sweep and every job in it before anything runs; throws SweepError
-// listing every problem found.
-SweepDef ParseSweep(const nlohmann::json& sweep);
+// Parses (json_text.h's limits) and validates the whole sweep and every job in it before
+// anything runs; throws JsonTextError, or SweepError listing every problem found.
+SweepDef ParseSweepText(const std::string& text);
 SweepDef ReadSweepFile(const std::string& path);
+
+// The sweep of `sweep_text` (a stored canonical text) with its analysis block set to `def`,
+// velocity_frame_interval left out at 0 as sweeps written before it had it.
+SweepDef SweepWithAnalysis(const std::string& sweep_text, const AnalysisDef& def);
+// How the sweep `after` differs from `before` (canonical texts both), one line per JSON Patch
+// operation: "  replace /grids/0/phi/1: 0.7 -> 0.8\n".
+std::string SweepDifferences(const std::string& before, const std::string& after);
 
 // Relative cost of a job, for scheduling the longest first and for dry runs:
 // steps * grains * (1 + velocity_iterations / 10). See sweep.cpp for the measurements.

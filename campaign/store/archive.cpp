@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "campaign/spec/job_json.h"
-#include "campaign/spec/json_text.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
@@ -94,7 +93,7 @@ namespace {
 // archive, from what it does carry, so readers of the archive need no second path for it.
 void AddWhatOlderRunsLack(h5::Group run) {
   if (!run.HasAttr("point_id"))
-    run.SetAttr("point_id", PointId(JobFromJson(ParseJsonText(run.GetAttrString("job_json")))));
+    run.SetAttr("point_id", PointId(JobFromJsonText(run.GetAttrString("job_json"))));
   if (!run.HasAttr("reason_code")) {
     const auto status = ParseRunStatus(run.GetAttrString("status"));
     run.SetAttr("reason_code", status ? LegacyReasonCode(*status) : "unstable");
@@ -265,7 +264,7 @@ void Archive::WriteCampaignGroup(h5::Group& root) {
   std::vector<std::string> ids, texts, points;
   for (const JobDef& job : sweep_.jobs) {
     ids.push_back(JobId(job));
-    texts.push_back(CanonicalJson(job).dump());
+    texts.push_back(CanonicalJsonText(job));
     points.push_back(PointId(job));
   }
   h5::Group jobs = campaign.CreateGroup("jobs");

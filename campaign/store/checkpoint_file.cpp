@@ -9,7 +9,6 @@
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/h5file.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/spec/json_text.h"
 #include "campaign/store/run_file.h"
 #include "campaign/store/state_digest.h"
 #include "core/warm_start_state.h"
@@ -85,7 +84,7 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
     root.SetAttr("checkpoint_format", kCheckpointFormat);
-    root.SetAttr("job_json", CanonicalJson(job).dump());
+    root.SetAttr("job_json", CanonicalJsonText(job));
     root.SetAttr("builds", builds);
     root.SetAttr("step", state.world.step);
     root.SetAttr("theta_intruder", state.world.theta_intruder);
@@ -114,7 +113,7 @@ void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState&
 JobDef ReadCheckpointJob(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is not a readable checkpoint");
   h5::File file = h5::File::OpenReadOnly(path);
-  return JobFromJson(ParseJsonText(file.Root().GetAttrString("job_json")));
+  return JobFromJsonText(file.Root().GetAttrString("job_json"));
 }
 
 std::string ReadCheckpointBuilds(const std::string& path) {
@@ -131,7 +130,7 @@ std::optional<CheckpointProgress> ReadCheckpointProgress(const std::string& path
     const h5::Group root = file.Root();
     CheckpointProgress progress;
     progress.step = root.GetAttrInt("step");
-    progress.steps = JobFromJson(ParseJsonText(root.GetAttrString("job_json"))).steps;
+    progress.steps = JobFromJsonText(root.GetAttrString("job_json")).steps;
     progress.age_seconds = std::difftime(std::time(nullptr), st.st_mtime);
     return progress;
   } catch (const std::exception&) {
@@ -153,7 +152,7 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
       *problem = path + " has an unknown checkpoint format";
       return std::nullopt;
     }
-    if (root.GetAttrString("job_json") != CanonicalJson(job).dump()) {
+    if (root.GetAttrString("job_json") != CanonicalJsonText(job)) {
       *problem = path + " belongs to another job";
       return std::nullopt;
     }

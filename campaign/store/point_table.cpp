@@ -87,7 +87,7 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
                           a.stuck_fraction.se, double(a.total_sticks), double(a.few_stick_runs)};
     for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
     point_ids.push_back(point);
-    point_texts.push_back(PointJson(job).dump());
+    point_texts.push_back(PointJsonText(job));
     velocity.Add(a.velocity_pdf);
     force.Add(a.force_pdf);
   }

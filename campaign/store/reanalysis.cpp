@@ -3,8 +3,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/camera_frames.h"
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/run_outcome.h"
@@ -52,15 +50,12 @@ void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const An
 
 }  // namespace
 
-AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes) {
+AnalysisDef ReanalysisSettings(const std::string& path, const AnalysisChanges& changes) {
   h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
-  nlohmann::json block = nlohmann::json::object();
-  if (root.Has("campaign"))
-    block = nlohmann::json::parse(root.OpenGroup("campaign").GetAttrString("sweep_json")).value("analysis", block);
-  block.update(changes);
+  const std::string sweep_text = root.Has("campaign") ? root.OpenGroup("campaign").GetAttrString("sweep_json") : "";
   std::vector<std::string> problems;
-  const AnalysisDef def = AnalysisFromJson(block, problems);
+  const AnalysisDef def = AnalysisWithChanges(sweep_text, changes, problems);
   if (!problems.empty()) throw std::runtime_error(path + ": " + problems.front());
   ValidateAnalysisDef(def);
   CheckFramesFitRuns(path, root, def);
@@ -89,12 +84,7 @@ std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, cons
   }
   if (root.Has("campaign")) {
     h5::Group campaign = root.OpenGroup("campaign");
-    nlohmann::json sweep_json = nlohmann::json::parse(campaign.GetAttrString("sweep_json"));
-    sweep_json["analysis"] = AnalysisToJson(def);
-    // Left out at its default, as in the sweeps written before it: re-analysed under the
-    // defaults, an archive keeps its sweep text and hash, and older builds can still read it.
-    if (def.velocity_frame_interval == 0.0) sweep_json["analysis"].erase("velocity_frame_interval");
-    const SweepDef sweep = ParseSweep(sweep_json);
+    const SweepDef sweep = SweepWithAnalysis(campaign.GetAttrString("sweep_json"), def);
     campaign.SetAttr("sweep_json", sweep.canonical_text);
     campaign.SetAttr("sweep_hash", sweep.hash);
     WritePointTable(campaign, sweep, status, stats);

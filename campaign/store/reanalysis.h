@@ -5,10 +5,9 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
+#include "campaign/spec/analysis_json.h"
 
 namespace ss {
 
@@ -18,8 +17,8 @@ enum class StoredFile { kNoRuns, kRunFile, kArchive };
 StoredFile KindOfStoredFile(const std::string& path);
 
 // The settings a re-analysis of the file uses: an archive's sweep's analysis block, a run file's
-// defaults, with `changes` (analysis keys and values) applied. Throws naming any bad key or value.
-AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes);
+// defaults, with `changes` applied. Throws naming any bad key or value.
+AnalysisDef ReanalysisSettings(const std::string& path, const AnalysisChanges& changes);
 
 // The runs in the file that have no series to analyse again (taken from a slim copy: run_file.h,
 // kSeriesDropped).

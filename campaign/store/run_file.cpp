@@ -59,15 +59,15 @@ void WriteFileHeader(h5::Group& root) {
 namespace {
 
 void WriteJobAttributes(h5::Group& run, const JobDef& job) {
-  const nlohmann::json canonical = CanonicalJson(job);
-  run.SetAttr("job_json", canonical.dump());
+  run.SetAttr("job_json", CanonicalJsonText(job));
   // Every scalar of the canonical job as its own attribute, so h5py users filter on them directly.
-  for (auto it = canonical.begin(); it != canonical.end(); ++it) {
-    const auto& v = it.value();
-    if (v.is_boolean()) run.SetAttr(it.key(), v.get<bool>() ? 1 : 0);
-    else if (v.is_number_integer()) run.SetAttr(it.key(), v.get<std::int64_t>());
-    else if (v.is_number()) run.SetAttr(it.key(), v.get<double>());
-    else if (v.is_string()) run.SetAttr(it.key(), v.get<std::string>());
+  for (const CanonicalScalar& s : CanonicalScalars(job)) {
+    switch (s.kind) {
+      case CanonicalScalar::Kind::kFlag: run.SetAttr(s.key, static_cast<int>(s.integer)); break;
+      case CanonicalScalar::Kind::kInteger: run.SetAttr(s.key, s.integer); break;
+      case CanonicalScalar::Kind::kNumber: run.SetAttr(s.key, s.number); break;
+      case CanonicalScalar::Kind::kText: run.SetAttr(s.key, s.text); break;
+    }
   }
 }
 

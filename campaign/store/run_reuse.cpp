@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "campaign/spec/analysis_json.h"
-#include "campaign/spec/json_text.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
@@ -59,12 +58,12 @@ std::vector<ReusableRun> FindReusableRuns(const std::vector<std::string>& job_id
   for (const ReuseSource& source : sources) {
     SweepDef sweep;
     try {
-      sweep = ParseSweep(ParseJsonText(source.sweep_text));
+      sweep = ParseSweepText(source.sweep_text);
     } catch (const std::exception& e) {
       notes.push_back(source.archive + ": its sweep cannot be read (" + e.what() + "); nothing taken from it");
       continue;
     }
-    if (AnalysisToJson(sweep.analysis) != AnalysisToJson(analysis)) {
+    if (!SameAnalysis(sweep.analysis, analysis)) {
       notes.push_back(source.archive + ": analysed under other settings; nothing taken from it");
       continue;
     }

@@ -9,6 +9,7 @@
 
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_values.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/sweep.h"
 
@@ -592,11 +593,11 @@ TEST(SweepFiles, ThePapersSweepsPinEveryMethodSetting) {
 
 // status prints phi, mu and the iterations itself; the label names whatever else differs.
 TEST(PointDifferences, NameOnlyTheKeysThatDifferBeyondTheShownOnes) {
-  const std::vector<json> points = {
-      json::parse(R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "fixed"})"),
-      json::parse(R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 0, "intruder_spin": "fixed"})"),
-      json::parse(R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "free"})"),
-      json::parse(R"({"phi": 0.648, "velocity_iterations": 10, "save_interval": 100000, "intruder_spin": "fixed"})")};
+  const std::vector<std::string> points = {
+      R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "fixed"})",
+      R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 0, "intruder_spin": "fixed"})",
+      R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "free"})",
+      R"({"phi": 0.648, "velocity_iterations": 10, "save_interval": 100000, "intruder_spin": "fixed"})"};
   EXPECT_EQ(PointDifferences(points, {"phi", "velocity_iterations"}),
             (std::vector<std::string>{"intruder_spin=fixed save_interval=100000",
                                       "intruder_spin=fixed save_interval=0",
@@ -605,7 +606,7 @@ TEST(PointDifferences, NameOnlyTheKeysThatDifferBeyondTheShownOnes) {
   // Points that differ only in shown keys get no label; a key one point lacks reads "-".
   EXPECT_EQ(PointDifferences({points[0], points[3]}, {"phi", "velocity_iterations"}),
             (std::vector<std::string>{"", ""}));
-  EXPECT_EQ(PointDifferences({json::parse(R"({"a": 1})"), json::parse(R"({})")}, {}),
+  EXPECT_EQ(PointDifferences({R"({"a": 1})", R"({})"}, {}),
             (std::vector<std::string>{"a=1", "a=-"}));
 }
 

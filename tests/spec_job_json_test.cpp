@@ -2,6 +2,7 @@
 
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/json_values.h"
 
 namespace ss {
 namespace {
