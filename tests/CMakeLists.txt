@@ -148,6 +148,11 @@ file(WRITE ${CMAKE_BINARY_DIR}/dependency_fence.json "{
 add_test(NAME dependency_fence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dependency_fence.py
          ${CMAKE_BINARY_DIR}/dependency_fence.json)
 set_tests_properties(dependency_fence PROPERTIES TIMEOUT 60 LABELS unit)
+# The fence itself, on made-up trees under this build's rules: it fails on a wrong include of
+# each of the six dependencies, naming the target and the dependency, and passes on a clean one.
+add_test(NAME dependency_fence_self_test COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/dependency_fence_self_test.py ${CMAKE_BINARY_DIR}/dependency_fence.json)
+set_tests_properties(dependency_fence_self_test PROPERTIES TIMEOUT 60 LABELS unit)
 
 # Several hosts on one machine: network namespaces on a bridge of the test's own, with hostnames
 # of their own (as root; skipped, saying why, where they cannot be made). An mpirun campaign
