@@ -24,11 +24,15 @@ stickslip_test_module(core stickslip_core)
 target_link_libraries(core_tests PRIVATE box2d::box2d)
 set_property(TARGET core_tests PROPERTY STICKSLIP_OWNS box2d)
 stickslip_test_module(analysis stickslip_analysis)
+# Spec's tests write jobs and sweeps as JSON values (campaign/spec/json_values.h).
+stickslip_test_module(spec stickslip_spec)
+target_link_libraries(spec_tests PRIVATE nlohmann_json::nlohmann_json)
+set_property(TARGET spec_tests PROPERTY STICKSLIP_OWNS nlohmann)
 stickslip_test_module(campaign stickslip_app)
 # Some store tests damage a file as only the HDF5 C API can (a link renamed, say).
 target_include_directories(campaign_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(campaign_tests PRIVATE ${HDF5_C_LIBRARIES})
-set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5 nlohmann)
+set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5)
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
@@ -144,6 +148,11 @@ file(WRITE ${CMAKE_BINARY_DIR}/dependency_fence.json "{
 add_test(NAME dependency_fence COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dependency_fence.py
          ${CMAKE_BINARY_DIR}/dependency_fence.json)
 set_tests_properties(dependency_fence PROPERTIES TIMEOUT 60 LABELS unit)
+# The fence itself, on made-up trees under this build's rules: it fails on a wrong include of
+# each of the six dependencies, naming the target and the dependency, and passes on a clean one.
+add_test(NAME dependency_fence_self_test COMMAND /usr/bin/python3
+         ${CMAKE_CURRENT_SOURCE_DIR}/dependency_fence_self_test.py ${CMAKE_BINARY_DIR}/dependency_fence.json)
+set_tests_properties(dependency_fence_self_test PROPERTIES TIMEOUT 60 LABELS unit)
 
 # Several hosts on one machine: network namespaces on a bridge of the test's own, with hostnames
 # of their own (as root; skipped, saying why, where they cannot be made). An mpirun campaign

@@ -97,7 +97,7 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
     static_assert(sizeof row / sizeof row[0] == 30, "one value per column");
     for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
     point_ids.push_back(point);
-    point_texts.push_back(PointJson(job).dump());
+    point_texts.push_back(PointJsonText(job));
     velocity.Add(a.velocity_pdf);
     force.Add(a.force_pdf);
     velocity_pooled.Add(a.velocity_pdf_pooled);
