@@ -33,6 +33,10 @@ stickslip_test_module(campaign stickslip_app)
 target_include_directories(campaign_tests PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(campaign_tests PRIVATE ${HDF5_C_LIBRARIES})
 set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5)
+# The statistics moved from Python to C++, held against the old Python values frozen as JSON.
+stickslip_test_module(statistics stickslip_app)
+target_link_libraries(statistics_tests PRIVATE nlohmann_json::nlohmann_json)
+set_property(TARGET statistics_tests PROPERTY STICKSLIP_OWNS nlohmann)
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})

@@ -12,7 +12,6 @@
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/build_info.h"
 #include "campaign/store/storage_error.h"
-#include "campaign/spec/json_text.h"
 #include "core/units.h"
 
 namespace ss {
@@ -288,7 +287,7 @@ RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
                             theta = series.ReadDoubles("theta_intruder"), omega = series.ReadDoubles("omega_intruder");
   RunStatistics st = AnalyzeRun(time, series.ReadDoubles("theta_drive"), theta, omega, force, def);
   // The run's own cell and save points: what its job says, as it was run.
-  const JobDef job = JobFromJson(ParseJsonText(run.GetAttrString("job_json")));
+  const JobDef job = JobFromJsonText(run.GetAttrString("job_json"));
   const double stuck_rate = kSpringConstant * kDriveOmega / job.cell.intruder_orbit_radius;  // m g per time unit
   st.stick_rises = StickRises(time, force, st.sticks, stuck_rate);
   st.slip_ringdowns = SlipRingdowns(time, series.ReadDoubles("kinetic_energy"), omega, kDriveOmega, st.sticks);

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The frozen Python values of the statistics moved to C++ (issue 37, "Statistics once"), for
-campaign_moved_statistics_test.cpp. Run once, with the package as it was before the move:
+statistics_moved_test.cpp. Run once, with the package as it was before the move:
 
     git archive dd1fe3d | tar -x -C OLD
     freeze_old_python_statistics.py OLD ARCHIVE > moved_statistics_python.json

@@ -48,7 +48,7 @@ struct Analysed {
 };
 
 Analysed AnalyseFixture() {
-  const AnalysisDef def = ReanalysisSettings(kArchive, nlohmann::json::object());
+  const AnalysisDef def = ReanalysisSettings(kArchive, AnalysisChanges{});
   h5::File file = h5::File::OpenReadOnly(kArchive);
   h5::Group runs = file.Root().OpenGroup("runs");
   Analysed a;
@@ -172,7 +172,7 @@ std::string WritableCopy(const std::string& name) {
 
 TEST(StoredEvents, ARunsAnalysisStoresItsEventsAndReadsThemBack) {
   const std::string path = WritableCopy("events_round_trip.h5");
-  const AnalysisDef def = ReanalysisSettings(path, nlohmann::json::object());
+  const AnalysisDef def = ReanalysisSettings(path, AnalysisChanges{});
   h5::File file = h5::File::OpenReadWrite(path);
   h5::Group run = file.Root().OpenGroup("runs/d1f2b0f72a3b566a");
   const RunStatistics written = AnalyzeStoredRun(run, def);
