@@ -246,3 +246,21 @@ def test_the_check_limit_is_taken_from_the_environment_and_a_bad_value_named(mon
         monkeypatch.setenv("STICKSLIP_CHECK_SECONDS", bad)
         assert archive.check_seconds() == 20.0
         assert f"STICKSLIP_CHECK_SECONDS={bad} is no positive number" in capsys.readouterr().err
+
+
+# --- The format version ---------------------------------------------------------------------
+
+@pytest.mark.parametrize("version", [2, 0, None])
+def test_a_file_of_a_format_version_this_reader_does_not_know_is_refused_by_name(tmp_path, version):
+    from stickslip_plots.read import archive
+    path = tmp_path / "a.h5"
+    with new_file(path) as h5:
+        if version is None:
+            del h5.attrs["format_version"]
+        else:
+            h5.attrs["format_version"] = version
+    with pytest.raises(ArchiveError) as error:
+        archive.open_file(str(path))
+    found = "has no format_version" if version is None else f"has format_version {version}"
+    assert str(error.value) == (f"{path} {found}; this stickslip reads format_version 1 "
+                                "(campaign/format/layout.json): read it with the stickslip that wrote it")

@@ -15,6 +15,7 @@
 #include "campaign/store/atomic_file.h"
 #include "campaign/store/campaign_lock.h"
 #include "campaign/store/checkpoint_file.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/h5file.h"
 #include "campaign/store/run_store.h"
 
@@ -89,6 +90,7 @@ int StatusCommand(const std::string& path) {
     return 1;
   }
   h5::Group root = file.Root();
+  RequireKnownFormat(root, path);
   std::map<RunStatus, int> counts;
   std::size_t stored = 0;
   if (root.Has("runs")) {

@@ -13,6 +13,7 @@
 #include "campaign/app/commands.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/store/checkpoint_file.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/h5file.h"
 #include "campaign/store/reanalysis.h"
 #include "campaign/store/run_file.h"
@@ -37,6 +38,7 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
   h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
   if (root.Has("runs")) {
+    RequireKnownFormat(root, path);
     const h5::Group all = root.OpenGroup("runs");
     for (const std::string& id : all.Children()) {
       const h5::Group run = all.OpenGroup(id);

@@ -28,6 +28,7 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
   try {
     h5::File file = h5::File::OpenReadOnly(path_);
     h5::Group root = file.Root();
+    RequireKnownFormat(root, path_);
     if (!root.Has("campaign/jobs") || !root.Has("runs")) return false;  // no jobs: an older layout
     if (root.Has("constants") && !ContentDigestMatches(root.OpenGroup("constants"))) return false;
     const h5::Group campaign = root.OpenGroup("campaign");
@@ -45,6 +46,8 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
         return false;
     }
     return in_archive == in_store;
+  } catch (const UnknownFormat&) {
+    throw;  // refused, not rebuilt over
   } catch (const std::exception&) {
     return false;
   }
@@ -236,7 +239,7 @@ void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const R
 
 std::size_t ImportArchive(const std::string& archive_path, const RunStore& store,
                           const std::set<std::string>& stored) {
-  h5::File file = h5::File::OpenReadOnly(archive_path);
+  h5::File file = OpenFormatFile(archive_path);
   const h5::Group root = file.Root();
   store.CreateDirectory();
   // The sweep text first: run files without it would make the next start refuse to guess.

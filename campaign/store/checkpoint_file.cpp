@@ -149,8 +149,9 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
   try {
     h5::File file = h5::File::OpenReadOnly(path);
     h5::Group root = file.Root();
-    if (root.GetAttrInt("checkpoint_format") != kCheckpointFormat) {
-      *problem = path + " has an unknown checkpoint format";
+    if (const auto found = root.GetAttrInt("checkpoint_format"); found != kCheckpointFormat) {
+      *problem = path + " has checkpoint_format " + std::to_string(found) + "; this stickslip reads checkpoint_format " +
+                 std::to_string(kCheckpointFormat) + " (campaign/format/layout.json)";
       return std::nullopt;
     }
     if (root.GetAttrString("job_json") != CanonicalJson(job).dump()) {

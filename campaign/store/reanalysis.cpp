@@ -9,6 +9,7 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/h5file.h"
 #include "campaign/store/point_table.h"
 #include "campaign/store/run_file.h"
@@ -18,7 +19,7 @@ namespace ss {
 StoredFile KindOfStoredFile(const std::string& path) {
   // HDF5 itself can stall or crash on a damaged file: the checker process reads it whole first.
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is damaged: HDF5 cannot read it whole");
-  h5::File file = h5::File::OpenReadOnly(path);
+  h5::File file = OpenFormatFile(path);
   const h5::Group root = file.Root();
   if (!root.Has("runs")) return StoredFile::kNoRuns;
   return root.Has("campaign") ? StoredFile::kArchive : StoredFile::kRunFile;
@@ -53,7 +54,7 @@ void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const An
 }  // namespace
 
 AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& changes) {
-  h5::File file = h5::File::OpenReadOnly(path);
+  h5::File file = OpenFormatFile(path);
   const h5::Group root = file.Root();
   nlohmann::json block = nlohmann::json::object();
   if (root.Has("campaign"))
@@ -68,7 +69,7 @@ AnalysisDef ReanalysisSettings(const std::string& path, const nlohmann::json& ch
 }
 
 std::vector<std::string> RunsWithoutSeries(const std::string& path) {
-  h5::File file = h5::File::OpenReadOnly(path);
+  h5::File file = OpenFormatFile(path);
   const h5::Group runs = file.Root().OpenGroup("runs");
   std::vector<std::string> ids;
   for (const std::string& id : runs.Children())
@@ -79,6 +80,7 @@ std::vector<std::string> RunsWithoutSeries(const std::string& path) {
 std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def) {
   h5::File file = h5::File::OpenReadWrite(path);
   h5::Group root = file.Root();
+  RequireKnownFormat(root, path);
   std::map<std::string, RunStatistics> stats;
   std::map<std::string, RunStatus> status;
   h5::Group runs = root.OpenGroup("runs");

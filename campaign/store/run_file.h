@@ -7,13 +7,12 @@
 
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/h5file.h"
 #include "core/job.h"
 #include "core/run.h"
 
 namespace ss {
-
-constexpr int kArchiveFormatVersion = 1;
 
 struct RunMeta {
   std::string host;

@@ -9,6 +9,7 @@
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/storage_error.h"
 
 namespace ss {
@@ -41,7 +42,7 @@ std::vector<ReuseSource> ReuseSources(const std::vector<std::string>& archives) 
     } else if (IsCampaignArchive(archive)) {
       source.run_folder.reset();
       source.slim = IsSlimCopy(archive);
-      source.sweep_text = h5::File::OpenReadOnly(archive).Root().OpenGroup("campaign").GetAttrString("sweep_json");
+      source.sweep_text = OpenFormatFile(archive).Root().OpenGroup("campaign").GetAttrString("sweep_json");
     } else {
       throw std::runtime_error("--reuse " + archive + ": no campaign there (" + source.run_folder->directory() +
                                "/sweep.json is missing, and " + archive + " is no campaign archive)");
@@ -98,7 +99,7 @@ std::vector<ReusableRun> FindReusableRuns(const std::vector<std::string>& job_id
 void CopyRunInto(const RunStore& store, const ReusableRun& run) {
   const ReuseSource& source = *run.source;
   if (!source.run_folder) {
-    h5::File file = h5::File::OpenReadOnly(source.archive);
+    h5::File file = OpenFormatFile(source.archive);
     ImportArchivedRun(file.Root().OpenGroup("runs"), run.job_id, store,
                       source.slim ? source.archive.substr(source.archive.find_last_of('/') + 1) : "");
     return;

@@ -12,6 +12,7 @@
 
 #include "campaign/spec/run_outcome.h"
 #include "campaign/store/atomic_file.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/storage_error.h"
 
 namespace ss {
@@ -40,7 +41,14 @@ bool RunGroupIsWhole(const h5::Group& run) {
 
 std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::string& job_id) {
   std::optional<StoredRun> stored;
+  std::string unknown_format;
   const bool readable = h5::IsReadableHdf5(path, [&](const h5::Group& root) {
+    try {
+      RequireKnownFormat(root, path);
+    } catch (const UnknownFormat& e) {
+      unknown_format = e.what();  // refused, not taken for damage and run again over it
+      return;
+    }
     const std::string run_path = "runs/" + job_id;
     if (!root.Has(run_path)) return;
     const h5::Group run = root.OpenGroup(run_path);
@@ -48,6 +56,7 @@ std::optional<StoredRun> ReadStoredRun(const std::string& path, const std::strin
     if (const auto status = ParseRunStatus(run.GetAttrString("status")))
       stored = StoredRun{job_id, *status, run.HasAttr("wall_seconds") ? run.GetAttrDouble("wall_seconds") : 0.0};
   });
+  if (!unknown_format.empty()) throw UnknownFormat(unknown_format);
   return readable ? stored : std::nullopt;
 }
 

@@ -25,6 +25,24 @@ REGENERATE = ("the file was written by a stickslip older than this reader. Regen
 WAIT_FOR_WRITER_SECONDS = 30.0
 
 
+# The versions of the file layout this reader understands (campaign/format/layout.json; a test
+# holds the two equal). A file of another is refused, never misread.
+READABLE_FORMAT_VERSIONS = (1,)
+
+
+def require_known_format(h5, path):
+    """ArchiveError naming the file, the format_version it has and the versions read here."""
+    understood = ", ".join(str(v) for v in READABLE_FORMAT_VERSIONS)
+    advice = (f"; this stickslip reads format_version {understood} (campaign/format/layout.json): "
+              "read it with the stickslip that wrote it")
+    if "format_version" not in h5.attrs:
+        raise ArchiveError(f"{path} has no format_version{advice}")
+    found = h5.attrs["format_version"]
+    if not (getattr(found, "shape", ()) == () and str(found).lstrip("-").isdigit()
+            and int(found) in READABLE_FORMAT_VERSIONS):
+        raise ArchiveError(f"{path} has format_version {found}{advice}")
+
+
 # A damaged block can make HDF5 itself loop forever (a zeroed global heap, where variable-length
 # strings live), so a file is first read whole by a child process that is killed past a limit:
 # 20 s (STICKSLIP_CHECK_SECONDS) and 1 s per 5 MB, as the C++ tools' checker
@@ -73,7 +91,8 @@ def check_whole(path):
 
 
 def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
-    """The file opened read-only and checked whole, or ArchiveError naming the path and why.
+    """The file opened read-only, checked whole and of a known format, or ArchiveError naming
+    the path and why.
     It is held open during the check, so that a campaign's master cannot write meanwhile."""
     deadline = monotonic() + wait_seconds
     while True:
@@ -87,6 +106,7 @@ def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
             raise ArchiveError(f"cannot open {path}: {error}") from None
     try:
         check_whole(path)
+        require_known_format(h5, path)
     except ArchiveError:
         h5.close()
         raise
