@@ -8,7 +8,7 @@ target_include_directories(stickslip_analysis PUBLIC ${CMAKE_SOURCE_DIR})
 set(STICKSLIP_PYTHON_DIR ${CMAKE_INSTALL_DATADIR}/stickslip/analysis)
 install(DIRECTORY stickslip_plots DESTINATION ${STICKSLIP_PYTHON_DIR} PATTERN __pycache__ EXCLUDE)
 install(FILES python_for_plots.sh DESTINATION ${STICKSLIP_PYTHON_DIR})
-foreach(tool figures method_chart movie validation claims slim)
+foreach(tool figures method_chart movie validation claims)
   install(PROGRAMS ${tool} DESTINATION ${STICKSLIP_PYTHON_DIR})
   string(REPLACE "_" "-" command stickslip-${tool})
   install(CODE "

@@ -554,7 +554,7 @@ test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched() {
 
 test_reuse_takes_done_runs_from_a_slim_copy_when_the_run_folder_is_gone() {
   # The scratch folder lost, its slim copy committed: the campaign runs only what it lacks.
-  "$here/../analysis/slim" "$ref/a.h5" -o slim.h5 > /dev/null || fail "analysis/slim failed"
+  "$bin" slim "$ref/a.h5" -o slim.h5 > /dev/null || fail "stickslip slim failed"
   slim_md5=$(md5sum < slim.h5)
   tiny_sweep b.json "0.8, 1.0"
   comm -12 <(dry_run_ids "$ref/sweep.json") <(dry_run_ids b.json) > shared.ids
@@ -672,7 +672,7 @@ print(runs[sorted(runs)[0]].attrs["job_json"])' "$ref/a.h5" > job.json
   "$bin" run job.json -o mine.h5 > run.log 2>&1 || fail "stickslip run: $(cat run.log)"
   echo "a user's notes" > notes.txt
   # A slim copy, alone and beside a run folder: a rebuild would drop what only it may still hold.
-  "$here/../analysis/slim" "$ref/a.h5" -o slim.h5 > /dev/null || fail "analysis/slim failed"
+  "$bin" slim "$ref/a.h5" -o slim.h5 > /dev/null || fail "stickslip slim failed"
   cp slim.h5 slim_beside_runs.h5 && cp -r "$ref/a.h5.runs" slim_beside_runs.h5.runs
   local f before
   for f in mine.h5 notes.txt slim.h5 slim_beside_runs.h5; do

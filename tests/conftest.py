@@ -20,6 +20,11 @@ def launcher(name):
     return os.path.join(ROOT, "analysis", name)
 
 
+def stickslip_binary():
+    """The C++ executable under test (ctest sets STICKSLIP_BINARY), else the source tree's build."""
+    return os.environ.get("STICKSLIP_BINARY", os.path.join(ROOT, "build", "stickslip"))
+
+
 def run(command, env=None):
     """A command as a user runs it: its exit code, stdout and stderr, as text."""
     return subprocess.run(command, capture_output=True, text=True, timeout=900, env=env)

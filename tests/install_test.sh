@@ -28,7 +28,7 @@ h5dump -a /version run.h5 | grep -q "\"$project\"" || { echo "FAIL: the run file
 "$prefix/bin/stickslip-figures" run.h5 -o figures > figures.log 2>&1 \
   || { echo "FAIL: the installed stickslip-figures cannot draw"; cat figures.log; exit 1; }
 ls figures/timeseries_*.png > /dev/null || { echo "FAIL: stickslip-figures drew no time series"; exit 1; }
-for tool in stickslip-method-chart stickslip-movie stickslip-validation stickslip-claims stickslip-slim; do
+for tool in stickslip-method-chart stickslip-movie stickslip-validation stickslip-claims; do
   "$prefix/bin/$tool" --help > /dev/null || { echo "FAIL: the installed $tool does not start"; exit 1; }
 done
 echo "install ok: $bin and the Python tools"

@@ -13,7 +13,7 @@ import h5py
 import numpy as np
 import pytest
 
-from conftest import launcher, run
+from conftest import launcher, run, stickslip_binary
 from stickslip_fixtures import CONSTANTS, SMALL_CELL, job, new_file, png_ok, write_campaign, write_run
 
 FIGURES = launcher("figures")
@@ -240,7 +240,8 @@ def test_a_slim_copy_keeps_the_force_rise_its_series_gave(files, tmp_path):
     from the copy (or from a campaign that reused its runs) is the archive's; a copy without
     it (an older one) leaves the rise out and says so."""
     slim = str(tmp_path / "slim.h5")
-    assert run([launcher("slim"), files["campaign"], "-o", slim]).returncode == 0
+    proc = run([stickslip_binary(), "slim", files["campaign"], "-o", slim])
+    assert proc.returncode == 0, proc.stderr
     tables = {}
     for name, source in (("full", files["campaign"]), ("slim", slim)):
         proc = run([FIGURES, source, "-o", str(tmp_path / name)])

@@ -153,7 +153,7 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
     return 0;
   }
   if (IsSlimCopy(archive_path)) {
-    Log("stickslip campaign: " + archive_path + " is a slim copy (analysis/slim: no time series), not an archive a "
+    Log("stickslip campaign: " + archive_path + " is a slim copy (stickslip slim: no time series), not an archive a "
         "campaign can resume; refusing to replace it. Run the campaign into another file");
     return 1;
   }

@@ -37,5 +37,11 @@ struct CampaignOptions {
 };
 int CampaignCommand(const CampaignOptions& options);
 int StatusCommand(const std::string& archive_path);
+struct SlimOptions {
+  std::string archive_path, output_path;
+  bool all_done = false;  // write nothing: whether every planned job (or every one of jobs_path) is done
+  std::string jobs_path;  // job ids one a line, "-" for stdin
+};
+int SlimCommand(const SlimOptions& options);
 
 }  // namespace ss

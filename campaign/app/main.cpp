@@ -122,6 +122,15 @@ int main(int argc, char** argv) {
   CLI::App* status = app.add_subcommand("status", "Counts and a per-point table from an archive");
   status->add_option("archive", status_path, "campaign archive")->required()->check(CLI::ExistingFile);
 
+  ss::SlimOptions sl;
+  CLI::App* slim = app.add_subcommand("slim", "A campaign archive without its time series and snapshots, for committing "
+                                              "beside results; or whether a file holds every planned job done");
+  slim->add_option("archive", sl.archive_path, "a campaign archive (with --all-done: a slim copy or an archive)")->required();
+  slim->add_option("-o,--output", sl.output_path, "the slim copy (replaced only once the new one is whole)");
+  slim->add_flag("--all-done", sl.all_done, "write nothing; exit 0 when the file holds every planned job, done, else 1");
+  slim->add_option("--jobs", sl.jobs_path, "with --all-done: the job ids to look for, one a line (- for stdin), in "
+                                           "place of the file's planned jobs: those of a sweep grown since");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite, from_path);
@@ -130,6 +139,7 @@ int main(int argc, char** argv) {
     if (*windows) return ss::WindowsCommand(windows_paths, window, window_from, GivenAnalysisKeys(*windows, window_def), windows_csv);
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
+    if (*slim) return ss::SlimCommand(sl);
   } catch (const ss::StorageError& e) {
     ss::Log(std::string("stickslip: ") + e.what());
     return ss::kStorageFaultExitCode;

@@ -35,7 +35,7 @@
 namespace ss {
 
 // Whether the file is a campaign's archive (it has /runs and /campaign with its sweep text), and
-// whether it is a slim copy of one (analysis/slim: the runs without their series, for committing;
+// whether it is a slim copy of one (stickslip slim: the runs without their series, for committing;
 // a campaign rebuilding it from run files would destroy what it alone may still hold).
 bool IsCampaignArchive(const std::string& path);
 bool IsSlimCopy(const std::string& path);

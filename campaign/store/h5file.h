@@ -1,5 +1,5 @@
 // A small RAII wrapper over the HDF5 C API: files, groups, scalar attributes and datasets.
-// Only store/ includes hdf5.h (h5file.cpp, h5_readable.cpp); everything else sees this header.
+// Only store/ includes hdf5.h (the h5*.cpp files); everything else sees this header.
 //
 // Errors: every failing HDF5 call throws std::runtime_error naming the object and HDF5's own
 // innermost reason; HDF5's automatic printing of its error stack is switched off.
@@ -63,6 +63,12 @@ public:
 	// file system has less than twice the object's size free (see h5file.cpp: HDF5 1.10.8 crashes
 	// when the disk fills during a copy).
 	void CopyFrom(const Group& source, const std::string& name);
+
+	// Copies every attribute of source here, each with its stored type and shape, replacing
+	// one of the same name (h5_attributes.cpp).
+	void CopyAttributesFrom(const Group& source);
+	// A string attribute of the dataset `dataset` here, beside its unit (h5_attributes.cpp).
+	void SetDatasetAttr(const std::string& dataset, const std::string& name, const std::string& value);
 
 	// Scalar attributes; setting one that exists replaces it (whatever its old type).
 	// Strings are stored as variable-length UTF-8, which h5py reads back as str.

@@ -15,7 +15,7 @@ ranks=${2:-$(nproc)}
 # (added 2026-12-20, for claim 13) run first when it resumes.
 sweeps=(mu_d_reduced phi_frictional_reduced phi_frictionless_reduced mu_s_reduced phi_frictionless_mu_s0)
 results=$top/analysis/results/paper_reduced
-# Each sweep's slim copy (analysis/slim: the archive without its time series) is committed
+# Each sweep's slim copy (stickslip slim: the archive without its time series) is committed
 # here, so the claims can be rebuilt when the campaign folder is gone.
 slim=$results/archives
 mkdir -p "$dir" "$slim"
@@ -27,7 +27,7 @@ if ! $draw_only; then
     # Done means every job of the sweep as it is now (it may have grown since its slim copy).
     if [[ ! -e $dir/$s.h5.runs ]] && "${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$top/sweeps/$s.json" \
          -o "$dir/$s.h5" --dry-run | grep -oE '^[0-9a-f]{16} ' \
-         | "$top/analysis/slim" --all-done "$slim/$s.h5" --jobs - 2> /dev/null; then
+         | "${STICKSLIP_BIN:-$top/build/stickslip}" slim --all-done "$slim/$s.h5" --jobs - 2> /dev/null; then
       echo "rebuild: $s: every job is done in $slim/$s.h5 and $dir holds none of it: not run again" \
            "(remove that slim copy to run it)"
       continue
@@ -47,7 +47,7 @@ for s in "${sweeps[@]}"; do
   out=$results/$s
   "$top/analysis/figures" "$dir/$s.h5" -o "$out" > /dev/null
   "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
-  "$top/analysis/slim" "$dir/$s.h5" -o "$slim/$s.h5" > /dev/null
+  "${STICKSLIP_BIN:-$top/build/stickslip}" slim "$dir/$s.h5" -o "$slim/$s.h5" > /dev/null
   /usr/bin/python3 "$results/stuck_by_half_revolution.py" "$dir/$s.h5" > "$out/stuck_by_half_revolution.md"
   /usr/bin/python3 "$results/slip_ringdown.py" "$dir/$s.h5" > "$out/slip_ringdown.md"
   echo "rebuild: $out"

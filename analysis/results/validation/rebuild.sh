@@ -100,7 +100,7 @@ if ! $draw_only; then
     [[ -f $slim ]] && from_slim=(--reuse "$slim")
     plan=$("${STICKSLIP_BIN:-$top/build/stickslip}" campaign "$sweep" -o "$archive" --dry-run "${from_slim[@]}") || return
     if [[ ! -e $archive.runs ]] && grep -oE '^[0-9a-f]{16} ' <<<"$plan" \
-         | "$top/analysis/slim" --all-done "$slim" --jobs - 2> /dev/null; then
+         | "${STICKSLIP_BIN:-$top/build/stickslip}" slim --all-done "$slim" --jobs - 2> /dev/null; then
       echo "rebuild: $1: every job is done in its committed slim copy: not run again"
       return 0
     fi
@@ -162,7 +162,7 @@ if ! $draw_only; then
   ((rc == 0)) || { keep_checkpoints; exit "$rc"; }
 fi
 keep_checkpoints
-# Each archive's slim copy (analysis/slim: no time series, which the table does not read) is
+# Each archive's slim copy (stickslip slim: no time series, which the table does not read) is
 # committed, so the table can be redrawn when the campaign folder is gone; it is drawn from
 # that copy only when the archive is missing.
 mkdir -p "$results/archives"
@@ -170,7 +170,7 @@ sources=()
 for name in $(sort <<<"$archives"); do
   archive=$dir/$name.h5 slim=$results/archives/$name.h5
   if [[ -f $archive ]]; then
-    "$top/analysis/slim" "$archive" -o "$slim" > /dev/null
+    "${STICKSLIP_BIN:-$top/build/stickslip}" slim "$archive" -o "$slim" > /dev/null
     sources+=("$archive")
   elif [[ -f $slim ]]; then
     echo "rebuild: no $archive: drawn from its slim copy $slim" >&2

@@ -1,5 +1,5 @@
 """A run's force rise in its sticks (stats/stick_rise.py): measured from its series, or, once
-they are gone, as its slim copy (analysis/slim) kept it."""
+they are gone, as its slim copy (stickslip slim, store/slim_copy.h) kept it."""
 
 import json
 

@@ -1,1 +1,0 @@
-"""A campaign archive without its time series and snapshots, small enough to commit."""

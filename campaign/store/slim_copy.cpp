@@ -1,0 +1,109 @@
+#include "campaign/store/slim_copy.h"
+
+#include <nlohmann/json.hpp>
+
+#include <set>
+#include <stdexcept>
+
+#include "analysis/stick_rise.h"
+#include "campaign/store/atomic_file.h"
+#include "campaign/store/format_version.h"
+#include "campaign/store/h5file.h"
+#include "campaign/store/storage_error.h"
+
+namespace ss {
+
+namespace {
+
+// The run groups a slim copy leaves out.
+const std::set<std::string> kDropped = {"series", "snapshots"};
+
+// A running campaign's master holds its archive for writing while it copies a run in.
+constexpr double kWaitForTheMasterSeconds = 30.0;
+
+// The run's stick rises as kStickRise rows, or false when it has no series to measure them from.
+bool WriteStickRises(const h5::Group& run, const h5::Group& constants, h5::Group& target) {
+  if (!run.Has("series/time") || !run.Has("series/spring_force") || !run.Has("analysis/sticks")) return false;
+  const nlohmann::json job = nlohmann::json::parse(run.GetAttrString("job_json"));
+  const double orbit_radius = job.at("cell").at("intruder_orbit_radius").get<double>();
+  const double stuck_rate = constants.ReadDoubles("spring_constant").at(0) *
+                            constants.ReadDoubles("drive_omega").at(0) / orbit_radius;
+  const std::vector<StickRise> rises =
+      StickRises(run.ReadDoubles("series/time"), run.ReadDoubles("series/spring_force"),
+                 run.ReadDoubles("analysis/sticks"), stuck_rate);
+  std::vector<double> rows;
+  for (const StickRise& rise : rises) {
+    rows.push_back(rise.slope_ratio);
+    rows.push_back(rise.r_squared);
+  }
+  target.WriteDataset(kStickRise, rows, "1", {rises.size(), 2});
+  target.SetDatasetAttr(kStickRise, "columns", "slope / (K omega / r), R^2: per stick, from the series");
+  return true;
+}
+
+void WriteSlimRuns(const h5::Group& source, h5::Group& root) {
+  h5::Group runs = root.CreateGroup("runs");
+  if (!source.Has("runs")) return;
+  const h5::Group source_runs = source.OpenGroup("runs");
+  for (const std::string& job_id : source_runs.Children()) {
+    const h5::Group run = source_runs.OpenGroup(job_id);
+    h5::Group target = runs.CreateGroup(job_id);
+    target.CopyAttributesFrom(run);
+    for (const std::string& name : run.Children())
+      if (!kDropped.count(name)) target.CopyFrom(run, name);
+    // A run reused from a slim copy has its rises already (copied above), or neither them nor
+    // series (from a copy older than the rises).
+    if (!run.Has(kStickRise)) WriteStickRises(run, source.OpenGroup("constants"), target);
+  }
+}
+
+std::string BaseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// The file opened read-only once a running campaign's master lets go of it, then checked whole
+// (in the checker process: HDF5 may crash on a damaged file) while held, so that the master
+// cannot write meanwhile, and its format checked.
+h5::File OpenWhole(const std::string& path) {
+  if (!FileExists(path)) throw std::runtime_error("cannot open " + path + ": no such file");
+  h5::File file = h5::File::OpenReadOnly(path, kWaitForTheMasterSeconds);
+  if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is damaged: HDF5 cannot read it whole");
+  RequireKnownFormat(file.Root(), path);
+  return file;
+}
+
+}  // namespace
+
+void WriteSlimCopy(const std::string& archive_path, const std::string& slim_path) {
+  h5::File archive = OpenWhole(archive_path);
+  const h5::Group source = archive.Root();
+  if (!source.Has("campaign")) throw std::runtime_error(archive_path + " is not a campaign archive (no /campaign)");
+  const std::string temporary = TemporaryPathFor(slim_path);
+  WriteOrRemove(slim_path, temporary, [&] {
+    h5::File copy = h5::File::Create(temporary);
+    h5::Group root = copy.Root();
+    root.CopyAttributesFrom(source);
+    root.SetAttr(kSlimOf, BaseName(archive_path));
+    root.SetAttr(kSlimDropped, "series, snapshots");
+    for (const std::string& name : source.Children())
+      if (name != "runs") root.CopyFrom(source, name);
+    WriteSlimRuns(source, root);
+    copy.Close();
+    CommitFile(temporary, slim_path);
+  });
+}
+
+bool HoldsEveryJobDone(const std::string& path, const std::vector<std::string>& job_ids) {
+  h5::File file = OpenWhole(path);
+  const h5::Group root = file.Root();
+  if (!root.Has("campaign")) return false;
+  const std::vector<std::string> planned = job_ids.empty() ? root.ReadStrings("campaign/jobs/job_id") : job_ids;
+  for (const std::string& id : planned) {
+    const std::string run = "runs/" + id;
+    if (!root.Has(run) || root.OpenGroup(run).GetAttrString("status") != "done") return false;
+  }
+  return true;
+}
+
+}  // namespace ss
