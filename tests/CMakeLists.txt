@@ -49,7 +49,9 @@ add_test(NAME movie COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}
 add_test(NAME validation COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_validation.py)
 add_test(NAME claims COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
 add_test(NAME slim COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_slim.py)
-set_tests_properties(movie slim figures PROPERTIES ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
+# Every reader checks a file whole with the C++ checker (stickslip check), and slim is the binary's.
+set_tests_properties(python_unit figures method_chart movie validation claims slim PROPERTIES
+  ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
 # stickslip slim and campaign --reuse on the slim copies committed in the repository.
 add_test(NAME slim_reuse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slim_reuse_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(slim_reuse PROPERTIES TIMEOUT 300 LABELS integration)

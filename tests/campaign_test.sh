@@ -26,6 +26,7 @@ root=$(mktemp -d /tmp/campaign_test.XXXXXX)
 # A copy of the binary under test: a rebuild while the test runs must not swap it midway.
 cp "$bin_under_test" "$root/stickslip" || exit 1
 bin=$root/stickslip
+export STICKSLIP_BINARY=$bin  # the Python readers check files whole with it
 # Background campaigns are started with setsid: each is a session of its own, and every process
 # left in one is killed at the end, by pid (its session id is its first pid).
 sessions_file=$root/sessions

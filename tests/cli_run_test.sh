@@ -4,6 +4,7 @@
 set -euo pipefail
 bin="$1"
 src=$(cd "$(dirname "$0")/.." && pwd)
+export STICKSLIP_BINARY=$bin  # the Python readers check files whole with it
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 

@@ -17,6 +17,7 @@ fault_test_setup "$1" live_readers
 pids=()  # background processes of this script, killed at the end if still there
 at_exit() { local p; for p in "${pids[@]}"; do kill -KILL "$p" 2>/dev/null; done; }
 export PYTHONPATH=$here/../analysis
+export STICKSLIP_BINARY=$bin  # the readers check files whole with it
 
 # 6 jobs of about 2 s, with save points every 1000 steps (checkpoints every 0.3 s below).
 small_cell_sweep "$root/sweep.json" live-readers '"steps": 30000, "save_interval": 1000' \

@@ -1,6 +1,7 @@
 """Unit tests of stickslip_plots' readers and pure statistics, on files written with h5py."""
 
 import math
+import os
 
 import h5py
 import numpy as np
@@ -222,30 +223,32 @@ def test_a_file_hdf5_cannot_read_whole_is_refused_as_damaged_and_left_as_it_was(
     assert path.read_bytes() == damaged
 
 
-def test_a_file_that_stalls_hdf5_is_refused_after_the_limit(tmp_path, monkeypatch):
-    """The read-whole child is killed past the limit (a zeroed global heap makes HDF5 loop:
-    campaign_test.sh checks that with a real archive)."""
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "data")
+
+
+@pytest.mark.parametrize("name", ["run_file_that_keeps_hdf5_busy.h5", "run_file_that_crashes_hdf5.h5"])
+def test_a_file_that_stalls_or_crashes_hdf5_is_refused_by_the_one_checker(name, monkeypatch):
+    """The check is the C++ one (`stickslip check`): its child, killed past the limit, takes the
+    27 s that one file's flipped float type costs HDF5, and the crash the other's damaged heap
+    causes (tests/data)."""
+    from stickslip_plots.read import archive
+    monkeypatch.setenv("STICKSLIP_CHECK_SECONDS", "1")
+    path = os.path.join(DATA, name)
+    with pytest.raises(ArchiveError) as error:
+        archive.open_file(path)
+    assert f"{path} is damaged: HDF5 cannot read it whole (it failed, crashed or took more than 1 s)" == str(error.value)
+
+
+def test_the_check_limit_comes_from_the_checker_which_names_a_bad_value(tmp_path, monkeypatch, capsys):
     from stickslip_plots.read import archive
     path = tmp_path / "a.h5"
     with new_file(path):
         pass
-    monkeypatch.setattr(archive, "CHECK_SECONDS", 0.5)
-    monkeypatch.setattr(archive, "_READ_WHOLE", "import time; time.sleep(30)")
-    with pytest.raises(ArchiveError) as error:
-        archive.open_file(str(path))
-    assert "is damaged" in str(error.value) and "stalled" in str(error.value)
-
-
-def test_the_check_limit_is_taken_from_the_environment_and_a_bad_value_named(monkeypatch, capsys):
-    from stickslip_plots.read import archive
-    monkeypatch.delenv("STICKSLIP_CHECK_SECONDS", raising=False)
-    assert archive.check_seconds() == 20.0
-    monkeypatch.setenv("STICKSLIP_CHECK_SECONDS", "2.5")
-    assert archive.check_seconds() == 2.5
     for bad in ("soon", "0", "-1", "inf", "nan"):
         monkeypatch.setenv("STICKSLIP_CHECK_SECONDS", bad)
-        assert archive.check_seconds() == 20.0
-        assert f"STICKSLIP_CHECK_SECONDS={bad} is no positive number" in capsys.readouterr().err
+        archive.open_file(str(path)).close()
+        assert f"STICKSLIP_CHECK_SECONDS={bad} is no positive number of seconds: 20 used" in capsys.readouterr().err
+    assert not hasattr(archive, "check_seconds") and not hasattr(archive, "CHECK_SECONDS")  # parsed once, in C++
 
 
 # --- The format version ---------------------------------------------------------------------

@@ -43,5 +43,7 @@ struct SlimOptions {
   std::string jobs_path;  // job ids one a line, "-" for stdin
 };
 int SlimCommand(const SlimOptions& options);
+// Exit 0 when every file can be read whole (h5file.h, IsReadableHdf5), else 1.
+int CheckCommand(const std::vector<std::string>& paths);
 
 }  // namespace ss

@@ -131,6 +131,11 @@ int main(int argc, char** argv) {
   slim->add_option("--jobs", sl.jobs_path, "with --all-done: the job ids to look for, one a line (- for stdin), in "
                                            "place of the file's planned jobs: those of a sweep grown since");
 
+  std::vector<std::string> check_paths;
+  CLI::App* check = app.add_subcommand("check", "Whether HDF5 reads each file whole, within STICKSLIP_CHECK_SECONDS "
+                                                "(20) and 1 s per 5 MB; exit 0 if so, else 1 naming each damaged file");
+  check->add_option("files", check_paths, "HDF5 files")->required();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*run) return ss::RunCommand(job_path, out_path, overwrite, from_path);
@@ -140,6 +145,7 @@ int main(int argc, char** argv) {
     if (*campaign) return ss::CampaignCommand(c);
     if (*status) return ss::StatusCommand(status_path);
     if (*slim) return ss::SlimCommand(sl);
+    if (*check) return ss::CheckCommand(check_paths);
   } catch (const ss::StorageError& e) {
     ss::Log(std::string("stickslip: ") + e.what());
     return ss::kStorageFaultExitCode;

@@ -1,7 +1,7 @@
 """Opening a stickslip file, and refusing clearly one written before what a reader needs."""
 
-import math
 import os
+import shutil
 import subprocess
 import sys
 from time import monotonic, sleep
@@ -43,51 +43,41 @@ def require_known_format(h5, path):
         raise ArchiveError(f"{path} has format_version {found}{advice}")
 
 
-# A damaged block can make HDF5 itself loop forever (a zeroed global heap, where variable-length
-# strings live), so a file is first read whole by a child process that is killed past a limit:
-# 20 s (STICKSLIP_CHECK_SECONDS) and 1 s per 5 MB, as the C++ tools' checker
-# (campaign/store/h5_check_process.cpp).
-def check_seconds():
-    text = os.environ.get("STICKSLIP_CHECK_SECONDS")
-    if text is None:
-        return 20.0
-    try:
-        value = float(text)
-    except ValueError:
-        value = math.nan
-    if not (0.0 < value < math.inf):
-        print(f"stickslip: STICKSLIP_CHECK_SECONDS={text} is no positive number of seconds: 20 used",
-              file=sys.stderr)
-        return 20.0
-    return value
-
-
-CHECK_SECONDS = check_seconds()
-_READ_WHOLE = """
-import sys, h5py
-def read(name, obj):
-    for key in obj.attrs:
-        obj.attrs[key]
-    if isinstance(obj, h5py.Dataset):
-        obj[()]
-with h5py.File(sys.argv[1], "r") as h5:
-    read("/", h5)
-    h5.visititems(read)
-"""
+def stickslip_binary():
+    """The C++ executable: STICKSLIP_BINARY, else the one installed beside this package
+    (P/bin/stickslip for P/share/stickslip/analysis), the source tree's build/stickslip, or
+    stickslip on PATH."""
+    if os.environ.get("STICKSLIP_BINARY"):
+        return os.environ["STICKSLIP_BINARY"]
+    package = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    for candidate in (os.path.join(package, "..", "..", "..", "bin", "stickslip"),
+                      os.path.join(package, "..", "build", "stickslip")):
+        if os.access(candidate, os.X_OK):
+            return os.path.normpath(candidate)
+    return shutil.which("stickslip")
 
 
 def check_whole(path):
-    """ArchiveError unless HDF5 reads every attribute and dataset of the file within the limit."""
-    limit = CHECK_SECONDS + os.path.getsize(path) / 5e6
-    damaged = f"{path} is damaged: HDF5 cannot read it whole"
+    """ArchiveError unless HDF5 reads every attribute and dataset of the file within the limit.
+    A damaged block can make HDF5 itself crash or loop forever (a zeroed global heap, where
+    variable-length strings live), so the C++ checker (`stickslip check`, one child process
+    killed past STICKSLIP_CHECK_SECONDS and 1 s per 5 MB) reads it."""
+    binary = stickslip_binary()
+    if binary is None:
+        raise ArchiveError(f"cannot check {path} whole: no stickslip executable found (build it, install it "
+                           "beside this package, or name it in STICKSLIP_BINARY)")
     try:
-        child = subprocess.run([sys.executable, "-c", _READ_WHOLE, path], capture_output=True,
-                               text=True, timeout=limit)
-    except subprocess.TimeoutExpired:
-        raise ArchiveError(f"{damaged} (it stalled for {limit:.0f} s)") from None
+        child = subprocess.run([binary, "check", path], capture_output=True, text=True)
+    except OSError as error:
+        raise ArchiveError(f"cannot check {path} whole: {binary}: {error}") from None
+    if child.returncode == 0:
+        sys.stderr.write(child.stderr)  # a warning: a bad STICKSLIP_CHECK_SECONDS, named
+        return
     if child.returncode != 0:
         lines = child.stderr.strip().splitlines()
-        raise ArchiveError(f"{damaged} ({lines[-1] if lines else f'exit {child.returncode}'})")
+        reason = lines[-1] if lines else f"{binary} check: exit {child.returncode}"
+        # The checker's log line: "<time> rank 0 stickslip check: <what>".
+        raise ArchiveError(reason.split("stickslip check: ", 1)[-1])
 
 
 def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
