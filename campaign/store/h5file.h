@@ -128,6 +128,13 @@ public:
 	// This group's path in the file, e.g. "/runs/abc".
 	std::string Path() const;
 
+	// What is stored, for a description of the layout to be checked against (h5_inspect.cpp):
+	// whether the link `name` leads to a group, and the type of an attribute here or of a dataset
+	// as "float64", "float32", "int64", "int32", "string" (fixed or variable length) or "other".
+	bool IsGroup(const std::string& name) const;
+	std::string AttrType(const std::string& name) const;
+	std::string DatasetType(const std::string& name) const;
+
 private:
 	friend class File;
 	friend bool IsReadableHdf5(const std::string&, const std::function<void(const Group&)>&) noexcept;
