@@ -22,7 +22,7 @@ fail() {
 }
 
 # The committed slim copies: every HDF5 file of the source tree with a root attribute slim_of.
-find "$top" -name '*.h5' -not -path '*/build*' -not -path '*/.base/*' -not -path '*.runs/*' -print0 \
+find "$top" -name '*.h5' -not -path "$top/build*" -not -path '*.runs/*' -print0 \
   | xargs -0 "$python" -c '
 import sys, h5py
 for p in sys.argv[1:]:
