@@ -19,9 +19,10 @@ namespace ss {
 StoredFile KindOfStoredFile(const std::string& path) {
   // HDF5 itself can stall or crash on a damaged file: the checker process reads it whole first.
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is damaged: HDF5 cannot read it whole");
-  h5::File file = OpenFormatFile(path);
+  h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
-  if (!root.Has("runs")) return StoredFile::kNoRuns;
+  if (!root.Has("runs")) return StoredFile::kNoRuns;  // said so: no stickslip file, whatever its version
+  RequireKnownFormat(root, path);
   return root.Has("campaign") ? StoredFile::kArchive : StoredFile::kRunFile;
 }
 

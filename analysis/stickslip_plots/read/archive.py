@@ -67,17 +67,16 @@ def check_whole(path):
         raise ArchiveError(f"cannot check {path} whole: no stickslip executable found (build it, install it "
                            "beside this package, or name it in STICKSLIP_BINARY)")
     try:
-        child = subprocess.run([binary, "check", path], capture_output=True, text=True)
+        child = subprocess.run([binary, "check", "--", path], capture_output=True, text=True)
     except OSError as error:
         raise ArchiveError(f"cannot check {path} whole: {binary}: {error}") from None
     if child.returncode == 0:
         sys.stderr.write(child.stderr)  # a warning: a bad STICKSLIP_CHECK_SECONDS, named
         return
-    if child.returncode != 0:
-        lines = child.stderr.strip().splitlines()
-        reason = lines[-1] if lines else f"{binary} check: exit {child.returncode}"
-        # The checker's log line: "<time> rank 0 stickslip check: <what>".
-        raise ArchiveError(reason.split("stickslip check: ", 1)[-1])
+    lines = child.stderr.strip().splitlines()
+    reason = lines[-1] if lines else f"{binary} check: exit {child.returncode}"
+    # The checker's log line: "<time> rank 0 stickslip check: <what>".
+    raise ArchiveError(reason.split("stickslip check: ", 1)[-1])
 
 
 def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
