@@ -343,6 +343,7 @@ def test_a_file_from_before_constants_is_refused_naming_what_is_missing(tmp_path
 def test_a_campaign_from_before_the_job_list_is_refused(files, tmp_path):
     path = tmp_path / "old_campaign.h5"
     with h5py.File(files["campaign"], "r") as source, h5py.File(path, "w") as h5:
+        h5.attrs.update(source.attrs)  # format_version 1, as every file ever written has
         for name in ("constants", "runs", "campaign"):
             source.copy(name, h5)
         del h5["campaign/jobs"]
