@@ -334,13 +334,16 @@ def test_validation_refuses_an_archive_without_a_reference(tmp_path):
 
 def fake_stickslip(tmp_path, fail_stage="", seconds=0.5):
     """A stand-in for the binary under cluster/run-campaign: its dry run plans one job to run,
-    its campaign logs when it starts and ends (or is asked to stop: exit 3) to tmp_path/log.
+    its campaign logs when it starts and ends (or is asked to stop: exit 3) to tmp_path/log; its
+    slim finds no committed copy done (rebuild.sh asks it, as it asked analysis/slim before).
     Its one job writes a checkpoint naming its archive as it starts, and its run file when it
     ends unstopped; tmp_path/log.found gets the checkpoint each campaign found at its start.
     The table, slim copies and kept checkpoints go to tmp_path/results."""
     log = tmp_path / "log"
     fake = tmp_path / "stickslip"
     fake.write_text(f"""#!/bin/bash
+# slim --all-done: no committed slim copy here, so not done; slim ARCHIVE -o SLIM: never reached.
+if [[ $1 == slim ]]; then [[ $2 == --all-done ]] && exit 1; exit 0; fi
 sweep=$(basename "$2" .json) archive=$(basename "$4" .h5) job=$4.runs/0123456789abcdef
 if [[ ${{5:-}} == --dry-run ]]; then echo "0123456789abcdef  0.7724  to run"; exit 0; fi
 [[ ${{OMPI_COMM_WORLD_RANK:-0}} == 0 ]] || exit 0  # one log line a campaign, from its rank 0
