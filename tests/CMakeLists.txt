@@ -37,6 +37,10 @@ set_property(TARGET campaign_tests PROPERTY STICKSLIP_OWNS hdf5)
 stickslip_test_module(statistics stickslip_app)
 target_link_libraries(statistics_tests PRIVATE nlohmann_json::nlohmann_json)
 set_property(TARGET statistics_tests PROPERTY STICKSLIP_OWNS nlohmann)
+# The files the code writes, checked against the layout description (campaign/format/layout.json).
+stickslip_test_module(layout stickslip_app)
+target_link_libraries(layout_tests PRIVATE nlohmann_json::nlohmann_json)
+set_property(TARGET layout_tests PROPERTY STICKSLIP_OWNS nlohmann)
 
 # Release basics: the installed executable runs and names its versions.
 add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
@@ -57,7 +61,12 @@ add_test(NAME movie COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}
 add_test(NAME validation COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_validation.py)
 add_test(NAME claims COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_claims.py)
 add_test(NAME slim COMMAND ${pytest} -m integration ${CMAKE_CURRENT_SOURCE_DIR}/test_slim.py)
-set_tests_properties(movie PROPERTIES ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
+# Every reader checks a file whole with the C++ checker (stickslip check), and slim is the binary's.
+set_tests_properties(python_unit figures method_chart movie validation claims slim PROPERTIES
+  ENVIRONMENT STICKSLIP_BINARY=$<TARGET_FILE:stickslip>)
+# stickslip slim and campaign --reuse on the slim copies committed in the repository.
+add_test(NAME slim_reuse COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slim_reuse_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(slim_reuse PROPERTIES TIMEOUT 300 LABELS integration)
 set_tests_properties(figures method_chart movie validation claims slim PROPERTIES TIMEOUT 600 LABELS integration)
 
 # Campaigns under mpirun (3 ranks oversubscribed on 2 cores) and a real one-node Slurm cluster

@@ -26,6 +26,7 @@ root=$(mktemp -d /tmp/campaign_test.XXXXXX)
 # A copy of the binary under test: a rebuild while the test runs must not swap it midway.
 cp "$bin_under_test" "$root/stickslip" || exit 1
 bin=$root/stickslip
+export STICKSLIP_BINARY=$bin  # the Python readers check files whole with it
 # Background campaigns are started with setsid: each is a session of its own, and every process
 # left in one is killed at the end, by pid (its session id is its first pid).
 sessions_file=$root/sessions
@@ -554,7 +555,7 @@ test_reuse_takes_the_same_done_jobs_from_another_campaign_untouched() {
 
 test_reuse_takes_done_runs_from_a_slim_copy_when_the_run_folder_is_gone() {
   # The scratch folder lost, its slim copy committed: the campaign runs only what it lacks.
-  "$here/../analysis/slim" "$ref/a.h5" -o slim.h5 > /dev/null || fail "analysis/slim failed"
+  "$bin" slim "$ref/a.h5" -o slim.h5 > /dev/null || fail "stickslip slim failed"
   slim_md5=$(md5sum < slim.h5)
   tiny_sweep b.json "0.8, 1.0"
   comm -12 <(dry_run_ids "$ref/sweep.json") <(dry_run_ids b.json) > shared.ids
@@ -672,7 +673,7 @@ print(runs[sorted(runs)[0]].attrs["job_json"])' "$ref/a.h5" > job.json
   "$bin" run job.json -o mine.h5 > run.log 2>&1 || fail "stickslip run: $(cat run.log)"
   echo "a user's notes" > notes.txt
   # A slim copy, alone and beside a run folder: a rebuild would drop what only it may still hold.
-  "$here/../analysis/slim" "$ref/a.h5" -o slim.h5 > /dev/null || fail "analysis/slim failed"
+  "$bin" slim "$ref/a.h5" -o slim.h5 > /dev/null || fail "stickslip slim failed"
   cp slim.h5 slim_beside_runs.h5 && cp -r "$ref/a.h5.runs" slim_beside_runs.h5.runs
   local f before
   for f in mine.h5 notes.txt slim.h5 slim_beside_runs.h5; do

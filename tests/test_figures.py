@@ -13,7 +13,7 @@ import h5py
 import numpy as np
 import pytest
 
-from conftest import launcher, run
+from conftest import launcher, run, stickslip_binary
 from stickslip_fixtures import CONSTANTS, SMALL_CELL, job, new_file, png_ok, write_campaign, write_run
 
 FIGURES = launcher("figures")
@@ -247,7 +247,8 @@ def test_the_force_rise_is_the_tables_and_a_table_without_it_says_so(files, tmp_
     (no series) is the archive's, and from a table written before the rise the column is empty
     and a note says how to add it."""
     slim = str(tmp_path / "slim.h5")
-    assert run([launcher("slim"), files["campaign"], "-o", slim]).returncode == 0
+    proc = run([stickslip_binary(), "slim", files["campaign"], "-o", slim])
+    assert proc.returncode == 0, proc.stderr
     tables = {}
     for name, source in (("full", files["campaign"]), ("slim", slim)):
         proc = run([FIGURES, source, "-o", str(tmp_path / name)])
@@ -349,6 +350,7 @@ def test_a_file_from_before_constants_is_refused_naming_what_is_missing(tmp_path
 def test_a_campaign_from_before_the_job_list_is_refused(files, tmp_path):
     path = tmp_path / "old_campaign.h5"
     with h5py.File(files["campaign"], "r") as source, h5py.File(path, "w") as h5:
+        h5.attrs.update(source.attrs)  # format_version 1, as every file ever written has
         for name in ("constants", "runs", "campaign"):
             source.copy(name, h5)
         del h5["campaign/jobs"]

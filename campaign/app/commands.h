@@ -37,5 +37,13 @@ struct CampaignOptions {
 };
 int CampaignCommand(const CampaignOptions& options);
 int StatusCommand(const std::string& archive_path);
+struct SlimOptions {
+  std::string archive_path, output_path;
+  bool all_done = false;  // write nothing: whether every planned job (or every one of jobs_path) is done
+  std::string jobs_path;  // job ids one a line, "-" for stdin
+};
+int SlimCommand(const SlimOptions& options);
+// Exit 0 when every file can be read whole (h5file.h, IsReadableHdf5), else 1.
+int CheckCommand(const std::vector<std::string>& paths);
 
 }  // namespace ss

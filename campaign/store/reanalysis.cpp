@@ -7,6 +7,7 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
+#include "campaign/store/format_version.h"
 #include "campaign/store/h5file.h"
 #include "campaign/store/point_table.h"
 #include "campaign/store/run_file.h"
@@ -18,7 +19,8 @@ StoredFile KindOfStoredFile(const std::string& path) {
   if (!h5::IsReadableHdf5(path)) throw std::runtime_error(path + " is damaged: HDF5 cannot read it whole");
   h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
-  if (!root.Has("runs")) return StoredFile::kNoRuns;
+  if (!root.Has("runs")) return StoredFile::kNoRuns;  // said so: no stickslip file, whatever its version
+  RequireKnownFormat(root, path);
   return root.Has("campaign") ? StoredFile::kArchive : StoredFile::kRunFile;
 }
 
@@ -51,7 +53,7 @@ void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const An
 }  // namespace
 
 AnalysisDef ReanalysisSettings(const std::string& path, const AnalysisChanges& changes) {
-  h5::File file = h5::File::OpenReadOnly(path);
+  h5::File file = OpenFormatFile(path);
   const h5::Group root = file.Root();
   const std::string sweep_text = root.Has("campaign") ? root.OpenGroup("campaign").GetAttrString("sweep_json") : "";
   std::vector<std::string> problems;
@@ -63,7 +65,7 @@ AnalysisDef ReanalysisSettings(const std::string& path, const AnalysisChanges& c
 }
 
 std::vector<std::string> RunsWithoutSeries(const std::string& path) {
-  h5::File file = h5::File::OpenReadOnly(path);
+  h5::File file = OpenFormatFile(path);
   const h5::Group runs = file.Root().OpenGroup("runs");
   std::vector<std::string> ids;
   for (const std::string& id : runs.Children())
@@ -74,6 +76,7 @@ std::vector<std::string> RunsWithoutSeries(const std::string& path) {
 std::map<std::string, RunStatistics> ReanalyzeFile(const std::string& path, const AnalysisDef& def) {
   h5::File file = h5::File::OpenReadWrite(path);
   h5::Group root = file.Root();
+  RequireKnownFormat(root, path);
   std::map<std::string, RunStatistics> stats;
   std::map<std::string, RunStatus> status;
   h5::Group runs = root.OpenGroup("runs");

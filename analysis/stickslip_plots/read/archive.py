@@ -1,7 +1,7 @@
 """Opening a stickslip file, and refusing clearly one written before what a reader needs."""
 
-import math
 import os
+import shutil
 import subprocess
 import sys
 from time import monotonic, sleep
@@ -25,55 +25,63 @@ REGENERATE = ("the file was written by a stickslip older than this reader. Regen
 WAIT_FOR_WRITER_SECONDS = 30.0
 
 
-# A damaged block can make HDF5 itself loop forever (a zeroed global heap, where variable-length
-# strings live), so a file is first read whole by a child process that is killed past a limit:
-# 20 s (STICKSLIP_CHECK_SECONDS) and 1 s per 5 MB, as the C++ tools' checker
-# (campaign/store/h5_check_process.cpp).
-def check_seconds():
-    text = os.environ.get("STICKSLIP_CHECK_SECONDS")
-    if text is None:
-        return 20.0
-    try:
-        value = float(text)
-    except ValueError:
-        value = math.nan
-    if not (0.0 < value < math.inf):
-        print(f"stickslip: STICKSLIP_CHECK_SECONDS={text} is no positive number of seconds: 20 used",
-              file=sys.stderr)
-        return 20.0
-    return value
+# The versions of the file layout this reader understands (campaign/format/layout.json; a test
+# holds the two equal). A file of another is refused, never misread.
+READABLE_FORMAT_VERSIONS = (1,)
 
 
-CHECK_SECONDS = check_seconds()
-_READ_WHOLE = """
-import sys, h5py
-def read(name, obj):
-    for key in obj.attrs:
-        obj.attrs[key]
-    if isinstance(obj, h5py.Dataset):
-        obj[()]
-with h5py.File(sys.argv[1], "r") as h5:
-    read("/", h5)
-    h5.visititems(read)
-"""
+def require_known_format(h5, path):
+    """ArchiveError naming the file, the format_version it has and the versions read here."""
+    understood = ", ".join(str(v) for v in READABLE_FORMAT_VERSIONS)
+    advice = (f"; this stickslip reads format_version {understood} (campaign/format/layout.json): "
+              "read it with the stickslip that wrote it")
+    if "format_version" not in h5.attrs:
+        raise ArchiveError(f"{path} has no format_version{advice}")
+    found = h5.attrs["format_version"]
+    if not (getattr(found, "shape", ()) == () and str(found).lstrip("-").isdigit()
+            and int(found) in READABLE_FORMAT_VERSIONS):
+        raise ArchiveError(f"{path} has format_version {found}{advice}")
+
+
+def stickslip_binary():
+    """The C++ executable: STICKSLIP_BINARY, else the one installed beside this package
+    (P/bin/stickslip for P/share/stickslip/analysis), the source tree's build/stickslip, or
+    stickslip on PATH."""
+    if os.environ.get("STICKSLIP_BINARY"):
+        return os.environ["STICKSLIP_BINARY"]
+    package = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    for candidate in (os.path.join(package, "..", "..", "..", "bin", "stickslip"),
+                      os.path.join(package, "..", "build", "stickslip")):
+        if os.access(candidate, os.X_OK):
+            return os.path.normpath(candidate)
+    return shutil.which("stickslip")
 
 
 def check_whole(path):
-    """ArchiveError unless HDF5 reads every attribute and dataset of the file within the limit."""
-    limit = CHECK_SECONDS + os.path.getsize(path) / 5e6
-    damaged = f"{path} is damaged: HDF5 cannot read it whole"
+    """ArchiveError unless HDF5 reads every attribute and dataset of the file within the limit.
+    A damaged block can make HDF5 itself crash or loop forever (a zeroed global heap, where
+    variable-length strings live), so the C++ checker (`stickslip check`, one child process
+    killed past STICKSLIP_CHECK_SECONDS and 1 s per 5 MB) reads it."""
+    binary = stickslip_binary()
+    if binary is None:
+        raise ArchiveError(f"cannot check {path} whole: no stickslip executable found (build it, install it "
+                           "beside this package, or name it in STICKSLIP_BINARY)")
     try:
-        child = subprocess.run([sys.executable, "-c", _READ_WHOLE, path], capture_output=True,
-                               text=True, timeout=limit)
-    except subprocess.TimeoutExpired:
-        raise ArchiveError(f"{damaged} (it stalled for {limit:.0f} s)") from None
-    if child.returncode != 0:
-        lines = child.stderr.strip().splitlines()
-        raise ArchiveError(f"{damaged} ({lines[-1] if lines else f'exit {child.returncode}'})")
+        child = subprocess.run([binary, "check", "--", path], capture_output=True, text=True)
+    except OSError as error:
+        raise ArchiveError(f"cannot check {path} whole: {binary}: {error}") from None
+    if child.returncode == 0:
+        sys.stderr.write(child.stderr)  # a warning: a bad STICKSLIP_CHECK_SECONDS, named
+        return
+    lines = child.stderr.strip().splitlines()
+    reason = lines[-1] if lines else f"{binary} check: exit {child.returncode}"
+    # The checker's log line: "<time> rank 0 stickslip check: <what>".
+    raise ArchiveError(reason.split("stickslip check: ", 1)[-1])
 
 
 def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
-    """The file opened read-only and checked whole, or ArchiveError naming the path and why.
+    """The file opened read-only, checked whole and of a known format, or ArchiveError naming
+    the path and why.
     It is held open during the check, so that a campaign's master cannot write meanwhile."""
     deadline = monotonic() + wait_seconds
     while True:
@@ -87,6 +95,7 @@ def open_file(path, wait_seconds=WAIT_FOR_WRITER_SECONDS):
             raise ArchiveError(f"cannot open {path}: {error}") from None
     try:
         check_whole(path)
+        require_known_format(h5, path)
     except ArchiveError:
         h5.close()
         raise
