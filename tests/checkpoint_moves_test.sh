@@ -56,6 +56,10 @@ kept=$(cd "$root/kept.h5.runs" && ls | grep -E "^$job\.state-[0-9]+\.h5$" | tr '
   "$root/ref.h5" > "$root/job.json"
 "$bin" run "$root/job.json" -o "$root/continued.h5" --from "$root/kept.h5.runs/$job.state-40000.h5" \
   > "$root/continued.log" 2>&1 || { tail "$root/continued.log"; fail "run --from the kept state failed"; }
+# A kept state is read window by window like a run file: its series to step 40000 of 80000.
+"$bin" windows "$root/kept.h5.runs/$job.state-40000.h5" --window 0.01 --csv > "$root/windows.csv" 2> "$root/windows.err" \
+  || { cat "$root/windows.err"; fail "windows could not read the kept state"; }
+grep -q "^$job.state-40000.h5:$job to step 40000," "$root/windows.csv" || fail "windows gave no row of the kept state"
 # `run` analyses with the defaults; the sweep's analysis, as the campaign's run has it:
 "$bin" analyze "$root/continued.h5" --skip-revolutions 0 --min-stick-duration 0.5 > /dev/null 2>&1 \
   || fail "the continued run could not be re-analysed"

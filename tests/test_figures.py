@@ -20,6 +20,8 @@ FIGURES = launcher("figures")
 OMEGA = CONSTANTS["drive_omega"]
 K = CONSTANTS["spring_constant"]
 ORBIT = 15.8
+# The small cell widened to hold the paper's orbit: a job the binary accepts (slim reads it).
+CELL = {**SMALL_CELL, "outer": {"count": 160, "radius": 20.0, "side": 0.683}, "intruder_orbit_radius": ORBIT}
 STICK_OMEGA = 0.0015             # the toy's own stick threshold, rad per sqrt(d/g)
 STICK_DURATION = 11.0            # sqrt(d/g)
 REVOLUTION = CONSTANTS["revolution_time"]
@@ -92,7 +94,7 @@ def toy_analysis(t, theta_d, omega, force):
 
 
 def toy_job(phi, mu_d, mu_s, seed, revolutions, dt):
-    return job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=seed, cell={**SMALL_CELL, "intruder_orbit_radius": ORBIT},
+    return job(phi=phi, mu_d_pb=mu_d, mu_s_pb=mu_s, seed=seed, cell=CELL,
                steps=int(revolutions * REVOLUTION / 0.001), record_interval=int(round(dt / 0.001)))
 
 

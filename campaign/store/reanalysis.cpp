@@ -53,8 +53,10 @@ void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const An
 }  // namespace
 
 AnalysisDef ReanalysisSettings(const std::string& path, const AnalysisChanges& changes) {
-  h5::File file = OpenFormatFile(path);
+  h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
+  // A checkpoint or a kept state carries checkpoint_format instead, checked where it is read.
+  if (!root.HasAttr("checkpoint_format")) RequireKnownFormat(root, path);
   const std::string sweep_text = root.Has("campaign") ? root.OpenGroup("campaign").GetAttrString("sweep_json") : "";
   std::vector<std::string> problems;
   const AnalysisDef def = AnalysisWithChanges(sweep_text, changes, problems);
