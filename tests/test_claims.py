@@ -6,6 +6,7 @@ import os
 import re
 import sys
 
+import h5py
 import numpy as np
 import pytest
 
@@ -16,7 +17,7 @@ from stickslip_fixtures import CONSTANTS, job, new_file, write_campaign, write_r
 STUDY = os.path.join(ROOT, "studies", "paper_reduced")
 sys.path.insert(0, STUDY)
 CLAIMS = os.path.join(STUDY, "measure_claims")
-from claims.points import read_sweeps, seed_error  # noqa: E402
+from claims.points import read_sweeps  # noqa: E402
 from claims.rules import evaluate, log_trend, velocity_mode, weighted_slope  # noqa: E402
 
 DRIVE = CONSTANTS["drive_omega"]
@@ -144,12 +145,43 @@ def test_a_point_of_several_seeds_has_its_seed_error_floored_by_the_spread(tmp_p
     assert point.errors["force_p90"] == pytest.approx(1.0 * point.values["force_p90"] / np.sqrt(3))
 
 
-def test_seed_error_needs_two_seeds():
-    class Run:
-        def __init__(self, p90):
-            self.stats = {"force_p90": p90}
-    assert np.isnan(seed_error([Run(1.0)], "force_p90"))
-    assert seed_error([Run(1.0), Run(3.0), Run(np.nan)], "force_p90") == pytest.approx(1.0)
+@pytest.mark.integration
+def test_the_percentile_errors_are_the_tables_and_an_old_table_leaves_the_floor(tmp_path):
+    """The force percentiles' seed errors are read from the point table, not computed from the
+    runs: a table that stores another value gives that one; a table written before C++ stored
+    them gives the floor alone, and the point is named."""
+    path = tmp_path / "seeds.h5"
+    mu_d_sweep(path, [50, 100, 150, 200, 100, 150], seeds=[1, 1, 1, 1, 2, 3], mu_ds=MU_D_ABOVE + [0.1, 0.1])
+    with h5py.File(path, "a") as h5:
+        table = h5["campaign/table"]
+        row = list(table["mu_d_pb"][()]).index(0.1)
+        se = table["force_p90_se"][()]
+        se[row] = 7.0
+        table["force_p90_se"][...] = se
+    sweeps = read_sweeps([str(path)])
+    (point,) = [p for p in sweeps.points.values() if p.mu_d == 0.1]
+    assert point.errors["force_p90"] == 7.0 and not sweeps.without_percentile_errors
+    with h5py.File(path, "a") as h5:
+        del h5["campaign/table/force_p10_se"], h5["campaign/table/force_p90_se"]
+    sweeps = read_sweeps([str(path)], {"force_p90": 1.0})
+    (point,) = [p for p in sweeps.points.values() if p.mu_d == 0.1]
+    assert point.errors["force_p90"] == pytest.approx(1.0 * point.values["force_p90"] / np.sqrt(3))
+    assert np.isnan(point.errors["force_p10"])
+    assert sweeps.without_percentile_errors == [(str(path), point.point_id)]
+
+
+@pytest.mark.integration
+def test_points_are_one_physics_only_when_their_values_are_equal_exactly(tmp_path):
+    """The claims' rule for one physics across archives compares exact values: phi 0.7724 in two
+    archives is one point, 0.77240001 another (the rounding before it took them for one)."""
+    def sweep(name, phi):
+        write_sweep(tmp_path / name, [0.1], [100], [1e-4], [15], [25], [False], [100.0], phis=[phi])
+        return str(tmp_path / name)
+    one = read_sweeps([sweep("a.h5", 0.7724), sweep("b.h5", 0.7724)])
+    assert list(one.points) == [(0.7724, 0.1, 1.0)]
+    two = read_sweeps([sweep("a.h5", 0.7724), sweep("c.h5", 0.77240001)])
+    assert sorted(two.points) == [(0.7724, 0.1, 1.0), (0.77240001, 0.1, 1.0)]
+    assert len({p.point_id for p in two.points.values()}) == 2
 
 
 @pytest.mark.integration

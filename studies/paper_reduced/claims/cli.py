@@ -13,11 +13,20 @@ import sys
 
 from stickslip_plots.plotting import announce
 from stickslip_plots.read.archive import ArchiveError
+from stickslip_plots.read.points import REWRITE_TABLE
 from .points import packing_spread, read_sweeps
 from .rules import evaluate
 
 NAMES = {"mean_force": "mean force", "force_p10": "force p10", "force_p90": "force p90",
          "stuck_fraction": "stuck fraction", "creep_velocity": "creep velocity", "waiting_time": "waiting time"}
+
+
+def without_errors(sweeps):
+    """[(archive, [point_id...])] of the points of several seeds without stored percentile errors."""
+    by_archive = {}
+    for archive, point_id in sweeps.without_percentile_errors:
+        by_archive.setdefault(archive, []).append(point_id)
+    return list(by_archive.items())
 
 
 def write_claims(path, claims, sweeps, sources):
@@ -27,6 +36,7 @@ def write_claims(path, claims, sweeps, sources):
     spread = ", ".join(f"{NAMES[k]} {100 * v:.0f}%" for k, v in sweeps.spread.items())
     frictionless = ", ".join(f"{NAMES[k]} {100 * v:.0f}%" for k, v in sweeps.frictionless_spread.items())
     where = ", ".join(f"phi {phi:g}, mu_s_pb {mu_s:g}, {n} seeds" for phi, mu_s, n in sweeps.frictionless_seeds)
+    missing = "; ".join(f"`{os.path.basename(a)}` (point {', '.join(ids)})" for a, ids in without_errors(sweeps))
     lines = ["# The paper's claims, measured", "",
              f"From {len(sweeps.points)} points of " + ", ".join(f"`{os.path.basename(s)}`" for s in sources) + ". "
              + ", ".join(f"{n} {v}" for v, n in sorted(counts.items())) + ".", "",
@@ -36,6 +46,9 @@ def write_claims(path, claims, sweeps, sources):
                                               "spread is not included, and the force percentiles have none)."),
              *([f"On the frictionless base (mu_d_pb 0) the floor is that base's own spread, pooled over its "
                 f"points of 3 seeds or more ({where}; relative: {frictionless})."] if frictionless else []),
+             *([f"The force percentiles' seed-to-seed errors are not in the point table of {missing} "
+                f"(written before C++ stored them; {REWRITE_TABLE}): there the floor alone is their error."]
+               if missing else []),
              "A difference counts beyond 1.645 combined errors; the rules are in "
              "`studies/paper_reduced/claims/rules.py`.", "",
              "| # | claim | measured | verdict | by the rule |", "|---|---|---|---|---|"]

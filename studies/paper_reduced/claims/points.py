@@ -1,9 +1,10 @@
 """The paper sweeps' points, pooled over their archives and keyed by their physics.
 
-A claim speaks of physics (phi, mu_d_pb, mu_s_pb), not of a sweep file: phi 0.7724 on the
-frictional base is a point of the phi, the mu_d and the mu_s sweeps alike. Every done point of
-every archive given is taken; where two archives hold the same physics, the one analysed over
-more time is kept.
+A point is the archive's (its point_id). A claim speaks of physics (phi, mu_d_pb, mu_s_pb), not
+of a sweep file: phi 0.7724 on the frictional base is a point of the phi, the mu_d and the mu_s
+sweeps alike. So the claims take one point per physics, a rule of theirs (`physics_of`): points
+of any archive given whose three values are equal, exactly, are one physics, and of those the
+point analysed over more time is kept.
 
 Error bars. A point of the reduced sweeps has one seed, so its own error bar (the block-averaged
 standard error of the mean force, the spread over its sticks for creep and waiting time) leaves
@@ -11,7 +12,10 @@ out the packing-to-packing spread. The validation measures that spread where it 
 reference and the default on the same 4 packings (phi 0.7724, mu_d_pb 0.36): given it
 (`spread`), a value's error is the larger of its own and that relative spread times the value
 over the square root of its seeds. A point of several seeds has its own seed-to-seed standard
-error, which the floor keeps from being trusted when a few seeds happen to agree.
+error, which the floor keeps from being trusted when a few seeds happen to agree. Every error
+is the point table's (C++, analysis/seed_aggregate.h): a table written before it stored the
+force percentiles' (`force_p10_se`, `force_p90_se`) leaves a point of several seeds the floor
+alone for them, and the claims say which points.
 
 A stick-slip point's spread need not be a flowing intruder's: where the sweeps themselves hold
 frictionless-base points (mu_d_pb 0) of 3 seeds or more, their pooled seed-to-seed spread is
@@ -32,6 +36,7 @@ SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velo
 
 @dataclass
 class PhysicsPoint:
+    point_id: str                   # the archive's
     phi: float
     mu_d: float
     mu_s: float
@@ -45,38 +50,34 @@ class PhysicsPoint:
 
     @property
     def key(self):
-        return physics_key(self.phi, self.mu_d, self.mu_s)
+        return (self.phi, self.mu_d, self.mu_s)
 
 
-def physics_key(phi, mu_d, mu_s):
-    return (round(phi, 4), round(mu_d, 3), round(mu_s, 3))
+def physics_of(job):
+    """The claims' rule for one physics across archives: a job's (phi, mu_d_pb, mu_s_pb), exact.
+    Every sweep spells a value the same (0.7724, not 0.77240001), so equal means the same."""
+    return (job["phi"], job["mu_d_pb"], job["mu_s_pb"])
 
 
 @dataclass
 class Sweeps:
-    points: dict = field(default_factory=dict)    # physics key -> PhysicsPoint
+    points: dict = field(default_factory=dict)    # physics_of -> PhysicsPoint
     drive_omega: float = math.nan                 # rad per sqrt(d/g)
     spread: dict = field(default_factory=dict)    # statistic -> relative seed-to-seed spread
     frictionless_spread: dict = field(default_factory=dict)   # the same, measured on mu_d_pb 0
     frictionless_seeds: list = field(default_factory=list)    # (phi, mu_s, seeds) it comes from
+    # Points of several seeds whose table has no force_p10_se / force_p90_se (written before C++
+    # stored them): (archive, point_id).
+    without_percentile_errors: list = field(default_factory=list)
 
     def spread_of(self, mu_d):
         return {**self.spread, **self.frictionless_spread} if mu_d == 0 else self.spread
 
     def curve(self, **fixed):
         """The points holding `fixed` (phi, mu_d, mu_s), sorted by the one that varies."""
-        chosen = [p for p in self.points.values()
-                  if all(math.isclose(getattr(p, k), v, abs_tol=1e-9) for k, v in fixed.items())]
+        chosen = [p for p in self.points.values() if all(getattr(p, k) == v for k, v in fixed.items())]
         free = [k for k in ("phi", "mu_d", "mu_s") if k not in fixed]
         return sorted(chosen, key=lambda p: tuple(getattr(p, k) for k in free))
-
-
-def seed_error(runs, name):
-    """The standard error of a run statistic over the seeds (the point table stores none for the
-    percentiles); NaN below 2 seeds."""
-    x = np.array([r.stats.get(name, math.nan) for r in runs], dtype=float)
-    x = x[np.isfinite(x)]
-    return float(x.std(ddof=1) / math.sqrt(x.size)) if x.size >= 2 else math.nan
 
 
 def point_of(point, revolution_time, spread):
@@ -88,8 +89,8 @@ def point_of(point, revolution_time, spread):
     values = {"mean_force": s.mean_force, "force_p10": s.force_p10, "force_p90": s.force_p90,
               "stuck_fraction": t.get("stuck_fraction", math.nan), "creep_velocity": s.creep,
               "waiting_time": s.waiting}
-    own = {"mean_force": s.force_err, "force_p10": seed_error(done, "force_p10"),
-           "force_p90": seed_error(done, "force_p90"),
+    own = {"mean_force": s.force_err, "force_p10": t.get("force_p10_se", math.nan),
+           "force_p90": t.get("force_p90_se", math.nan),
            "stuck_fraction": t.get("stuck_fraction_se", math.nan) if len(done) > 1 else math.nan,
            "creep_velocity": s.creep_err, "waiting_time": s.waiting_err}
     errors = {}
@@ -100,7 +101,7 @@ def point_of(point, revolution_time, spread):
         candidates = [c for c in candidates if math.isfinite(c)]
         errors[name] = max(candidates) if candidates else math.nan
     job = point.job
-    return PhysicsPoint(job["phi"], job["mu_d_pb"], job["mu_s_pb"],
+    return PhysicsPoint(point.point_id, *physics_of(job),
                         sum(r.stats.get("analysed_time", 0.0) for r in done) / revolution_time,
                         int(s.total_sticks), values, errors, s.few_sticks,
                         point.pdfs.get("velocity_pdf"), point.pdfs.get("force_pdf"))
@@ -120,7 +121,7 @@ def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
     groups = []
     for point in points:
         job = point.job
-        if physics_key(job["phi"], job["mu_d_pb"], job["mu_s_pb"]) != physics_key(phi, mu_d, mu_s):
+        if physics_of(job) != (phi, mu_d, mu_s):
             continue
         if all(job.get(k) == v for k, v in SPREAD_COMMON.items()) and any(
                 all(job.get(k) == v for k, v in m.items()) for m in SPREAD_METHODS):
@@ -149,17 +150,19 @@ def relative_spread(groups):
 
 def read_sweeps(paths, spread=None):
     sweeps = Sweeps(spread=spread or {})
-    kept = {}   # physics key -> (PhysicsPoint without a floor, campaign point, revolution time)
+    kept = {}   # physics_of -> (PhysicsPoint without a floor, campaign point, revolution time, archive)
     for path in paths:
         constants, points = read_campaign(path)
         sweeps.drive_omega = constants.drive_omega
         for point in points:
             p = point_of(point, constants.revolution_time, {})
             if p is not None and (p.key not in kept or p.revolutions > kept[p.key][0].revolutions):
-                kept[p.key] = (p, point, constants.revolution_time)
-    seeded = [(p, point) for p, point, _ in kept.values() if p.mu_d == 0 and len(point.done_runs) >= 3]
+                kept[p.key] = (p, point, constants.revolution_time, path)
+    seeded = [(p, point) for p, point, _, _ in kept.values() if p.mu_d == 0 and len(point.done_runs) >= 3]
     sweeps.frictionless_spread = relative_spread([[r for r in point.done_runs if r.stats] for _, point in seeded])
     sweeps.frictionless_seeds = sorted((p.phi, p.mu_s, len(point.done_runs)) for p, point in seeded)
-    for key, (p, point, revolution_time) in kept.items():
+    for key, (p, point, revolution_time, path) in kept.items():
         sweeps.points[key] = point_of(point, revolution_time, sweeps.spread_of(p.mu_d))
+        if len(point.done_runs) > 1 and not {"force_p10_se", "force_p90_se"} <= set(point.table):
+            sweeps.without_percentile_errors.append((path, point.point_id))
     return sweeps
