@@ -514,6 +514,28 @@ def test_jam_swap_study_counts_a_tie_apart_and_gives_the_splits_chance():
 
 
 @pytest.mark.integration
+def test_jam_swap_takes_the_stored_release_from_the_save_point_and_only_by_the_windows_end(tmp_path):
+    """The release is the analysis's (release_start/time/force), read from the row of the save
+    point, counted only by the window's end; a run analysed before them is refused, saying so."""
+    import h5py
+    js = jam_swap_module()
+    releases = np.array([[0.0, 30.0, 100.0], [500.0, 571.1, 208.0], [1000.0, np.nan, np.nan]])
+    assert js.release(releases, 500.0, 800.0, "run.h5") == (571.1, 208.0)
+    assert js.release(releases, 500.0, 571.0, "run.h5") is None
+    assert js.release(releases, 1000.0, 1300.0, "run.h5") is None
+    with pytest.raises(SystemExit, match="stores no release from the save point t = 600.0"):
+        js.release(releases, 600.0, 900.0, "run.h5")
+    path = tmp_path / "old.h5"
+    with h5py.File(path, "w") as f:
+        g = f.create_group("runs/0123456789abcdef")
+        g.attrs["job_json"] = json.dumps({"dt": 0.001})
+        g.create_group("series")
+        g.create_group("analysis")
+    with pytest.raises(SystemExit, match="has no stored releases .*stickslip analyze RUN -o NEW"):
+        js.run(str(path))
+
+
+@pytest.mark.integration
 def test_a_draw_beside_a_save_keeps_the_jobs_last_checkpoint_from_its_prev(tmp_path):
     """A draw that comes while a save has moved a job's checkpoint to .prev and not yet renamed
     the new one in keeps the .prev; a job with both keeps the newer, and a finished one none."""

@@ -1,7 +1,11 @@
 """The tables of jam_swap.md, from campaign runs and their continuations (stickslip run --from)
 under other velocity iterations. Made by rebuild.sh beside it:
   jam_swap.py swap TITLE CAMPAIGN_RUN CONTINUATION...   one state, several solvers
-  jam_swap.py study TITLE CAMPAIGN_RUN:CONTINUATION...  several states, which lets go first"""
+  jam_swap.py study TITLE CAMPAIGN_RUN:CONTINUATION...  several states, which lets go first
+
+When the intruder lets go is each run's stored analysis (C++, analysis/stick_release.h): from
+its first sample and from each save point, the first sample at which it has advanced 0.05 rad
+past its angle there (release_start, release_time, release_force)."""
 
 import json
 import math
@@ -10,16 +14,21 @@ import sys
 import h5py
 import numpy as np
 
-SLIP = 0.05  # rad the intruder must advance past its angle at the start to count as released
+# A run analysed before C++ stored the releases.
+REANALYSE = ("has no stored releases (analysed before C++ stored them): `stickslip analyze RUN -o NEW`, "
+             "with the run's analysis settings, adds them")
 
 
 def run(path):
+    """(job, from_state, series, stick threshold, releases [start, time, force] per row)."""
     f = h5py.File(path, "r")
     (r,) = f["runs"].values()
-    s = r["series"]
+    s, a = r["series"], r["analysis"]
+    if "release_start" not in a:
+        sys.exit(f"jam_swap: {path} {REANALYSE}")
     return (json.loads(r.attrs["job_json"]), r.attrs.get("from_state", ""),
             {n: s[n][:] for n in ("step", "time", "theta_intruder", "omega_intruder", "spring_force")},
-            r["analysis"].attrs["omega_threshold"])
+            a.attrs["omega_threshold"], np.column_stack([a[n][:] for n in ("release_start", "release_time", "release_force")]))
 
 
 def window(series, t0, t1):
@@ -27,16 +36,18 @@ def window(series, t0, t1):
     return {n: v[keep] for n, v in series.items()}
 
 
-def release(series):
-    """(time, spring force) when the intruder first advanced SLIP past its angle at the start of
-    `series`, or None."""
-    advanced = np.flatnonzero(series["theta_intruder"] - series["theta_intruder"][0] > SLIP)
-    return (series["time"][advanced[0]], series["spring_force"][advanced[0]]) if advanced.size else None
+def release(releases, t0, t1, path):
+    """(time, spring force) of the stored release from the save point t0 if it comes by t1, else
+    None. A continuation holds the series of the run it goes on from, so it too is read from t0."""
+    rows = releases[releases[:, 0] == t0]
+    if len(rows) != 1:
+        sys.exit(f"jam_swap: {path} stores no release from the save point t = {t0} (its starts: {releases[:, 0]})")
+    _, time, force = rows[0]
+    return (time, force) if time <= t1 else None   # NaN (never released) <= t1 is false
 
 
-def row(name, series, threshold):
+def row(name, series, threshold, r):
     theta0 = series["theta_intruder"][0]
-    r = release(series)
     released = f"{r[0]:.1f}, at {r[1]:.0f} m g" if r else "not released"
     return (f"| {name} | {np.mean(series['omega_intruder'] < threshold):.3f} | "
             f"{series['theta_intruder'][-1] - theta0:.4f} | {series['spring_force'].max():.0f} | {released} |")
@@ -47,7 +58,7 @@ def start_time(from_state, dt):
 
 
 def swap(title, whole_path, *continuations):
-    job, _, whole, threshold = run(whole_path)
+    job, _, whole, threshold, releases = run(whole_path)
     runs = [run(p) for p in continuations]
     t0 = start_time(runs[0][1], job["dt"])
     t1 = max(r[2]["time"][-1] for r in runs)
@@ -57,10 +68,12 @@ def swap(title, whole_path, *continuations):
              f"seed {job['seed']}, {vi} velocity iterations), and its state at the save point t = {t0:.0f} "
              f"continued to t = {t1:.0f} under other iterations ({runs[0][1]}).", "",
              "| run | stuck | advance (rad) | max F (m g) | released at t |", "|---|---|---|---|---|",
-             row(f"the campaign's run ({vi} iterations)", window(whole, t0, t1), threshold)]
-    for j, _, series, _ in runs:
-        lines.append(row(f"from t = {t0:.0f}, {j['velocity_iterations']} iterations", window(series, t0, t1), threshold))
-    same = next((s for j, _, s, _ in runs if j["velocity_iterations"] == vi), None)
+             row(f"the campaign's run ({vi} iterations)", window(whole, t0, t1), threshold,
+                 release(releases, t0, t1, whole_path))]
+    for (j, _, series, _, own), path in zip(runs, continuations):
+        lines.append(row(f"from t = {t0:.0f}, {j['velocity_iterations']} iterations", window(series, t0, t1), threshold,
+                         release(own, t0, t1, path)))
+    same = next((s for j, _, s, _, _ in runs if j["velocity_iterations"] == vi), None)
     if same is not None:
         w = window(whole, 0.0, same["time"][-1])
         identical = all(np.array_equal(w[n], same[n]) for n in w)
@@ -110,11 +123,11 @@ def study(title, *pairs):
     gaps = []   # (release time, release force), continued minus the campaign's, where both let go
     for pair in pairs:
         whole_path, cont_path = pair.split(":")
-        job, _, whole, threshold = run(whole_path)
-        cjob, origin, cont, _ = run(cont_path)
+        job, _, whole, threshold, releases = run(whole_path)
+        cjob, origin, cont, _, own = run(cont_path)
         t0 = start_time(origin, job["dt"])
         t1 = cont["time"][-1]
-        a, b = release(window(whole, t0, t1)), release(window(cont, t0, t1))
+        a, b = release(releases, t0, t1, whole_path), release(own, t0, t1, cont_path)
         first = first_to_let_go(a, b)
         earlier[first] += 1
         if a and b:

@@ -20,6 +20,8 @@ dir=$campaigns/jam_swap
 # stored, before anything runs: the campaign folder has been lost with the machine, and these
 # five take 3.7 core-hours to run again. JAM_SWAP_RESULTS names another folder for runs/ and
 # the table.
+# The five were re-analysed (`stickslip analyze RUN -o NEW --skip-revolutions 0.5`, their
+# settings) when C++ came to store the releases jam_swap.py reads: every dataset they held is unchanged.
 results=${JAM_SWAP_RESULTS:-$here}
 runs=$results/runs
 mkdir -p "$runs"
