@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from stickslip_fixtures import job, new_file, write_campaign, write_run
-from stickslip_plots.read import archive, constants, points, runs, series, stick_rise
+from stickslip_plots.read import archive, constants, points, runs, series
 
 LAYOUT = json.load(open(os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                      "campaign", "format", "layout.json")))
@@ -83,16 +83,11 @@ def files(tmp_path):
 def read_everything(path):
     """Each reader of stickslip_plots.read on the file, as the tools call them."""
     with archive.open_file(path) as h5:
-        c = constants.read_constants(h5)
+        constants.read_constants(h5)
         read = runs.read_runs(h5)
         if archive.is_campaign(h5):
             points.read_points(h5, read)
-        kept, _ = series.runs_with_series(h5)
-        for group, _ in kept:
-            stick_rise.run_stick_rises(group, c)
-        for group in h5["runs"].values():
-            if stick_rise.KEPT in group:
-                stick_rise.run_stick_rises(group, c)
+        series.runs_with_series(h5)
     return read
 
 
@@ -130,7 +125,6 @@ def test_the_names_the_readers_require_are_required_in_the_description():
     for pdf in points.POOLED_PDFS:
         for suffix in ("", "_edges"):
             assert required_in(f"/{points.TABLE}/{pdf}{suffix}", {"archive", "slim_copy"}), pdf
-    assert stick_rise.KEPT == "stick_rise" and "/runs/{job_id}/stick_rise" in NODES
 
 
 def test_the_versions_the_readers_accept_are_the_described_ones():
