@@ -1,11 +1,17 @@
-# Sweeps, the scheduler, the archive and the CLI, in four parts and the MPI transport. Each
+# Sweeps, the scheduler, the archive and the CLI, in seven parts and the MPI transport. Each
 # library owns at most one dependency and links it PRIVATE; STICKSLIP_OWNS names it for the
 # dependency fence (tests/dependency_fence.py), which fails when a target's code touches the
 # headers of a dependency it does not own, whatever the include path:
 #   spec           jobs, sweeps and analysis settings as JSON (nlohmann-json). Its public headers
 #                  take and give structs and text; json_values.h and json_text.h are its own
-#   store          the archive, run files, checkpoints, locks: the only part that sees HDF5
-#   exec           the master loop, the in-process transport, one job's execution
+#   durable        files whole or absent (atomic_file), the campaign's lock, storage errors
+#   h5             the HDF5 wrapper, the whole-file check and content digests: the only part that
+#                  sees HDF5
+#   format         the files' layouts: run files, checkpoints, the point table, the format
+#                  version, slim copies, state digests, build info; a stored run analysed again
+#   store          the run store, the archive built from it, run reuse
+#   exec           the master loop, the in-process transport, one job's execution, re-analysis
+#                  of stored files
 #   mpi_transport  exec/mpi_transport.cpp: the only file that sees MPI
 #   app            the commands, progress and the log (spdlog); main.cpp, the executable,
 #                  adds the CLI (CLI11)
@@ -24,14 +30,23 @@ add_custom_target(stickslip_git_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUTPUT=${CMAKE_BINARY_DIR}/generated/git_commit.h
           -P ${CMAKE_CURRENT_SOURCE_DIR}/git_commit.cmake
   BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/git_commit.h)
-stickslip_part(store)
-add_dependencies(stickslip_store stickslip_git_commit)
-target_include_directories(stickslip_store PRIVATE ${HDF5_INCLUDE_DIRS} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(stickslip_store PUBLIC stickslip_spec PRIVATE ${HDF5_C_LIBRARIES})
-set_property(TARGET stickslip_store PROPERTY STICKSLIP_OWNS hdf5)
-target_compile_definitions(stickslip_store PRIVATE
+stickslip_part(durable)
+
+stickslip_part(h5)
+target_include_directories(stickslip_h5 PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(stickslip_h5 PRIVATE stickslip_durable ${HDF5_C_LIBRARIES})
+set_property(TARGET stickslip_h5 PROPERTY STICKSLIP_OWNS hdf5)
+
+stickslip_part(format)
+add_dependencies(stickslip_format stickslip_git_commit)
+target_include_directories(stickslip_format PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(stickslip_format PUBLIC stickslip_spec stickslip_h5 stickslip_durable)
+target_compile_definitions(stickslip_format PRIVATE
   STICKSLIP_VERSION="${PROJECT_VERSION}"
   STICKSLIP_BOX2D_VERSION="${box2d_VERSION}")
+
+stickslip_part(store)
+target_link_libraries(stickslip_store PUBLIC stickslip_format)
 
 stickslip_part(exec)
 target_link_libraries(stickslip_exec PUBLIC stickslip_store)

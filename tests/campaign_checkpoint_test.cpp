@@ -12,9 +12,9 @@
 #include <iterator>
 #include <thread>
 
-#include "campaign/store/build_info.h"
-#include "campaign/store/checkpoint_file.h"
-#include "campaign/store/h5file.h"
+#include "campaign/format/build_info.h"
+#include "campaign/format/checkpoint_file.h"
+#include "campaign/h5/h5file.h"
 #include "campaign/exec/resumable_run.h"
 #include "campaign/exec/stop_request.h"
 #include "test_scenes.h"

@@ -1,7 +1,7 @@
 // Tests for the HDF5 wrapper (campaign/h5file.h): round trips, errors, damaged files, and that
 // the files are what h5py and h5dump expect.
-#include "campaign/store/h5_check_process.h"
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5_check_process.h"
+#include "campaign/h5/h5file.h"
 
 #include <gtest/gtest.h>
 

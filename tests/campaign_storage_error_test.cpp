@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 namespace {

@@ -17,12 +17,12 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
-#include "campaign/store/checkpoint_file.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/reanalysis.h"
-#include "campaign/store/run_file.h"
+#include "campaign/format/checkpoint_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/exec/reanalysis.h"
+#include "campaign/format/run_file.h"
 #include "campaign/store/run_reuse.h"
-#include "campaign/store/slim_copy.h"
+#include "campaign/format/slim_copy.h"
 #include "test_scenes.h"
 
 namespace ss {

@@ -15,9 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/seed_aggregate.h"
-#include "campaign/store/h5file.h"
-#include "campaign/store/reanalysis.h"
-#include "campaign/store/run_file.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/exec/reanalysis.h"
+#include "campaign/format/run_file.h"
 
 namespace ss {
 namespace {

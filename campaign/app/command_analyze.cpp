@@ -10,10 +10,10 @@
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/campaign_lock.h"
-#include "campaign/store/reanalysis.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/campaign_lock.h"
+#include "campaign/exec/reanalysis.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

@@ -17,8 +17,8 @@
 #include <stdexcept>
 
 #include "campaign/app/commands.h"
-#include "campaign/store/build_info.h"
-#include "campaign/store/checkpoint_file.h"
+#include "campaign/format/build_info.h"
+#include "campaign/format/checkpoint_file.h"
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
 #include "core/run.h"

@@ -15,10 +15,10 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/campaign_lock.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/campaign_lock.h"
 #include "campaign/store/run_reuse.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

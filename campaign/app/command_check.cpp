@@ -1,4 +1,4 @@
-// stickslip check FILE...: the whole-file check (store/h5_check_process.cpp) for other programs,
+// stickslip check FILE...: the whole-file check (h5/h5_check_process.cpp) for other programs,
 // the Python readers among them, so that the check and its time limit (STICKSLIP_CHECK_SECONDS)
 // exist once: exit 0 when HDF5 reads every group, attribute and dataset of every file within
 // the limit, else 1, each damaged file named on stderr.
@@ -6,9 +6,9 @@
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/h5_check_process.h"
-#include "campaign/store/h5file.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/h5/h5_check_process.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss {
 

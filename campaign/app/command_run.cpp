@@ -6,14 +6,14 @@
 #include <optional>
 #include <sstream>
 
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/build_info.h"
-#include "campaign/store/checkpoint_file.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/format/build_info.h"
+#include "campaign/format/checkpoint_file.h"
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/app/progress_line.h"
-#include "campaign/store/run_file.h"
+#include "campaign/format/run_file.h"
 #include "core/warm_start_state.h"
 
 namespace ss {

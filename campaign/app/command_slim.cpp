@@ -1,5 +1,5 @@
 // stickslip slim ARCHIVE.h5 -o SLIM.h5: the archive without its time series and snapshots, for
-// committing beside a study's results (store/slim_copy.h).
+// committing beside a study's results (format/slim_copy.h).
 // stickslip slim --all-done FILE.h5 [--jobs LIST]: writes nothing; exit 0 when the file holds
 // every job its campaign planned (or every job id LIST names, one a line, - for stdin) done,
 // else 1 (2 when LIST cannot be read or names none): whether a slim copy needs refreshing.
@@ -10,8 +10,8 @@
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
-#include "campaign/store/slim_copy.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/format/slim_copy.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

@@ -12,11 +12,11 @@
 #include "campaign/app/progress_line.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/campaign_lock.h"
-#include "campaign/store/checkpoint_file.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/h5file.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/campaign_lock.h"
+#include "campaign/format/checkpoint_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/h5/h5file.h"
 #include "campaign/store/run_store.h"
 
 namespace ss {

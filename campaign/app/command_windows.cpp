@@ -12,11 +12,11 @@
 #include "analysis/window_statistics.h"
 #include "campaign/app/commands.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/store/checkpoint_file.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/h5file.h"
-#include "campaign/store/reanalysis.h"
-#include "campaign/store/run_file.h"
+#include "campaign/format/checkpoint_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/exec/reanalysis.h"
+#include "campaign/format/run_file.h"
 #include "core/units.h"
 
 namespace ss {

@@ -7,9 +7,9 @@
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
 #include "campaign/spec/analysis_json.h"
-#include "campaign/store/build_info.h"
-#include "campaign/store/h5file.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/format/build_info.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/durable/storage_error.h"
 
 // The analysis options given, as the keys of the sweep's analysis block (an option is named
 // after its key): the rest keep the file's own settings.

@@ -5,7 +5,7 @@
 
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <memory>
 
-#include "campaign/store/build_info.h"
-#include "campaign/store/checkpoint_file.h"
+#include "campaign/format/build_info.h"
+#include "campaign/format/checkpoint_file.h"
 #include "campaign/exec/stop_request.h"
 
 namespace ss {

@@ -7,10 +7,10 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/point_table.h"
-#include "campaign/store/run_file.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/format/point_table.h"
+#include "campaign/format/run_file.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

@@ -7,9 +7,9 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

@@ -5,7 +5,7 @@
 // carries its analysis; it is copied whole, so the source is never touched.
 //
 // Where the other campaign's run folder is gone (a lost scratch folder), its archive file is the
-// source, or the archive's slim copy (stickslip slim, store/slim_copy.h) that a results folder commits: a run taken
+// source, or the archive's slim copy (stickslip slim, format/slim_copy.h) that a results folder commits: a run taken
 // from a slim copy comes without its series, marked kSeriesDropped (run_file.h), so a campaign
 // need not run again what only its slim copy still records.
 #pragma once

@@ -11,9 +11,9 @@
 #include <stdexcept>
 
 #include "campaign/spec/run_outcome.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

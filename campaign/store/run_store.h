@@ -10,7 +10,7 @@
 
 #include "analysis/analysis_settings.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/store/run_file.h"
+#include "campaign/format/run_file.h"
 
 namespace ss {
 

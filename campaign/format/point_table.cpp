@@ -1,4 +1,4 @@
-#include "campaign/store/point_table.h"
+#include "campaign/format/point_table.h"
 
 #include <limits>
 #include <stdexcept>
@@ -7,7 +7,7 @@
 #include "analysis/seed_aggregate.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
-#include "campaign/store/run_file.h"
+#include "campaign/format/run_file.h"
 
 namespace ss {
 

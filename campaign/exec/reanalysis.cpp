@@ -1,4 +1,4 @@
-#include "campaign/store/reanalysis.h"
+#include "campaign/exec/reanalysis.h"
 
 #include <sstream>
 #include <stdexcept>
@@ -7,10 +7,10 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/h5file.h"
-#include "campaign/store/point_table.h"
-#include "campaign/store/run_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/format/point_table.h"
+#include "campaign/format/run_file.h"
 
 namespace ss {
 

@@ -1,8 +1,8 @@
 // What a file stores, by kind and type, for checks of it against campaign/format/layout.json.
 #include <hdf5.h>
 
-#include "campaign/store/h5_detail.h"
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5_detail.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss::h5 {
 

@@ -19,7 +19,7 @@
 // bytes gave a float type 15424 bits of precision, HDF5's soft conversion read one dataset for
 // 27 s (h5dump alike), so a campaign took a minute to start. A healthy file is read at many MB/s,
 // so a child that has not answered within CheckSecondsFor(path) is killed: the file is damaged.
-#include "campaign/store/h5_check_process.h"
+#include "campaign/h5/h5_check_process.h"
 
 #include <poll.h>
 #include <signal.h>
@@ -40,7 +40,7 @@
 #include <string>
 #include <vector>
 
-#include "campaign/store/h5_detail.h"
+#include "campaign/h5/h5_detail.h"
 
 extern char** environ;
 

@@ -1,4 +1,4 @@
-#include "campaign/store/checkpoint_file.h"
+#include "campaign/format/checkpoint_file.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -6,13 +6,13 @@
 #include <ctime>
 #include <stdexcept>
 
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/h5file.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/h5/h5file.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/store/run_file.h"
-#include "campaign/store/state_digest.h"
+#include "campaign/format/run_file.h"
+#include "campaign/format/state_digest.h"
 #include "core/warm_start_state.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

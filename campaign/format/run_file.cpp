@@ -1,4 +1,4 @@
-#include "campaign/store/run_file.h"
+#include "campaign/format/run_file.h"
 
 #include <unistd.h>
 
@@ -9,9 +9,9 @@
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/build_info.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/format/build_info.h"
+#include "campaign/durable/storage_error.h"
 #include "core/units.h"
 
 namespace ss {

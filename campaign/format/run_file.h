@@ -7,8 +7,8 @@
 
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/h5file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/h5/h5file.h"
 #include "core/job.h"
 #include "core/run.h"
 
@@ -43,7 +43,7 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef
 // only (their sample indices are not stored). For a run without its series.
 RunStatistics ReadAnalysis(const h5::Group& run);
 
-// The attribute of a run that came from a slim copy (stickslip slim, store/slim_copy.h) without its series and
+// The attribute of a run that came from a slim copy (stickslip slim, format/slim_copy.h) without its series and
 // snapshots: it names the copy. Such a run is done, with its analysis, but cannot be analysed
 // again.
 constexpr const char* kSeriesDropped = "series_dropped";

@@ -1,4 +1,4 @@
-#include "campaign/store/build_info.h"
+#include "campaign/format/build_info.h"
 
 #include "git_commit.h"
 

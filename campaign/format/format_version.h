@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss {
 

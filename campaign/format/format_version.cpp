@@ -1,4 +1,4 @@
-#include "campaign/store/format_version.h"
+#include "campaign/format/format_version.h"
 
 namespace ss {
 

@@ -1,5 +1,5 @@
 // What h5file.cpp and h5_readable.cpp share: an owning identifier, errors as exceptions, link
-// and attribute names. Internal to store/: it includes hdf5.h.
+// and attribute names. Internal to campaign/h5/: it includes hdf5.h.
 #pragma once
 
 #include <hdf5.h>

@@ -1,4 +1,4 @@
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/storage_error.h"
 
 #include <sys/statvfs.h>
 #include <unistd.h>
@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "campaign/store/atomic_file.h"
+#include "campaign/durable/atomic_file.h"
 
 namespace ss {
 

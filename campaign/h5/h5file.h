@@ -1,5 +1,5 @@
 // A small RAII wrapper over the HDF5 C API: files, groups, scalar attributes and datasets.
-// Only store/ includes hdf5.h (the h5*.cpp files); everything else sees this header.
+// Only campaign/h5/ includes hdf5.h (the h5*.cpp files); everything else sees this header.
 //
 // Errors: every failing HDF5 call throws std::runtime_error naming the object and HDF5's own
 // innermost reason; HDF5's automatic printing of its error stack is switched off.

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "campaign/store/h5_detail.h"
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5_detail.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss::h5 {
 

@@ -1,11 +1,11 @@
 // See h5file.h for the contract. The whole-file check is in h5_readable.cpp.
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5file.h"
 
 #include <hdf5.h>
 #include <sys/statvfs.h>
 
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/h5_detail.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/h5/h5_detail.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,14 +1,14 @@
-#include "campaign/store/slim_copy.h"
+#include "campaign/format/slim_copy.h"
 
 #include <set>
 #include <stdexcept>
 
 #include "analysis/stick_rise.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/h5file.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

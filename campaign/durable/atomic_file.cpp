@@ -1,4 +1,4 @@
-#include "campaign/store/atomic_file.h"
+#include "campaign/durable/atomic_file.h"
 
 #include <dirent.h>
 #include <fcntl.h>

@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "campaign/store/h5_check_process.h"
-#include "campaign/store/h5_detail.h"
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5_check_process.h"
+#include "campaign/h5/h5_detail.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss::h5 {
 

@@ -8,7 +8,7 @@
 #include "analysis/run_statistics.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss {
 

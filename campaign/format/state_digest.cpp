@@ -1,4 +1,4 @@
-#include "campaign/store/state_digest.h"
+#include "campaign/format/state_digest.h"
 
 #include "campaign/spec/fnv1a64.h"
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "campaign/spec/fnv1a64.h"
-#include "campaign/store/h5_detail.h"
-#include "campaign/store/h5file.h"
+#include "campaign/h5/h5_detail.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss::h5 {
 

@@ -1,4 +1,4 @@
-#include "campaign/store/campaign_lock.h"
+#include "campaign/durable/campaign_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
