@@ -14,6 +14,7 @@
 #include <filesystem>
 
 #include "analysis/seed_aggregate.h"
+#include "campaign/format/stored_analysis.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/sweep.h"

@@ -18,6 +18,7 @@
 #include "campaign/h5/h5file.h"
 #include "campaign/exec/reanalysis.h"
 #include "campaign/format/run_file.h"
+#include "campaign/format/stored_analysis.h"
 
 namespace ss {
 namespace {

@@ -11,6 +11,7 @@
 #include "campaign/h5/h5file.h"
 #include "campaign/format/point_table.h"
 #include "campaign/format/run_file.h"
+#include "campaign/format/stored_analysis.h"
 
 namespace ss {
 

@@ -11,6 +11,7 @@
 #include "campaign/spec/run_outcome.h"
 #include "campaign/durable/atomic_file.h"
 #include "campaign/format/build_info.h"
+#include "campaign/format/stored_analysis.h"
 #include "campaign/durable/storage_error.h"
 #include "core/units.h"
 
@@ -279,27 +280,6 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
   st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"), a.GetAttrDouble("force_outside_fraction")};
   ReadEvents(run, a, st);
   return st;
-}
-
-RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
-  h5::Group series = run.OpenGroup("series");
-  const std::vector<double> time = series.ReadDoubles("time"), force = series.ReadDoubles("spring_force"),
-                            theta = series.ReadDoubles("theta_intruder"), omega = series.ReadDoubles("omega_intruder");
-  RunStatistics st = AnalyzeRun(time, series.ReadDoubles("theta_drive"), theta, omega, force, def);
-  // The run's own cell and save points: what its job says, as it was run.
-  const JobDef job = JobFromJsonText(run.GetAttrString("job_json"));
-  const double stuck_rate = kSpringConstant * kDriveOmega / job.cell.intruder_orbit_radius;  // m g per time unit
-  st.stick_rises = StickRises(time, force, st.sticks, stuck_rate);
-  st.slip_ringdowns = SlipRingdowns(time, series.ReadDoubles("kinetic_energy"), omega, kDriveOmega, st.sticks);
-  st.releases = ReleasesFromSavePoints(series.ReadInt64s("step"), time, theta, force, job.method.save_interval);
-  return st;
-}
-
-RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
-  const RunStatistics stats = AnalyzeSeries(run, def);
-  WriteAnalysis(run, stats, def);
-  WriteContentDigest(run);
-  return stats;
 }
 
 namespace {

@@ -57,11 +57,6 @@ constexpr const char* kSeriesDropped = "series_dropped";
 void WriteContentDigest(h5::Group& group);
 bool ContentDigestMatches(const h5::Group& group);  // true also for a group without one
 
-// Analyses a stored run's series without writing anything.
-RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
-// Analyses a stored run's series and stores the result next to it, with a new content digest.
-RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
-
 // A whole single-run file, written to a temporary name, fsynced and renamed: whole or absent.
 RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
                            const RunMeta& meta, const AnalysisDef& def);

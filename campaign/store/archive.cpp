@@ -10,6 +10,7 @@
 #include "campaign/durable/atomic_file.h"
 #include "campaign/format/point_table.h"
 #include "campaign/format/run_file.h"
+#include "campaign/format/stored_analysis.h"
 #include "campaign/durable/storage_error.h"
 
 namespace ss {

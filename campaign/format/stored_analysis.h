@@ -1,0 +1,17 @@
+// A stored run analysed again from its series: the orchestration between the run file's layout
+// and the pure functions of analysis/ (AnalyzeRun and the per-stick statistics), which do the
+// computing. The run file's writer stores its statistics through it.
+#pragma once
+
+#include "analysis/analysis_settings.h"
+#include "analysis/run_statistics.h"
+#include "campaign/h5/h5file.h"
+
+namespace ss {
+
+// Analyses a stored run's series without writing anything.
+RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
+// Analyses a stored run's series and stores the result next to it, with a new content digest.
+RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
+
+}  // namespace ss
