@@ -20,20 +20,20 @@ struct AnalysisDef {
   // analysis/camera_frames.h); kCameraFrameInterval is the paper's. T must span at least one
   // recorded interval. The force statistics stay on the recorded samples either way: the
   // experiment's force has its own clock (a load cell read every 0.01 s, finer than the frames).
-  double velocity_frame_interval = 0.0;      // time units; 0 = recorded omega
+  double velocity_frame_interval = 0.0;  // time units; 0 = recorded omega
 
   // A sample is "stuck" when |omega_intruder| is below this. The paper's 0.04 rad/s
   // (0.04 * 0.036122 = 0.0014449).
-  double omega_threshold = 0.001444;         // rad per time unit
+  double omega_threshold = 0.001444;  // rad per time unit
 
   // Shortest stick, as time[last] - time[first] of a run of stuck samples. The paper's 0.4 s
   // converts to 0.4 / 0.036122 = 11.074, rounded to 11.08. At the default 0.1 sampling interval
   // every value in (11.0, 11.1] selects the same sticks (a run of 112 samples or more).
-  double min_stick_duration = 11.08;         // time units
+  double min_stick_duration = 11.08;  // time units
 
   // The first revolutions are transient (the paper drops one): samples with
   // theta_drive < skip_revolutions * 2 pi are removed before anything else is computed.
-  double skip_revolutions = 1.0;             // drive revolutions, >= 0
+  double skip_revolutions = 1.0;  // drive revolutions, >= 0
 
   // Intruder angular velocity PDF. The drive runs at 0.00432; slips well above the range are
   // counted in Pdf::outside_fraction rather than silently dropped.
@@ -49,14 +49,14 @@ struct AnalysisDef {
   // rad/s is 0.34 of the experiment's 0.119 rad/s drive), and put both zero and the drive speed
   // at the middle of a bin.
   int velocity_bins = 210;
-  double velocity_min = -0.002;              // rad per time unit
-  double velocity_max = 0.040;               // rad per time unit
+  double velocity_min = -0.002;  // rad per time unit
+  double velocity_max = 0.040;   // rad per time unit
 
   // Spring force PDF. The spring only pulls, so the force is never negative.
   // 400 m g is 3.75 N with the experiment's calibration (m g = 9.37 mN), past its Fig. 5 range.
   int force_bins = 200;
-  double force_min = 0.0;                    // m g
-  double force_max = 400.0;                  // m g
+  double force_min = 0.0;    // m g
+  double force_max = 400.0;  // m g
 
   // The paper shows creep velocity and waiting time only for runs with at least this many
   // sticks; fewer sets RunStatistics::few_sticks (the values are still computed).

@@ -44,9 +44,8 @@ Pdf NormalizedHistogram(const std::vector<double>& x, int bins, double lo, doubl
       pdf.density[i] = count[i] / (static_cast<double>(in_range) * (pdf.edges[i + 1] - pdf.edges[i]));
     }
   }
-  pdf.outside_fraction =
-      x.empty() ? std::numeric_limits<double>::quiet_NaN()
-                : static_cast<double>(x.size() - in_range) / static_cast<double>(x.size());
+  pdf.outside_fraction = x.empty() ? std::numeric_limits<double>::quiet_NaN()
+                                   : static_cast<double>(x.size() - in_range) / static_cast<double>(x.size());
   return pdf;
 }
 

@@ -29,10 +29,9 @@ std::vector<double> Tail(const std::vector<double>& x, std::size_t begin) {
 }  // namespace
 
 void ValidateAnalysisDef(const AnalysisDef& def) {
-  Require(def.omega_threshold > 0.0 && std::isfinite(def.omega_threshold), "omega_threshold",
+  Require(def.omega_threshold > 0.0 && std::isfinite(def.omega_threshold), "omega_threshold", "must be finite and > 0");
+  Require(def.min_stick_duration > 0.0 && std::isfinite(def.min_stick_duration), "min_stick_duration",
           "must be finite and > 0");
-  Require(def.min_stick_duration > 0.0 && std::isfinite(def.min_stick_duration),
-          "min_stick_duration", "must be finite and > 0");
   Require(def.skip_revolutions >= 0.0 && std::isfinite(def.skip_revolutions), "skip_revolutions",
           "must be finite and >= 0");
   Require(def.velocity_bins > 0, "velocity_bins", "must be > 0");
@@ -41,11 +40,10 @@ void ValidateAnalysisDef(const AnalysisDef& def) {
           "must be finite and > velocity_min");
   Require(def.force_bins > 0, "force_bins", "must be > 0");
   Require(std::isfinite(def.force_min), "force_min", "must be finite");
-  Require(std::isfinite(def.force_max) && def.force_min < def.force_max, "force_max",
-          "must be finite and > force_min");
+  Require(std::isfinite(def.force_max) && def.force_min < def.force_max, "force_max", "must be finite and > force_min");
   Require(def.min_sticks_for_statistics >= 0, "min_sticks_for_statistics", "must be >= 0");
-  Require(def.velocity_frame_interval >= 0.0 && std::isfinite(def.velocity_frame_interval),
-          "velocity_frame_interval", "must be finite and >= 0 (0: the recorded omega)");
+  Require(def.velocity_frame_interval >= 0.0 && std::isfinite(def.velocity_frame_interval), "velocity_frame_interval",
+          "must be finite and >= 0 (0: the recorded omega)");
 }
 
 RunStatistics AnalyzeRun(const std::vector<double>& time, const std::vector<double>& theta_drive,

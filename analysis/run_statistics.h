@@ -43,22 +43,22 @@ namespace ss {
 // (the kept span shorter than 2 T) there are no sticks and stuck_fraction is NaN.
 struct RunStatistics {
   int n_sticks = 0;
-  double mean_force = 0.0;        // m g
-  double force_se = 0.0;          // m g
+  double mean_force = 0.0;  // m g
+  double force_se = 0.0;    // m g
   bool force_se_converged = false;
-  double force_p10 = 0.0;         // m g
-  double force_p90 = 0.0;         // m g
-  double creep_velocity = 0.0;    // rad per time unit; NaN when there are no sticks
-  double waiting_time = 0.0;      // time units; NaN with fewer than 2 sticks
-  double creep_velocity_se = 0.0; // rad per time unit
-  double waiting_time_se = 0.0;   // time units
-  double stuck_fraction = 0.0;    // 1
-  bool few_sticks = true;         // n_sticks < def.min_sticks_for_statistics
-  double analysed_time = 0.0;     // time units
+  double force_p10 = 0.0;          // m g
+  double force_p90 = 0.0;          // m g
+  double creep_velocity = 0.0;     // rad per time unit; NaN when there are no sticks
+  double waiting_time = 0.0;       // time units; NaN with fewer than 2 sticks
+  double creep_velocity_se = 0.0;  // rad per time unit
+  double waiting_time_se = 0.0;    // time units
+  double stuck_fraction = 0.0;     // 1
+  bool few_sticks = true;          // n_sticks < def.min_sticks_for_statistics
+  double analysed_time = 0.0;      // time units
   std::size_t analysed_samples = 0;
-  std::vector<Stick> sticks;      // indices relative to the full input series
-  Pdf velocity_pdf;               // density per (rad per time unit)
-  Pdf force_pdf;                  // density per m g
+  std::vector<Stick> sticks;  // indices relative to the full input series
+  Pdf velocity_pdf;           // density per (rad per time unit)
+  Pdf force_pdf;              // density per m g
   // What the run's events show beyond the above, from series AnalyzeRun does not read (the
   // kinetic energy, the steps) and the run's own cell and save interval: filled by the code that
   // reads a stored run (campaign/store, AnalyzeSeries). stick_rises_stored is false for a run

@@ -12,16 +12,14 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-AggregateValue Over(const std::vector<RunStatistics>& runs,
-                    const std::function<double(const RunStatistics&)>& value) {
+AggregateValue Over(const std::vector<RunStatistics>& runs, const std::function<double(const RunStatistics&)>& value) {
   std::vector<double> v;
   v.reserve(runs.size());
   for (const RunStatistics& r : runs) v.push_back(value(r));
   return Aggregate(v);
 }
 
-Pdf Pool(const std::vector<RunStatistics>& runs, const Pdf RunStatistics::*member,
-         const char* name) {
+Pdf Pool(const std::vector<RunStatistics>& runs, const Pdf RunStatistics::*member, const char* name) {
   Pdf pooled;
   pooled.outside_fraction = kNaN;
   if (runs.empty()) return pooled;
@@ -32,8 +30,7 @@ Pdf Pool(const std::vector<RunStatistics>& runs, const Pdf RunStatistics::*membe
   for (const RunStatistics& r : runs) {
     const Pdf& p = r.*member;
     if (p.edges != pooled.edges || p.density.size() != pooled.density.size()) {
-      throw std::invalid_argument(std::string("AggregateSeeds: runs have different ") + name +
-                                  " edges");
+      throw std::invalid_argument(std::string("AggregateSeeds: runs have different ") + name + " edges");
     }
     outside.push_back(p.outside_fraction);
     bool any = false;

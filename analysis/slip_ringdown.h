@@ -12,15 +12,15 @@ namespace ss {
 // The ring-down ends where the grains' kinetic energy first falls below its peak over this.
 constexpr double kRingdownDivisor = 10.0;  // 1
 // A gap sample is "near the drive speed" within this share of it: the paper's intermittent flow.
-constexpr double kNearDriveShare = 0.5;    // 1
+constexpr double kNearDriveShare = 0.5;  // 1
 
 // One gap between consecutive sticks: the slip and what follows it.
 struct SlipRingdown {
-  double ringdown = 0.0;      // time units, from the energy's peak until it first falls below
-                              // its peak / kRingdownDivisor; until the next stick if it never does
-  double gap = 0.0;           // time units, next.t_begin - this.t_end
-  double peak_energy = 0.0;   // m g d, the grains' kinetic energy at its peak in the gap
-  double near_drive = 0.0;    // 1, share of the gap's samples with |omega - drive| < drive / 2
+  double ringdown = 0.0;     // time units, from the energy's peak until it first falls below
+                             // its peak / kRingdownDivisor; until the next stick if it never does
+  double gap = 0.0;          // time units, next.t_begin - this.t_end
+  double peak_energy = 0.0;  // m g d, the grains' kinetic energy at its peak in the gap
+  double near_drive = 0.0;   // 1, share of the gap's samples with |omega - drive| < drive / 2
 };
 
 // A gap's samples are those with this.t_end <= time < next.t_begin; a gap holding fewer than 2 is

@@ -13,10 +13,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // 99% quantiles of chi-square with 1..30 degrees of freedom (scipy.stats.chi2.ppf).
 constexpr double kChiSquare99[30] = {
-    6.634897,  9.210340,  11.344867, 13.276704, 15.086272, 16.811894, 18.475307, 20.090235,
-    21.665994, 23.209251, 24.724970, 26.216967, 27.688250, 29.141238, 30.577914, 31.999927,
-    33.408664, 34.805306, 36.190869, 37.566235, 38.932173, 40.289360, 41.638398, 42.979820,
-    44.314105, 45.641683, 46.962942, 48.278236, 49.587884, 50.892181};
+    6.634897,  9.210340,  11.344867, 13.276704, 15.086272, 16.811894, 18.475307, 20.090235, 21.665994, 23.209251,
+    24.724970, 26.216967, 27.688250, 29.141238, 30.577914, 31.999927, 33.408664, 34.805306, 36.190869, 37.566235,
+    38.932173, 40.289360, 41.638398, 42.979820, 44.314105, 45.641683, 46.962942, 48.278236, 49.587884, 50.892181};
 
 double ChiSquare99(std::size_t dof) {
   if (dof >= 1 && dof <= 30) return kChiSquare99[dof - 1];
@@ -28,9 +27,9 @@ double ChiSquare99(std::size_t dof) {
 }
 
 struct Level {
-  std::size_t n;     // blocks
-  double variance;   // biased variance of the blocks
-  double gamma;      // lag-1 autocovariance of the blocks
+  std::size_t n;    // blocks
+  double variance;  // biased variance of the blocks
+  double gamma;     // lag-1 autocovariance of the blocks
 };
 
 }  // namespace
@@ -106,9 +105,7 @@ BlockingResult BlockAverage(const std::vector<double>& x) {
     b.resize(n / 2);
   }
 
-  auto sigma = [&](std::size_t k) {
-    return std::sqrt(levels[k].variance / static_cast<double>(levels[k].n - 1));
-  };
+  auto sigma = [&](std::size_t k) { return std::sqrt(levels[k].variance / static_cast<double>(levels[k].n - 1)); };
 
   // M_k for every k, accumulated from the top level down. A level whose blocks are all equal
   // carries no evidence of correlation (and its sigma is 0).

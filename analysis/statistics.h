@@ -46,9 +46,9 @@ double Percentile(const std::vector<double>& x, double q);
 // test's sensitivity (without it the estimate runs 5-15% low on strongly correlated AR(1) data).
 struct BlockingResult {
   double mean = 0.0;
-  double se = 0.0;             // standard error of the mean
-  std::size_t level = 0;       // blocking level used: blocks of 2^level samples
-  std::size_t n_blocks = 0;    // blocks at that level
+  double se = 0.0;           // standard error of the mean
+  std::size_t level = 0;     // blocking level used: blocks of 2^level samples
+  std::size_t n_blocks = 0;  // blocks at that level
   // True when the test accepted a level with at least kMinBlocks blocks, so se is good to roughly
   // 1 / sqrt(2 (n_blocks - 1)) <= 18%. When false the series is too short for its correlation
   // time and se is the largest sigma_k over the levels with at least kMinBlocks blocks: a lower

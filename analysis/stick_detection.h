@@ -8,10 +8,10 @@
 namespace ss {
 
 struct Stick {
-  std::size_t first = 0;   // index of the first stuck sample (inclusive)
-  std::size_t last = 0;    // index of the last stuck sample (inclusive)
-  double t_begin = 0.0;    // time[first], sqrt(d/g)
-  double t_end = 0.0;      // time[last], sqrt(d/g)
+  std::size_t first = 0;  // index of the first stuck sample (inclusive)
+  std::size_t last = 0;   // index of the last stuck sample (inclusive)
+  double t_begin = 0.0;   // time[first], sqrt(d/g)
+  double t_end = 0.0;     // time[last], sqrt(d/g)
 
   double Duration() const { return t_end - t_begin; }
 };

@@ -14,9 +14,9 @@ namespace ss {
 constexpr double kReleaseAdvance = 0.05;  // rad
 
 struct StickRelease {
-  double start = 0.0;    // time units, the start's sample
-  double time = 0.0;     // time units, the first sample with theta - theta(start) > kReleaseAdvance; NaN: none
-  double force = 0.0;    // m g, the spring force then; NaN: none
+  double start = 0.0;  // time units, the start's sample
+  double time = 0.0;   // time units, the first sample with theta - theta(start) > kReleaseAdvance; NaN: none
+  double force = 0.0;  // m g, the spring force then; NaN: none
 };
 
 // From each start: the run's first sample, and every later save point (step a multiple of

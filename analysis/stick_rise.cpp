@@ -38,8 +38,8 @@ std::vector<StickRise> StickRises(const std::vector<double>& time, const std::ve
       const double e = f[i] - slope * t[i] - intercept;
       residual += e * e;
     }
-    rises.push_back({slope / stuck_rate,
-                     spread > 0.0 ? 1.0 - residual / spread : std::numeric_limits<double>::quiet_NaN()});
+    rises.push_back(
+        {slope / stuck_rate, spread > 0.0 ? 1.0 - residual / spread : std::numeric_limits<double>::quiet_NaN()});
   }
   return rises;
 }

@@ -27,9 +27,9 @@ double ModeOf(const Pdf& pdf) {
 std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
                                                  const std::vector<double>& theta_drive,
                                                  const std::vector<double>& theta_intruder,
-                                                 const std::vector<double>& omega,
-                                                 const std::vector<double>& force, const AnalysisDef& def,
-                                                 double window_revolutions, double first_revolution) {
+                                                 const std::vector<double>& omega, const std::vector<double>& force,
+                                                 const AnalysisDef& def, double window_revolutions,
+                                                 double first_revolution) {
   if (!(window_revolutions > 0.0) || !std::isfinite(window_revolutions))
     throw std::invalid_argument("window: must be > 0 drive revolutions");
   if (!(first_revolution >= 0.0) || !std::isfinite(first_revolution))
@@ -44,9 +44,9 @@ std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time
     std::size_t end = begin;
     while (end < time.size() && theta_drive[end] < start + (k + 1) * width) ++end;
     if (end == begin) continue;  // an empty window (none with the paper's sampling)
-    const RunStatistics s = AnalyzeRun(Slice(time, begin, end), Slice(theta_drive, begin, end),
-                                       Slice(theta_intruder, begin, end), Slice(omega, begin, end),
-                                       Slice(force, begin, end), alone);
+    const RunStatistics s =
+        AnalyzeRun(Slice(time, begin, end), Slice(theta_drive, begin, end), Slice(theta_intruder, begin, end),
+                   Slice(omega, begin, end), Slice(force, begin, end), alone);
     WindowStatistics w;
     w.revolution_begin = first_revolution + k * window_revolutions;
     w.revolution_end = end < time.size() ? w.revolution_begin + window_revolutions : theta_drive[end - 1] / kTwoPi;

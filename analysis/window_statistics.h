@@ -16,10 +16,10 @@ struct WindowStatistics {
   double revolution_begin = 0.0, revolution_end = 0.0;  // drive revolutions
   std::size_t samples = 0;
   int n_sticks = 0;
-  double stuck_fraction = 0.0;   // 1
-  double velocity_mode = 0.0;    // rad per time unit: the velocity PDF's fullest bin's centre
-  double mean_force = 0.0;       // m g
-  double creep_velocity = 0.0;   // rad per time unit; NaN without sticks
+  double stuck_fraction = 0.0;  // 1
+  double velocity_mode = 0.0;   // rad per time unit: the velocity PDF's fullest bin's centre
+  double mean_force = 0.0;      // m g
+  double creep_velocity = 0.0;  // rad per time unit; NaN without sticks
   // The share of the window's samples that lie in a stick while the spring is slack (zero force):
   // the intruder ran ahead of the drive in a slip and waits for it, held by nothing but the grains
   // it stopped against. A part of stuck_fraction (as a share of samples, not of time).
@@ -32,8 +32,8 @@ struct WindowStatistics {
 std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
                                                  const std::vector<double>& theta_drive,
                                                  const std::vector<double>& theta_intruder,
-                                                 const std::vector<double>& omega,
-                                                 const std::vector<double>& force, const AnalysisDef& def,
-                                                 double window_revolutions, double first_revolution = 0.0);
+                                                 const std::vector<double>& omega, const std::vector<double>& force,
+                                                 const AnalysisDef& def, double window_revolutions,
+                                                 double first_revolution = 0.0);
 
 }  // namespace ss

@@ -1,8 +1,8 @@
 #include "core/basal_friction.h"
 
-#include <cmath>
-
 #include <box2d/box2d.h>
+
+#include <cmath>
 
 #include "core/units.h"
 
@@ -40,9 +40,8 @@ void SetBasalFrictionLimits(const BasalFriction& friction, const std::vector<b2F
     b2FrictionJoint* joint = joints[i];
     const float last_limit = joint->GetMaxForce();
     // A zero limit (mu_d_pb 0, or a new joint) holds nothing, so there speed alone says "at rest".
-    const bool at_rest = last_limit > 0.0f
-                             ? joint->GetReactionForce(inv_dt).Length() < kHeldBelow * last_limit
-                             : grains[i]->GetLinearVelocity().LengthSquared() <= threshold2;
+    const bool at_rest = last_limit > 0.0f ? joint->GetReactionForce(inv_dt).Length() < kHeldBelow * last_limit
+                                           : grains[i]->GetLinearVelocity().LengthSquared() <= threshold2;
     const double mu = at_rest ? friction.mu_s : friction.mu_d;
     joint->SetMaxForce(static_cast<float>(mu * mass[i] * kGravity));
   }

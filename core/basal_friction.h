@@ -24,10 +24,10 @@ class b2FrictionJoint;
 namespace ss {
 
 struct BasalFriction {
-  double mu_d;          // dynamic coefficient mu_d_pb
-  double mu_s;          // static coefficient mu_s_pb
-  double v_threshold;   // v' = mu_s_pb g dt, d per time unit
-  bool stop_spin;       // kPaper: a stopped grain's angular velocity is zeroed too
+  double mu_d;         // dynamic coefficient mu_d_pb
+  double mu_s;         // static coefficient mu_s_pb
+  double v_threshold;  // v' = mu_s_pb g dt, d per time unit
+  bool stop_spin;      // kPaper: a stopped grain's angular velocity is zeroed too
 };
 
 BasalFriction MakeBasalFriction(double mu_d_pb, double mu_s_pb, double dt, bool stop_spin = false);

@@ -16,19 +16,16 @@ struct TableRow {
   int small;
 };
 constexpr TableRow kTableI[] = {
-    {0.6480, 245, 676}, {0.6589, 250, 685}, {0.6691, 253, 697}, {0.6797, 257, 708},
-    {0.6899, 260, 720}, {0.6998, 264, 730}, {0.7104, 268, 741}, {0.7203, 272, 751},
-    {0.7308, 276, 762}, {0.7414, 280, 773}, {0.7513, 284, 783}, {0.7619, 288, 794},
-    {0.7724, 292, 805}, {0.7824, 296, 815},
+    {0.6480, 245, 676}, {0.6589, 250, 685}, {0.6691, 253, 697}, {0.6797, 257, 708}, {0.6899, 260, 720},
+    {0.6998, 264, 730}, {0.7104, 268, 741}, {0.7203, 272, 751}, {0.7308, 276, 762}, {0.7414, 280, 773},
+    {0.7513, 284, 783}, {0.7619, 288, 794}, {0.7724, 292, 805}, {0.7824, 296, 815},
 };
 
 double DiskArea(double diameter) { return 0.25 * kPi * diameter * diameter; }
 
 }  // namespace
 
-const char* ToString(RingPlacement placement) {
-  return placement == RingPlacement::kBase ? "base" : "centre";
-}
+const char* ToString(RingPlacement placement) { return placement == RingPlacement::kBase ? "base" : "centre"; }
 
 double BaseRadius(const TriangleRing& ring) {
   const double offset = ring.placement == RingPlacement::kCentre ? ring.side * std::sqrt(3.0) / 6.0 : 0.0;
@@ -54,18 +51,14 @@ double GrainArea(const GrainCounts& counts) {
   return counts.large * DiskArea(kLargeDiameter) + counts.small * DiskArea(kSmallDiameter);
 }
 
-double PackingFraction(const CellDef& cell, const GrainCounts& counts) {
-  return GrainArea(counts) / ChannelArea(cell);
-}
+double PackingFraction(const CellDef& cell, const GrainCounts& counts) { return GrainArea(counts) / ChannelArea(cell); }
 
 GrainCounts CountsForPhi(const CellDef& cell, double phi) {
   const CellDef paper_cell;
   // Either reading of where the rings sit is the paper's cell: its Table I counts apply.
   const bool is_paper_cell = cell.inner.radius == paper_cell.inner.radius &&
-                             cell.outer.radius == paper_cell.outer.radius &&
-                             cell.inner.side == paper_cell.inner.side &&
-                             cell.outer.side == paper_cell.outer.side &&
-                             cell.inner.count == paper_cell.inner.count &&
+                             cell.outer.radius == paper_cell.outer.radius && cell.inner.side == paper_cell.inner.side &&
+                             cell.outer.side == paper_cell.outer.side && cell.inner.count == paper_cell.inner.count &&
                              cell.outer.count == paper_cell.outer.count;
   if (is_paper_cell) {
     for (const TableRow& row : kTableI) {

@@ -11,15 +11,11 @@ std::int64_t StepsForRevolutions(double revolutions, double dt) {
   return static_cast<std::int64_t>(std::llround(revolutions * 2.0 * kPi / kDriveOmega / dt));
 }
 
-const char* ToString(IntruderHold hold) {
-  return hold == IntruderHold::kJoint ? "joint" : "spring";
-}
+const char* ToString(IntruderHold hold) { return hold == IntruderHold::kJoint ? "joint" : "spring"; }
 
 const char* ToString(IntruderSpin spin) { return spin == IntruderSpin::kFixed ? "fixed" : "free"; }
 
-const char* ToString(BasalFrictionModel model) {
-  return model == BasalFrictionModel::kPaper ? "paper" : "implicit";
-}
+const char* ToString(BasalFrictionModel model) { return model == BasalFrictionModel::kPaper ? "paper" : "implicit"; }
 
 const char* ToString(StoppedGrainSpin spin) { return spin == StoppedGrainSpin::kKept ? "kept" : "zeroed"; }
 
@@ -37,9 +33,7 @@ constexpr double kMaxPhi = 0.80;
 
 std::vector<std::string> ValidateJob(const JobDef& job) {
   std::vector<std::string> errors;
-  auto fail = [&errors](const std::string& key, const std::string& what) {
-    errors.push_back(key + ": " + what);
-  };
+  auto fail = [&errors](const std::string& key, const std::string& what) { errors.push_back(key + ": " + what); };
   const MethodDef& m = job.method;
   if (!std::isfinite(job.mu_d_pb) || job.mu_d_pb < 0.0) fail("mu_d_pb", "must be >= 0");
   if (!std::isfinite(job.mu_s_pb) || job.mu_s_pb < 0.0) fail("mu_s_pb", "must be >= 0");
@@ -85,8 +79,7 @@ std::vector<std::string> ValidateJob(const JobDef& job) {
     const double reached = PackingFraction(c, job.counts);
     if (reached > kMaxPhi) {
       std::ostringstream s;
-      s << "packing fraction " << reached << " cannot be reached by the packing (at most "
-        << kMaxPhi << ")";
+      s << "packing fraction " << reached << " cannot be reached by the packing (at most " << kMaxPhi << ")";
       fail("phi", s.str());
     }
   }

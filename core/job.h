@@ -42,23 +42,23 @@ enum class FrictionMixing {
 };
 
 struct MethodDef {
-  double dt = 0.001;                      // time units
+  double dt = 0.001;  // time units
   // 5, not the paper's "typically 100": the method campaign (README, "Speed against accuracy")
   // found it within the noise floor of 100 in both regimes at a tenth of the cost.
   int velocity_iterations = 5;
-  int position_iterations = 100;          // stops early once overlaps are within 3 b2_linearSlop
-  double restitution_threshold = 0.0;     // d per time unit; Box2D's default 1.0 would switch e off
-  bool sleeping = false;                  // Box2D island sleeping
-  bool continuous = false;                // Box2D continuous collision against the walls
-  bool bullets = false;                   // every grain a Box2D bullet: continuous against grains too
+  int position_iterations = 100;       // stops early once overlaps are within 3 b2_linearSlop
+  double restitution_threshold = 0.0;  // d per time unit; Box2D's default 1.0 would switch e off
+  bool sleeping = false;               // Box2D island sleeping
+  bool continuous = false;             // Box2D continuous collision against the walls
+  bool bullets = false;                // every grain a Box2D bullet: continuous against grains too
   IntruderHold intruder_hold = IntruderHold::kJoint;
-  double radial_stiffness = 1.0e7;        // m g / d, for IntruderHold::kSpring
+  double radial_stiffness = 1.0e7;  // m g / d, for IntruderHold::kSpring
   IntruderSpin intruder_spin = IntruderSpin::kFixed;
   BasalFrictionModel basal_friction = BasalFrictionModel::kPaper;
   StoppedGrainSpin stopped_grain_spin = StoppedGrainSpin::kKept;  // BasalFrictionModel::kPaper only
   FrictionMixing friction_mixing = FrictionMixing::kPairs;
-  int record_interval = 100;              // steps between recorded samples
-  int snapshot_interval = 0;              // steps between grain snapshots; 0 = none
+  int record_interval = 100;  // steps between recorded samples
+  int snapshot_interval = 0;  // steps between grain snapshots; 0 = none
   // Steps between save points, where the world is rebuilt from its captured state, warm-start
   // impulses included, and may be saved to disk (core/run_state.h says why); 0 = none. 100 time
   // units at the default dt.
@@ -67,8 +67,8 @@ struct MethodDef {
 
 // Stability monitors: a run that trips one stops and is stored as unstable.
 struct MonitorDef {
-  double max_overlap = 0.1;               // d
-  double max_radius_error = 0.05;         // d, intruder off its circle
+  double max_overlap = 0.1;        // d
+  double max_radius_error = 0.05;  // d, intruder off its circle
 };
 
 struct JobDef {
@@ -76,9 +76,9 @@ struct JobDef {
   double mu_d_pb = 0.36;
   double mu_s_pb = 1.0;
   std::uint64_t seed = 1;
-  std::int64_t steps = 0;                 // run length; a job file may give revolutions instead
+  std::int64_t steps = 0;  // run length; a job file may give revolutions instead
   CellDef cell;
-  GrainCounts counts;                     // filled from phi by ResolveCounts unless given
+  GrainCounts counts;  // filled from phi by ResolveCounts unless given
   MethodDef method;
   MonitorDef monitor;
 };

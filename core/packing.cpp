@@ -26,15 +26,16 @@ namespace {
 double Uniform01(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
 
 struct Bounds {
-  double r_in, r_out;        // apex circles
-  double ix, iy, i_radius;   // the intruder's place
+  double r_in, r_out;       // apex circles
+  double ix, iy, i_radius;  // the intruder's place
 };
 
 // A uniform grid of cells at least one large diameter wide, rebuilt every sweep.
 class NeighbourGrid {
  public:
   NeighbourGrid(double half_extent, double cell_size)
-      : origin_(-half_extent), size_(cell_size),
+      : origin_(-half_extent),
+        size_(cell_size),
         n_(static_cast<int>(std::ceil(2.0 * half_extent / cell_size)) + 1),
         heads_(static_cast<std::size_t>(n_) * n_) {}
 
@@ -60,8 +61,7 @@ class NeighbourGrid {
  private:
   int Clamp(int c) const { return std::min(std::max(c, 0), n_ - 1); }
   int CellOf(double x, double y) const {
-    return Clamp(static_cast<int>((y - origin_) / size_)) * n_ +
-           Clamp(static_cast<int>((x - origin_) / size_));
+    return Clamp(static_cast<int>((y - origin_) / size_)) * n_ + Clamp(static_cast<int>((x - origin_) / size_));
   }
 
   double origin_, size_;
@@ -92,13 +92,11 @@ double ConfineToBounds(GrainPlacement& g, double radius, const Bounds& b) {
 }
 
 Bounds MakeBounds(const CellDef& cell) {
-  return {ApexRadius(cell.inner), ApexRadius(cell.outer), cell.intruder_orbit_radius, 0.0,
-          0.5 * kIntruderDiameter};
+  return {ApexRadius(cell.inner), ApexRadius(cell.outer), cell.intruder_orbit_radius, 0.0, 0.5 * kIntruderDiameter};
 }
 
 // One Gauss-Seidel sweep at radius scale s; returns the largest overlap found before moving.
-double RelaxSweep(std::vector<GrainPlacement>& grains, const NeighbourGrid& grid, double s,
-                  const Bounds& bounds) {
+double RelaxSweep(std::vector<GrainPlacement>& grains, const NeighbourGrid& grid, double s, const Bounds& bounds) {
   double worst = 0.0;
   for (std::size_t i = 0; i < grains.size(); ++i) {
     GrainPlacement& a = grains[i];
@@ -137,9 +135,8 @@ double LargestPackingOverlap(const CellDef& cell, const std::vector<GrainPlaceme
   return worst;
 }
 
-std::vector<GrainPlacement> RandomPacking(const CellDef& cell, const GrainCounts& counts,
-                                          std::uint64_t seed, double tolerance,
-                                          PackingReport* report) {
+std::vector<GrainPlacement> RandomPacking(const CellDef& cell, const GrainCounts& counts, std::uint64_t seed,
+                                          double tolerance, PackingReport* report) {
   const Bounds bounds = MakeBounds(cell);
   std::mt19937_64 rng(seed);
   std::vector<GrainPlacement> grains;

@@ -1,8 +1,8 @@
 #include "core/run.h"
 
-#include <chrono>
-
 #include <box2d/box2d.h>
+
+#include <chrono>
 
 #include "core/stability_monitor.h"
 
@@ -41,13 +41,9 @@ RunLoop::RunLoop(const JobDef& job, RunState state)
   out_.snapshots = std::move(state.snapshots);
 }
 
-RunState RunLoop::State() const {
-  return {sim_.Capture(), out_.series, out_.snapshots, wall_seconds_};
-}
+RunState RunLoop::State() const { return {sim_.Capture(), out_.series, out_.snapshots, wall_seconds_}; }
 
-bool RunLoop::finished() const {
-  return sim_.step() >= job_.steps || out_.status != RunStatus::kDone;
-}
+bool RunLoop::finished() const { return sim_.step() >= job_.steps || out_.status != RunStatus::kDone; }
 
 void RunLoop::Record() {
   const Sample sample = sim_.Measure();
@@ -83,9 +79,7 @@ void RunLoop::Snapshot() {
 bool RunLoop::Advance(std::int64_t until_step, const RunHooks& hooks) {
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();
-  const auto elapsed = [&] {
-    return wall_seconds_ + std::chrono::duration<double>(Clock::now() - start).count();
-  };
+  const auto elapsed = [&] { return wall_seconds_ + std::chrono::duration<double>(Clock::now() - start).count(); };
   const MethodDef& m = job_.method;
   const std::int64_t last = std::min(until_step, job_.steps);
   const std::int64_t check_interval = CheckInterval(m);

@@ -28,7 +28,7 @@ struct WorldState {
   double theta_intruder = 0.0;  // rad, unwrapped
   BodyState intruder;
   std::vector<BodyState> grains;
-  std::vector<double> grain_radius;  // d
+  std::vector<double> grain_radius;      // d
   std::vector<ContactImpulse> contacts;  // touching contacts' warm-start impulses
   std::vector<float> joint_impulses;     // CaptureJointImpulses, in the scene's joint order
 };

@@ -1,8 +1,8 @@
 #include "core/scene.h"
 
-#include <cmath>
-
 #include <box2d/box2d.h>
+
+#include <cmath>
 
 #include "core/units.h"
 #include "core/warm_start.h"
@@ -112,16 +112,15 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
   scene.anchor = scene.world->CreateBody(&static_def);
 
   // By default the intruder does not spin: in the experiment it is a rod fixed to the pusher arm.
-  scene.intruder = AddDisk(*scene.world, intruder, 0.5 * kIntruderDiameter, kIntruderMass, friction.intruder,
-                           method, method.intruder_spin == IntruderSpin::kFixed, false, fixture_index++);
+  scene.intruder = AddDisk(*scene.world, intruder, 0.5 * kIntruderDiameter, kIntruderMass, friction.intruder, method,
+                           method.intruder_spin == IntruderSpin::kFixed, false, fixture_index++);
   if (method.intruder_hold == IntruderHold::kJoint) {
     b2DistanceJointDef joint;
     joint.bodyA = scene.anchor;
     joint.bodyB = scene.intruder;
     joint.localAnchorA.SetZero();
     joint.localAnchorB.SetZero();
-    joint.length = joint.minLength = joint.maxLength =
-        static_cast<float>(job.cell.intruder_orbit_radius);
+    joint.length = joint.minLength = joint.maxLength = static_cast<float>(job.cell.intruder_orbit_radius);
     joint.stiffness = 0.0f;  // rigid
     scene.hold_joint = static_cast<b2DistanceJoint*>(scene.world->CreateJoint(&joint));
   }
@@ -129,8 +128,8 @@ Scene BuildScene(const JobDef& job, const BodyState& intruder, const std::vector
   scene.grains.reserve(grains.size());
   for (std::size_t i = 0; i < grains.size(); ++i) {
     const double r = grain_radius[i];
-    scene.grains.push_back(AddDisk(*scene.world, grains[i], r, kGrainDensity * kPi * r * r,
-                                   friction.grain, method, false, method.bullets, fixture_index++));
+    scene.grains.push_back(AddDisk(*scene.world, grains[i], r, kGrainDensity * kPi * r * r, friction.grain, method,
+                                   false, method.bullets, fixture_index++));
     scene.grain_mass.push_back(scene.grains.back()->GetMass());
   }
   if (method.basal_friction == BasalFrictionModel::kImplicit) {

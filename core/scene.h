@@ -34,13 +34,13 @@ struct Scene {
   ~Scene();
 
   std::unique_ptr<b2World> world;
-  b2Body* walls = nullptr;          // one static body, every triangle a fixture
-  b2Body* anchor = nullptr;         // fixture-less static body at the centre (joint hold, base)
+  b2Body* walls = nullptr;   // one static body, every triangle a fixture
+  b2Body* anchor = nullptr;  // fixture-less static body at the centre (joint hold, base)
   b2Body* intruder = nullptr;
-  std::vector<b2Body*> grains;      // in creation order: large grains first
-  std::vector<double> grain_mass;   // m, per grain
-  b2DistanceJoint* hold_joint = nullptr;        // IntruderHold::kJoint only
-  std::vector<b2FrictionJoint*> basal_joints;   // BasalFrictionModel::kImplicit only, per grain
+  std::vector<b2Body*> grains;                 // in creation order: large grains first
+  std::vector<double> grain_mass;              // m, per grain
+  b2DistanceJoint* hold_joint = nullptr;       // IntruderHold::kJoint only
+  std::vector<b2FrictionJoint*> basal_joints;  // BasalFrictionModel::kImplicit only, per grain
 };
 
 // The mutable state of one body (core/body_state.h).

@@ -25,8 +25,8 @@ struct Series {
 // Grain positions at a coarser interval, for pictures. xy holds x0, y0, x1, y1, ... per snapshot.
 struct Snapshots {
   std::vector<std::int64_t> step;
-  std::vector<double> radius;           // d, per grain, once
-  std::vector<std::vector<float>> xy;   // d
+  std::vector<double> radius;          // d, per grain, once
+  std::vector<std::vector<float>> xy;  // d
 };
 
 enum class RunStatus { kDone, kFailed, kUnstable };

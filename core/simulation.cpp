@@ -1,9 +1,9 @@
 #include "core/simulation.h"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
-
-#include <box2d/box2d.h>
 
 #include "core/torsion_spring.h"
 #include "core/units.h"
@@ -24,13 +24,10 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 Simulation::~Simulation() = default;
 
-Simulation::Simulation(const JobDef& job)
-    : Simulation(job, RandomPacking(job.cell, job.counts, job.seed)) {}
+Simulation::Simulation(const JobDef& job) : Simulation(job, RandomPacking(job.cell, job.counts, job.seed)) {}
 
 Simulation::Simulation(const JobDef& job, const std::vector<GrainPlacement>& grains)
-    : job_(job),
-      scene_(BuildScene(job, grains)),
-      basal_(BasalFrictionOf(job)) {
+    : job_(job), scene_(BuildScene(job, grains)), basal_(BasalFrictionOf(job)) {
   const b2Vec2 p = scene_.intruder->GetPosition();
   theta_intruder_ = std::atan2(p.y, p.x);
 }
@@ -66,9 +63,7 @@ WorldState Simulation::Capture() const {
 
 double Simulation::theta_drive() const { return DriveAngle(kDriveOmega, job_.method.dt, step_); }
 
-double Simulation::spring_torque() const {
-  return SpringTorque(kSpringConstant, theta_drive(), theta_intruder_);
-}
+double Simulation::spring_torque() const { return SpringTorque(kSpringConstant, theta_drive(), theta_intruder_); }
 
 void Simulation::ApplyDrive() {
   b2Body* intruder = scene_.intruder;

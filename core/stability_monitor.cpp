@@ -1,10 +1,10 @@
 #include "core/stability_monitor.h"
 
+#include <box2d/box2d.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-
-#include <box2d/box2d.h>
 
 namespace ss {
 
@@ -34,8 +34,8 @@ StabilityVerdict CheckStability(const Simulation& sim, const Sample& sample) {
   }
   const double radius_error = std::abs(sample.intruder_radius - job.cell.intruder_orbit_radius);
   if (!(radius_error <= job.monitor.max_radius_error)) {
-    why << "intruder " << radius_error << " d off its circle (limit " << job.monitor.max_radius_error
-        << " d) at step " << sample.step;
+    why << "intruder " << radius_error << " d off its circle (limit " << job.monitor.max_radius_error << " d) at step "
+        << sample.step;
     return {Instability::kRadius, why.str()};
   }
   // Behind the triangles' bases a grain has left the channel for good.
@@ -50,8 +50,8 @@ StabilityVerdict CheckStability(const Simulation& sim, const Sample& sample) {
     }
   }
   if (sample.max_overlap > job.monitor.max_overlap) {
-    why << "overlap " << sample.max_overlap << " d above the limit " << job.monitor.max_overlap
-        << " d at step " << sample.step;
+    why << "overlap " << sample.max_overlap << " d above the limit " << job.monitor.max_overlap << " d at step "
+        << sample.step;
     return {Instability::kOverlap, why.str()};
   }
   return {};

@@ -19,10 +19,10 @@ std::int64_t CheckInterval(const MethodDef& method);
 // Which monitor tripped, as stored beside the message (the run's reason_code).
 enum class Instability {
   kNone,
-  kNaN,       // NaN or infinity in the intruder's state or the grains' energy
-  kRadius,    // the intruder off its circle by more than MonitorDef::max_radius_error
-  kEscaped,   // a grain outside the channel
-  kOverlap,   // an overlap above MonitorDef::max_overlap
+  kNaN,      // NaN or infinity in the intruder's state or the grains' energy
+  kRadius,   // the intruder off its circle by more than MonitorDef::max_radius_error
+  kEscaped,  // a grain outside the channel
+  kOverlap,  // an overlap above MonitorDef::max_overlap
 };
 const char* ToString(Instability what);  // "none", "nan", "radius", "escaped", "overlap"
 

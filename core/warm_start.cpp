@@ -24,8 +24,9 @@ std::uint64_t PairKey(std::uint32_t a, std::uint32_t b) {
 // that member of any joint of the base type. The classes are never instantiated.
 struct DistanceJointImpulses : b2DistanceJoint {
   static float b2DistanceJoint::*Member(int k) {
-    return k == 0 ? &DistanceJointImpulses::m_impulse
-                  : k == 1 ? &DistanceJointImpulses::m_lowerImpulse : &DistanceJointImpulses::m_upperImpulse;
+    return k == 0   ? &DistanceJointImpulses::m_impulse
+           : k == 1 ? &DistanceJointImpulses::m_lowerImpulse
+                    : &DistanceJointImpulses::m_upperImpulse;
   }
 };
 
@@ -106,8 +107,7 @@ void PrimeTimeStep(b2World& world, float dt) {
   world.Step(dt, 1, 1);
 }
 
-ContactImpulseRestorer::ContactImpulseRestorer(std::vector<ContactImpulse> contacts)
-    : contacts_(std::move(contacts)) {
+ContactImpulseRestorer::ContactImpulseRestorer(std::vector<ContactImpulse> contacts) : contacts_(std::move(contacts)) {
   by_pair_.reserve(contacts_.size());
   for (const ContactImpulse& c : contacts_) by_pair_.emplace(PairKey(c.fixture_a, c.fixture_b), &c);
 }

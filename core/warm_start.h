@@ -20,11 +20,11 @@
 // slightly different (equally valid) Gauss-Seidel sweep; run_state.h says why both paths rebuild.
 #pragma once
 
+#include <box2d/box2d.h>
+
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
-
-#include <box2d/box2d.h>
 
 #include "core/warm_start_state.h"
 

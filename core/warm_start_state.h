@@ -16,7 +16,7 @@ struct MethodDef;
 struct ContactImpulse {
   std::uint32_t fixture_a = 0, fixture_b = 0;  // creation indices of the two fixtures
   std::int32_t points = 0;
-  std::uint32_t id[2] = {0, 0};                // b2ContactID::key of each manifold point
+  std::uint32_t id[2] = {0, 0};  // b2ContactID::key of each manifold point
   float normal[2] = {0, 0}, tangent[2] = {0, 0};
 };
 

@@ -74,8 +74,7 @@ TEST(AggregateSeeds, PerSeedValuesAndCounts) {
 }
 
 TEST(AggregateSeeds, PdfsArePooledAsTheMeanDensity) {
-  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0),
-                                     MakeRun(1.0, 0.0, 0.0, 0)};
+  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0)};
   runs[1].force_pdf = NormalizedHistogram({0.25, 0.25, 0.25, 2.0}, 2, 0.0, 1.0);
   // A run with nothing in range has zero density; pooling it would lose normalisation.
   runs[2].force_pdf = NormalizedHistogram({5.0}, 2, 0.0, 1.0);
@@ -116,8 +115,7 @@ TEST(AggregateSeeds, PooledPdfOfAnalysedRunsIntegratesToOne) {
 TEST(PoolAllSamples, AJammedRunKeepsItsWeightOutsideTheRange) {
   // The bug the one rule fixes: run 2 jammed past the range and the in-range pool dropped it, so
   // the point's PDF looked like a free run's. Here every run weighs 1/3.
-  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0),
-                                     MakeRun(1.0, 0.0, 0.0, 0)};
+  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0), MakeRun(1.0, 0.0, 0.0, 0)};
   runs[1].force_pdf = NormalizedHistogram({0.25, 0.25, 0.25, 2.0}, 2, 0.0, 1.0);
   runs[2].force_pdf = NormalizedHistogram({5.0}, 2, 0.0, 1.0);
   const Pdf p = AggregateSeeds(runs).force_pdf_pooled;
@@ -143,8 +141,7 @@ TEST(PoolAllSamples, RunsWithoutSamplesAreLeftOutAndNoneLeavesNoPool) {
 }
 
 TEST(AggregateSeeds, PercentileErrorsAndStickRisesOverAllSticks) {
-  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(2.0, 0.0, 0.0, 0),
-                                     MakeRun(4.0, 0.0, 0.0, 0)};
+  std::vector<RunStatistics> runs = {MakeRun(1.0, 0.0, 0.0, 0), MakeRun(2.0, 0.0, 0.0, 0), MakeRun(4.0, 0.0, 0.0, 0)};
   runs[0].stick_rises = {{0.9, 0.99}, {1.0, 0.98}};
   runs[1].stick_rises = {{0.8, 0.97}};
   runs[2].stick_rises_stored = false;  // stored before the rises: left out, counted

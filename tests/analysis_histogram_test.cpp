@@ -63,8 +63,7 @@ TEST(NormalizedHistogram, EndpointsAndInteriorEdges) {
 }
 
 TEST(NormalizedHistogram, NothingInRangeGivesZeroDensity) {
-  const Pdf p = NormalizedHistogram({-1.0, 2.0, std::numeric_limits<double>::quiet_NaN()}, 10,
-                                    0.0, 1.0);
+  const Pdf p = NormalizedHistogram({-1.0, 2.0, std::numeric_limits<double>::quiet_NaN()}, 10, 0.0, 1.0);
   for (double d : p.density) EXPECT_EQ(d, 0.0);
   EXPECT_EQ(p.outside_fraction, 1.0);  // NaN samples are outside too
   const Pdf empty = NormalizedHistogram({}, 10, 0.0, 1.0);
@@ -78,8 +77,7 @@ TEST(NormalizedHistogram, BadSettingsThrow) {
   EXPECT_THROW(NormalizedHistogram({1.0}, -3, 0.0, 1.0), std::invalid_argument);
   EXPECT_THROW(NormalizedHistogram({1.0}, 10, 1.0, 1.0), std::invalid_argument);
   EXPECT_THROW(NormalizedHistogram({1.0}, 10, 2.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(NormalizedHistogram({1.0}, 10, 0.0, std::numeric_limits<double>::infinity()),
-               std::invalid_argument);
+  EXPECT_THROW(NormalizedHistogram({1.0}, 10, 0.0, std::numeric_limits<double>::infinity()), std::invalid_argument);
 }
 
 }  // namespace

@@ -87,8 +87,8 @@ TEST(AnalyzeRun, ClosedFormsOnConstructedSticks) {
 
 TEST(AnalyzeRun, CreepIsTheMeanOfPerStickMeansNotOfAllStuckSamples) {
   Series s = Make(100, 1.0, 0.0);
-  Stuck(s, 0, 9, 0.0);          // 10 samples at 0
-  Stuck(s, 50, 89, 0.0010);     // 40 samples at 0.001
+  Stuck(s, 0, 9, 0.0);       // 10 samples at 0
+  Stuck(s, 50, 89, 0.0010);  // 40 samples at 0.001
   const RunStatistics r = Analyze(s, Plain());
   ASSERT_EQ(r.n_sticks, 2);
   EXPECT_DOUBLE_EQ(r.creep_velocity, 0.0005);  // the pooled sample mean would be 0.0008
@@ -130,9 +130,9 @@ TEST(AnalyzeRun, TransientCutDropsExactlyTheFirstRevolution) {
   ASSERT_LT(s.theta[first_kept - 1], kTwoPi);
   ASSERT_GE(s.theta[first_kept], kTwoPi);
   for (std::size_t i = 0; i < n; ++i) s.force[i] = i < first_kept ? 1000.0 : 2.0;
-  Stuck(s, 1000, 1500, 0.0);                       // inside the transient: ignored
+  Stuck(s, 1000, 1500, 0.0);                          // inside the transient: ignored
   Stuck(s, first_kept - 200, first_kept + 199, 0.0);  // straddles the cut: kept part, 19.9
-  Stuck(s, 20000, 20300, 0.0);                     // after: 30.0
+  Stuck(s, 20000, 20300, 0.0);                        // after: 30.0
 
   const RunStatistics r = AnalyzeRun(s.time, s.theta, s.intruder, s.omega, s.force, AnalysisDef{});
   EXPECT_EQ(r.analysed_samples, n - first_kept);
@@ -140,7 +140,7 @@ TEST(AnalyzeRun, TransientCutDropsExactlyTheFirstRevolution) {
   EXPECT_EQ(r.mean_force, 2.0);  // no trace of the transient's 1000
   EXPECT_EQ(r.force_p90, 2.0);
   ASSERT_EQ(r.n_sticks, 2);
-  EXPECT_EQ(r.sticks[0].first, first_kept);          // indices into the full series
+  EXPECT_EQ(r.sticks[0].first, first_kept);  // indices into the full series
   EXPECT_EQ(r.sticks[0].last, first_kept + 199);
   EXPECT_EQ(r.sticks[0].t_begin, s.time[first_kept]);
   EXPECT_EQ(r.sticks[1].first, 20000u);
@@ -154,8 +154,8 @@ TEST(AnalyzeRun, TransientCutDropsExactlyTheFirstRevolution) {
   AnalysisDef two = Plain();
   two.skip_revolutions = 2.0;
   const Series shorter = Make(29000, 0.1, drive);  // ends just before 4 pi
-  const RunStatistics none = AnalyzeRun(shorter.time, shorter.theta, shorter.intruder,
-                                        shorter.omega, shorter.force, two);
+  const RunStatistics none =
+      AnalyzeRun(shorter.time, shorter.theta, shorter.intruder, shorter.omega, shorter.force, two);
   EXPECT_EQ(none.analysed_samples, 0u);
   EXPECT_EQ(none.n_sticks, 0);
   EXPECT_TRUE(std::isnan(none.mean_force));
@@ -277,7 +277,8 @@ TEST(AnalyzeRun, CameraFramesGiveASticksOfWholeFrameIntervals) {
   const double width = r.velocity_pdf.edges[1] - r.velocity_pdf.edges[0];
   double at_zero = 0.0;
   for (std::size_t b = 0; b < r.velocity_pdf.density.size(); ++b)
-    if (r.velocity_pdf.edges[b] <= 0.0 && 0.0 < r.velocity_pdf.edges[b + 1]) at_zero = r.velocity_pdf.density[b] * width;
+    if (r.velocity_pdf.edges[b] <= 0.0 && 0.0 < r.velocity_pdf.edges[b + 1])
+      at_zero = r.velocity_pdf.density[b] * width;
   EXPECT_NEAR(at_zero, 54.0 / 180.0, 1e-12);
   // The force is still every recorded sample's: the ramp 0..999.
   EXPECT_DOUBLE_EQ(r.mean_force, 499.5);
@@ -338,7 +339,7 @@ TEST(AnalyzeRun, RecordedOmegaByDefaultIgnoresTheIntruderAngle) {
 TEST(AnalyzeRun, CameraFramesLongerThanTheKeptSpanMeasureNothing) {
   const Series s = Make(50, 0.1, 0.0);  // 4.9 time units
   AnalysisDef def = Plain();
-  def.velocity_frame_interval = 3.0;    // 2 frames, 1 velocity
+  def.velocity_frame_interval = 3.0;  // 2 frames, 1 velocity
   const RunStatistics r = Analyze(s, def);
   EXPECT_EQ(r.n_sticks, 0);
   EXPECT_TRUE(std::isnan(r.stuck_fraction));
@@ -348,8 +349,7 @@ TEST(AnalyzeRun, CameraFramesLongerThanTheKeptSpanMeasureNothing) {
 TEST(AnalyzeRun, BadSeriesThrow) {
   const Series s = Make(100, 0.1, 0.001);
   std::vector<double> short_force(s.force.begin(), s.force.end() - 1);
-  EXPECT_THROW(AnalyzeRun(s.time, s.theta, s.intruder, s.omega, short_force, Plain()),
-               std::invalid_argument);
+  EXPECT_THROW(AnalyzeRun(s.time, s.theta, s.intruder, s.omega, short_force, Plain()), std::invalid_argument);
   std::vector<double> short_angle(s.intruder.begin(), s.intruder.end() - 1);
   EXPECT_THROW(AnalyzeRun(s.time, s.theta, short_angle, s.omega, s.force, Plain()), std::invalid_argument);
   std::vector<double> theta = s.theta;

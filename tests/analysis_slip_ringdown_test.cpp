@@ -39,7 +39,8 @@ TEST(SlipRingdowns, EnergyThatNeverFallsToATenthRingsDownUntilTheNextStick) {
   }
   const std::vector<double> omega(t.size(), 0.0);
   // The peak is the gap's first sample; the second gap holds under 2 samples and is left out.
-  const auto rows = SlipRingdowns(t, energy, omega, 1.0, {Between(0.0, 10.0), Between(40.0, 50.0), Between(50.05, 60.0)});
+  const auto rows =
+      SlipRingdowns(t, energy, omega, 1.0, {Between(0.0, 10.0), Between(40.0, 50.0), Between(50.05, 60.0)});
   ASSERT_EQ(rows.size(), 1u);
   EXPECT_NEAR(rows[0].ringdown, 30.0, 0.11);
   EXPECT_EQ(rows[0].near_drive, 0.0);

@@ -103,9 +103,9 @@ TEST(DetectSticks, StuckThroughoutIsOneStick) {
 TEST(DetectSticks, ThresholdIsStrictAndOnTheMagnitude) {
   const auto t = Times(40, 1.0);
   std::vector<double> w(40, kMoving);
-  Stuck(w, 0, 9, -0.5 * kThreshold);   // backwards but slow: stuck
-  Stuck(w, 15, 24, kThreshold);        // exactly at the threshold: not stuck
-  Stuck(w, 30, 39, -2.0 * kThreshold); // backwards and fast: not stuck
+  Stuck(w, 0, 9, -0.5 * kThreshold);    // backwards but slow: stuck
+  Stuck(w, 15, 24, kThreshold);         // exactly at the threshold: not stuck
+  Stuck(w, 30, 39, -2.0 * kThreshold);  // backwards and fast: not stuck
   const auto sticks = DetectSticks(t, w, kThreshold, 5.0);
   ASSERT_EQ(sticks.size(), 1u);
   EXPECT_EQ(sticks[0].first, 0u);
@@ -123,7 +123,7 @@ TEST(DetectSticks, SingleSamplesAboveTheThresholdSplitAStick) {
   w[300] = 1.01 * kThreshold;
   w[301] = -1.5 * kThreshold;  // a two-sample spike, the second one backwards
   w[600] = 1.0001 * kThreshold;
-  w[650] = kThreshold;         // at the threshold counts as moving
+  w[650] = kThreshold;  // at the threshold counts as moving
   const auto sticks = DetectSticks(t, w, kThreshold, 2.0);
   ASSERT_EQ(sticks.size(), 4u);
   EXPECT_EQ(sticks[0].first, 0u);
@@ -165,7 +165,10 @@ TEST(DetectSticks, NoisyVelocityAroundTheThresholdMatchesARunByRunCount) {
   // Every stuck run of at least 11 samples is covered.
   std::size_t expected = 0;
   for (std::size_t i = 0; i < n;) {
-    if (w[i] >= kThreshold) { ++i; continue; }
+    if (w[i] >= kThreshold) {
+      ++i;
+      continue;
+    }
     std::size_t j = i;
     while (j + 1 < n && w[j + 1] < kThreshold) ++j;
     if (j - i >= 10) {
@@ -182,8 +185,7 @@ TEST(DetectSticks, NoisyVelocityAroundTheThresholdMatchesARunByRunCount) {
 TEST(DetectSticks, BadInputThrows) {
   const auto t = Times(10, 1.0);
   std::vector<double> w(10, 0.0);
-  EXPECT_THROW(DetectSticks(t, std::vector<double>(9, 0.0), kThreshold, 1.0),
-               std::invalid_argument);
+  EXPECT_THROW(DetectSticks(t, std::vector<double>(9, 0.0), kThreshold, 1.0), std::invalid_argument);
   std::vector<double> repeated = t;
   repeated[5] = repeated[4];
   EXPECT_THROW(DetectSticks(repeated, w, kThreshold, 1.0), std::invalid_argument);

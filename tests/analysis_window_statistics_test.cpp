@@ -63,12 +63,14 @@ TEST(WindowStatistics, OneWholeWindowIsTheRunWithoutItsTransientCut) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NEAR(w[0].stuck_fraction, 0.5, 1e-4);
   EXPECT_THROW(StatisticsByWindow(s.time, s.theta, s.intruder, s.omega, s.force, def, 0.0), std::invalid_argument);
-  EXPECT_THROW(StatisticsByWindow(s.time, s.theta, s.intruder, s.omega, s.force, def, 1.0, -1.0), std::invalid_argument);
+  EXPECT_THROW(StatisticsByWindow(s.time, s.theta, s.intruder, s.omega, s.force, def, 1.0, -1.0),
+               std::invalid_argument);
 }
 
 TEST(WindowStatistics, WindowsStartWhereAsked) {
   const Series s = StuckThenMoving();
-  const std::vector<WindowStatistics> w = StatisticsByWindow(s.time, s.theta, s.intruder, s.omega, s.force, AnalysisDef{}, 0.25, 0.5);
+  const std::vector<WindowStatistics> w =
+      StatisticsByWindow(s.time, s.theta, s.intruder, s.omega, s.force, AnalysisDef{}, 0.25, 0.5);
   ASSERT_EQ(w.size(), 2u);
   EXPECT_EQ(w[0].revolution_begin, 0.5);
   EXPECT_EQ(w[0].revolution_end, 0.75);

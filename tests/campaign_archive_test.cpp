@@ -1,13 +1,11 @@
 // The campaign archive as readers see it (README, "Archive layout"): the planned jobs, the
 // constants, each run's point id, and the seed-aggregated table with its pooled PDFs, built from
 // a run store of real (short) runs. And that storing runs does not rewrite the table.
-#include <gtest/gtest.h>
-
 #include <fcntl.h>
+#include <gtest/gtest.h>
+#include <hdf5.h>
 #include <sys/file.h>
 #include <sys/stat.h>
-
-#include <hdf5.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -80,7 +78,8 @@ TEST_F(ArchiveTest, HoldsThePlannedJobsTheConstantsAndPooledPdfs) {
   h5::File file = h5::File::OpenReadOnly(ArchivePath());
   const h5::Group root = file.Root();
   const h5::Group jobs = root.OpenGroup("campaign/jobs");
-  const auto ids = jobs.ReadStrings("job_id"), texts = jobs.ReadStrings("job_json"), points = jobs.ReadStrings("point_id");
+  const auto ids = jobs.ReadStrings("job_id"), texts = jobs.ReadStrings("job_json"),
+             points = jobs.ReadStrings("point_id");
   ASSERT_EQ(ids.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_EQ(ids[i], JobId(sweep_.jobs[i]));
@@ -204,10 +203,10 @@ TEST_F(ArchiveTest, AStoredAnalysisReadsBackAsTheSeriesAnalysis) {
   const RunStatistics read = ReadAnalysis(file.Root().OpenGroup("runs/" + JobId(sweep_.jobs[0])));
   const auto same = [](double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); };
   EXPECT_EQ(read.n_sticks, analysed.n_sticks);
-  for (auto member : {&RunStatistics::mean_force, &RunStatistics::force_se, &RunStatistics::force_p10,
-                      &RunStatistics::force_p90, &RunStatistics::creep_velocity, &RunStatistics::waiting_time,
-                      &RunStatistics::creep_velocity_se, &RunStatistics::waiting_time_se,
-                      &RunStatistics::stuck_fraction, &RunStatistics::analysed_time})
+  for (auto member :
+       {&RunStatistics::mean_force, &RunStatistics::force_se, &RunStatistics::force_p10, &RunStatistics::force_p90,
+        &RunStatistics::creep_velocity, &RunStatistics::waiting_time, &RunStatistics::creep_velocity_se,
+        &RunStatistics::waiting_time_se, &RunStatistics::stuck_fraction, &RunStatistics::analysed_time})
     EXPECT_TRUE(same(read.*member, analysed.*member));
   EXPECT_EQ(read.force_se_converged, analysed.force_se_converged);
   EXPECT_EQ(read.few_sticks, analysed.few_sticks);
@@ -217,7 +216,8 @@ TEST_F(ArchiveTest, AStoredAnalysisReadsBackAsTheSeriesAnalysis) {
     EXPECT_EQ(read.sticks[i].t_begin, analysed.sticks[i].t_begin);
     EXPECT_EQ(read.sticks[i].t_end, analysed.sticks[i].t_end);
   }
-  for (const auto& [r, a] : {std::pair{&read.velocity_pdf, &analysed.velocity_pdf}, {&read.force_pdf, &analysed.force_pdf}}) {
+  for (const auto& [r, a] :
+       {std::pair{&read.velocity_pdf, &analysed.velocity_pdf}, {&read.force_pdf, &analysed.force_pdf}}) {
     EXPECT_EQ(r->edges, a->edges);
     EXPECT_EQ(r->density, a->density);
     EXPECT_TRUE(same(r->outside_fraction, a->outside_fraction));

@@ -1,7 +1,6 @@
 // Checkpoints on disk: a run stopped at a save point and resumed from its file ends bit for bit
 // like the run never stopped; damaged checkpoints are reported and never used.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <atomic>
@@ -12,11 +11,11 @@
 #include <iterator>
 #include <thread>
 
+#include "campaign/exec/resumable_run.h"
+#include "campaign/exec/stop_request.h"
 #include "campaign/format/build_info.h"
 #include "campaign/format/checkpoint_file.h"
 #include "campaign/h5/h5file.h"
-#include "campaign/exec/resumable_run.h"
-#include "campaign/exec/stop_request.h"
 #include "test_scenes.h"
 
 namespace ss {
@@ -133,7 +132,7 @@ TEST_F(CheckpointTest, ASaveNeverLeavesTheCheckpointsNameMissing) {
   EXPECT_GT(looks, 50);
   std::string problem;
   EXPECT_TRUE(ReadCheckpoint(path + ".prev", job_, &problem)) << problem;  // the one before, whole
-  EXPECT_EQ(fs::hard_link_count(path + ".prev"), 1u);  // not the same file as the checkpoint
+  EXPECT_EQ(fs::hard_link_count(path + ".prev"), 1u);                      // not the same file as the checkpoint
 }
 
 TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
@@ -150,19 +149,22 @@ TEST_F(CheckpointTest, DamagedCheckpointFallsBackToThePreviousOne) {
   def.log = [&](const std::string& line) { log += line + "\n"; };
   // .prev is the first checkpoint (step 500), byte for byte.
   std::ifstream prev(path + ".prev", std::ios::binary), first(path + ".first", std::ios::binary);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(prev), {}), std::string(std::istreambuf_iterator<char>(first), {}));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(prev), {}),
+            std::string(std::istreambuf_iterator<char>(first), {}));
   def.checkpoint_seconds = 1e9;  // no save on the way: what it leaves is what it found
   const auto out = RunResumable(job_, def);
   ASSERT_TRUE(out);
   EXPECT_NE(log.find("damaged or truncated"), std::string::npos) << log;
   // It resumed from .prev's step, not from the start (which would give the same result).
   EXPECT_NE(log.find("resuming from the checkpoint at step 500, computed so far by build an-earlier-build"),
-            std::string::npos) << log;
+            std::string::npos)
+      << log;
   EXPECT_EQ(out->series.theta_intruder, RunJob(job_).series.theta_intruder);
   // The damaged file is gone, so the next save cannot rotate it over the good .prev.
   EXPECT_FALSE(fs::exists(path));
   std::ifstream kept(path + ".prev", std::ios::binary), first_again(path + ".first", std::ios::binary);
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), std::string(std::istreambuf_iterator<char>(first_again), {}));
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}),
+            std::string(std::istreambuf_iterator<char>(first_again), {}));
 }
 
 // The bug: HDF5's file format checksums nothing, so one changed grain coordinate read back

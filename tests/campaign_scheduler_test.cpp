@@ -57,8 +57,7 @@ struct Campaign {
   std::size_t Run(const std::vector<JobDef>& jobs, const ScheduleDef& def, const JobRunner& run,
                   const std::set<std::string>& first = {}) {
     std::vector<std::thread> workers;
-    for (int r = 1; r < network.rank(0).size(); ++r)
-      workers.emplace_back([&, r] { RunWorker(network.rank(r), run); });
+    for (int r = 1; r < network.rank(0).size(); ++r) workers.emplace_back([&, r] { RunWorker(network.rank(r), run); });
     SchedulerEvents events;
     events.stored = [&](const std::string& id, RunStatus status) { stored.emplace_back(id, status); };
     events.progress = [&](const CampaignProgress& p) { reports.push_back(last_progress = p); };
@@ -117,15 +116,19 @@ TEST(SchedulerTest, OneRankRunsEveryJobOnceLongestFirst) {
 TEST(SchedulerTest, JobsWithACheckpointRunBeforeTheOthersEachGroupLongestFirst) {
   const std::vector<JobDef> jobs = Jobs(5);
   std::vector<JobDef> by_cost = jobs;
-  std::sort(by_cost.begin(), by_cost.end(), [](const JobDef& a, const JobDef& b) { return EstimatedCost(a) < EstimatedCost(b); });
+  std::sort(by_cost.begin(), by_cost.end(),
+            [](const JobDef& a, const JobDef& b) { return EstimatedCost(a) < EstimatedCost(b); });
   ASSERT_LT(EstimatedCost(by_cost[1]), EstimatedCost(by_cost[2]));
   const std::set<std::string> first = {JobId(by_cost[0]), JobId(by_cost[1])};  // the two shortest
   Record record;
   Campaign campaign(1);
-  campaign.Run(jobs, {}, [&](const JobDef& job, const ScheduleDef& def, int rank, auto&) {
-    record.Start(job, def, rank);
-    return std::optional<RunStatus>(RunStatus::kDone);
-  }, first);
+  campaign.Run(
+      jobs, {},
+      [&](const JobDef& job, const ScheduleDef& def, int rank, auto&) {
+        record.Start(job, def, rank);
+        return std::optional<RunStatus>(RunStatus::kDone);
+      },
+      first);
   ASSERT_EQ(record.started.size(), jobs.size());
   EXPECT_EQ(record.started[0].first, JobId(by_cost[1]));
   EXPECT_EQ(record.started[1].first, JobId(by_cost[0]));

@@ -1,7 +1,6 @@
 // The paper's basal friction model against what it implies exactly.
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 

@@ -1,8 +1,7 @@
 // Continuous collision for every grain (MethodDef::bullets): a grain that moves into another
 // within one step ends that step deep inside it without, and at first contact with.
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include "core/simulation.h"
 

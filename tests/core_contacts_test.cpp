@@ -1,9 +1,8 @@
 // Table II's pair friction and restitution, read off the contacts Box2D actually builds.
+#include <box2d/box2d.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include <box2d/box2d.h>
 
 #include "core/simulation.h"
 #include "core/units.h"
@@ -24,9 +23,10 @@ void ExpectContactFriction(FrictionMixing mixing, double wall, double intruder, 
   JobDef job;
   job.steps = 1;
   job.method.friction_mixing = mixing;
-  const std::vector<GrainPlacement> grains = {
-      {ApexRadius(job.cell.inner) + 0.5 - 0.002, 0.0, 0.5}, {15.8 - 0.625 - 0.5 + 0.002, 0.0, 0.5},
-      {0.0, 15.8, 0.5}, {0.0, 15.8 + 1.0 - 0.002, 0.5}};
+  const std::vector<GrainPlacement> grains = {{ApexRadius(job.cell.inner) + 0.5 - 0.002, 0.0, 0.5},
+                                              {15.8 - 0.625 - 0.5 + 0.002, 0.0, 0.5},
+                                              {0.0, 15.8, 0.5},
+                                              {0.0, 15.8 + 1.0 - 0.002, 0.5}};
   Simulation sim(job, grains);
   sim.Step();
   int touching = 0;
@@ -55,9 +55,10 @@ TEST(Contacts, CarryTableIIFrictionAndRestitution) {
   job.method.restitution_threshold = 0.02;
   const double r_wall = ApexRadius(job.cell.inner) + 0.5 - 0.002;  // touching the inner apex at angle 0
   const std::vector<GrainPlacement> grains = {
-      {r_wall, 0.0, 0.5},                                     // grain on a wall triangle
-      {15.8 - 0.625 - 0.5 + 0.002, 0.0, 0.5},                 // grain on the intruder
-      {0.0, 15.8, 0.5}, {0.0, 15.8 + 1.0 - 0.002, 0.5},       // two grains touching
+      {r_wall, 0.0, 0.5},                      // grain on a wall triangle
+      {15.8 - 0.625 - 0.5 + 0.002, 0.0, 0.5},  // grain on the intruder
+      {0.0, 15.8, 0.5},
+      {0.0, 15.8 + 1.0 - 0.002, 0.5},  // two grains touching
   };
   Simulation sim(job, grains);
   sim.Step();
@@ -67,7 +68,7 @@ TEST(Contacts, CarryTableIIFrictionAndRestitution) {
     const Kind a = KindOf(sim.scene(), c->GetFixtureA()->GetBody());
     const Kind b = KindOf(sim.scene(), c->GetFixtureB()->GetBody());
     const Kind other = a == Kind::kGrain ? b : a;
-    const double expected = other == Kind::kWall ? kFrictionGrainWall
+    const double expected = other == Kind::kWall       ? kFrictionGrainWall
                             : other == Kind::kIntruder ? kFrictionGrainIntruder
                                                        : kFrictionGrainGrain;
     EXPECT_NEAR(c->GetFriction(), expected, 1e-6);

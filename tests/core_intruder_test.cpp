@@ -1,7 +1,6 @@
 // The intruder alone in an empty cell: on its circle, dragged by a spring that only pulls.
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -57,9 +56,7 @@ TEST(Intruder, RigidJointKeepsItOnItsCircleAndItFollowsTheDrive) {
   ExpectFollowsDriveOnCircle(IntruderHold::kJoint, 1e-4);
 }
 
-TEST(Intruder, StiffRadialSpringKeepsItNearItsCircle) {
-  ExpectFollowsDriveOnCircle(IntruderHold::kSpring, 1e-3);
-}
+TEST(Intruder, StiffRadialSpringKeepsItNearItsCircle) { ExpectFollowsDriveOnCircle(IntruderHold::kSpring, 1e-3); }
 
 }  // namespace
 }  // namespace ss

@@ -1,7 +1,6 @@
 // Box2D island sleeping (MethodDef::sleeping): a grain at rest falls asleep, and wakes when touched.
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include "core/simulation.h"
 

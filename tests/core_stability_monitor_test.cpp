@@ -1,8 +1,7 @@
 // Each monitor's reason code, checked against a monitor that really tripped
 // (core/stability_monitor.cpp). The code is stored as text beside the run (campaign's RunOutcome).
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
@@ -26,7 +25,10 @@ TEST(StabilityMonitor, EveryMonitorGetsItsCode) {
   EXPECT_EQ(code(calm), "none") << "the undisturbed scene is stable";
   EXPECT_EQ(calm.message, "");
   EXPECT_EQ(code(Verdict(0.0, 5.5, [](Simulation& s) { s.scene().grains[0]->SetLinearVelocity({NAN, 0.0f}); })), "nan");
-  EXPECT_EQ(code(Verdict(0.0, 5.5, [](Simulation& s) { s.scene().intruder->SetTransform({8.0f, 0.0f}, 0.0f); })),
+  EXPECT_EQ(code(Verdict(0.0, 5.5,
+                         [](Simulation& s) {
+                           s.scene().intruder->SetTransform({8.0f, 0.0f}, 0.0f);
+                         })),
             "radius");
   EXPECT_EQ(code(Verdict(0.0, 2.0, [](Simulation&) {})), "escaped");  // inside the inner ring
 

@@ -1,9 +1,8 @@
 // A save point rebuilds the world (core/run_state.h). The rebuild must keep what the solver
 // carries between steps, or a jammed pack at few velocity iterations lurches at every save point:
 // found when the world was rebuilt without its contact and joint impulses every 100 time units.
-#include <gtest/gtest.h>
-
 #include <box2d/box2d.h>
+#include <gtest/gtest.h>
 
 #include <cmath>
 
@@ -14,9 +13,9 @@ namespace ss {
 namespace {
 
 struct Jump {
-  double grain_velocity;   // largest difference of a grain's velocity from the uninterrupted run
-  double intruder_omega;   // difference of the intruder's angular velocity
-  double spring_force;     // difference of the spring's pull
+  double grain_velocity;  // largest difference of a grain's velocity from the uninterrupted run
+  double intruder_omega;  // difference of the intruder's angular velocity
+  double spring_force;    // difference of the spring's pull
 };
 
 Jump Difference(const Simulation& a, const Simulation& b) {

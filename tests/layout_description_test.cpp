@@ -4,25 +4,23 @@
 // unit, and everything it calls required is there. And the readers refuse a file of a
 // format_version the description does not list, by name.
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
 
-#include <nlohmann/json.hpp>
-
+#include "campaign/exec/reanalysis.h"
+#include "campaign/format/checkpoint_file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/format/run_file.h"
+#include "campaign/format/slim_copy.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
-#include "campaign/format/checkpoint_file.h"
-#include "campaign/format/format_version.h"
-#include "campaign/exec/reanalysis.h"
-#include "campaign/format/run_file.h"
 #include "campaign/store/run_reuse.h"
-#include "campaign/format/slim_copy.h"
 #include "test_scenes.h"
 
 namespace ss {
@@ -72,7 +70,8 @@ class LayoutCheck {
         h5::Group runs = root.OpenGroup("runs");
         for (const std::string& id : runs.Children()) {
           const std::string unless = node.value("unless_attribute", "");
-          if (unless.empty() || !runs.OpenGroup(id).HasAttr(unless)) concrete.push_back("/runs/" + id + pattern.substr(14));
+          if (unless.empty() || !runs.OpenGroup(id).HasAttr(unless))
+            concrete.push_back("/runs/" + id + pattern.substr(14));
         }
       }
       for (const std::string& path : concrete) {
@@ -101,12 +100,14 @@ class LayoutCheck {
         const json& spec = described[attr];
         if (spec.contains("in") && !In(spec, kind_)) problems_.push_back(path + " @" + attr + ": not in a " + kind_);
         if (group.AttrType(attr) != spec.at("type"))
-          problems_.push_back(path + " @" + attr + ": " + group.AttrType(attr) + ", described " + spec.at("type").dump());
+          problems_.push_back(path + " @" + attr + ": " + group.AttrType(attr) + ", described " +
+                              spec.at("type").dump());
       }
     } else {
       // A dataset's attributes: its unit (read through the wrapper) and those described.
       const std::string unit = parent.DatasetUnit(name);
-      if (unit != node.at("unit")) problems_.push_back(path + ": unit " + unit + ", described " + node.at("unit").dump());
+      if (unit != node.at("unit"))
+        problems_.push_back(path + ": unit " + unit + ", described " + node.at("unit").dump());
       present.push_back("unit");
       for (const auto& [attr, spec] : described.items())
         if (attr != "unit") present.push_back(attr);  // written through SetDatasetAttr only
@@ -147,7 +148,8 @@ class LayoutCheck {
         problems_.push_back(child_path + ": " + group.DatasetType(child) + ", described " + spec.at("type").dump());
       const std::vector<std::uint64_t> dims = group.DatasetDims(child);
       if (dims.size() != spec.at("rank").get<std::size_t>())
-        problems_.push_back(child_path + ": rank " + std::to_string(dims.size()) + ", described " + spec.at("rank").dump());
+        problems_.push_back(child_path + ": rank " + std::to_string(dims.size()) + ", described " +
+                            spec.at("rank").dump());
       else if (spec.contains("columns") && dims.back() != spec.at("columns").get<std::uint64_t>())
         problems_.push_back(child_path + ": " + std::to_string(dims.back()) + " columns, described " +
                             spec.at("columns").dump());
@@ -231,9 +233,11 @@ TEST_F(LayoutTest, EveryFileTheCodeWritesIsWhatTheDescriptionSays) {
     loop.Advance(job.steps, hooks);
   }
   ASSERT_TRUE(fs::exists(checkpoint));
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {run_file, "run_file"}, {reused.PathOf(JobId(sweep_.jobs[1])), "run_file"}, {archive, "archive"},
-      {slim, "slim_copy"}, {checkpoint, "checkpoint"}};
+  const std::vector<std::pair<std::string, std::string>> files = {{run_file, "run_file"},
+                                                                  {reused.PathOf(JobId(sweep_.jobs[1])), "run_file"},
+                                                                  {archive, "archive"},
+                                                                  {slim, "slim_copy"},
+                                                                  {checkpoint, "checkpoint"}};
   for (const auto& [path, kind] : files) {
     LayoutCheck check(layout_, kind);
     const auto problems = check.Check(path);
@@ -249,8 +253,9 @@ TEST_F(LayoutTest, EveryFileTheCodeWritesIsWhatTheDescriptionSays) {
   }
   const auto problems = LayoutCheck(layout_, "slim_copy").Check(slim);
   const std::string id = JobId(sweep_.jobs[0]);
-  EXPECT_EQ(problems, (std::vector<std::string>{"/ @format_note: not described", "/runs/" + id + "/extra: not described",
-                                                "/constants/drive_omega: required, missing"}))
+  EXPECT_EQ(problems,
+            (std::vector<std::string>{"/ @format_note: not described", "/runs/" + id + "/extra: not described",
+                                      "/constants/drive_omega: required, missing"}))
       << Lines(problems);
 }
 
@@ -272,7 +277,8 @@ TEST_F(LayoutTest, AFileOfAnUnknownFormatVersionIsRefusedByEveryReader) {
   const std::string bumped = Path("bumped.h5");
   fs::copy_file(archive, bumped);
   h5::File::OpenReadWrite(bumped).Root().SetAttr("format_version", 2);
-  const std::string message = bumped + " has format_version 2; this stickslip reads format_version 1 "
+  const std::string message = bumped +
+                              " has format_version 2; this stickslip reads format_version 1 "
                               "(campaign/format/layout.json): read it with the stickslip that wrote it";
   const auto refused = [&](const std::function<void()>& read, const char* what) {
     try {

@@ -24,8 +24,10 @@ std::string ProblemsOf(const json& j) {
 // The problems reported for a job with one change.
 std::string ProblemsWith(const std::string& key, const json& value) {
   json j = ValidJob();
-  if (value.is_null()) j.erase(key);
-  else j[key] = value;
+  if (value.is_null())
+    j.erase(key);
+  else
+    j[key] = value;
   return ProblemsOf(j);
 }
 
@@ -94,14 +96,18 @@ TEST(JobJson, EveryBadFieldIsRejectedByName) {
   EXPECT_NE(ProblemsWith("steps", nullptr).find("steps/revolutions"), std::string::npos);
   EXPECT_NE(ProblemsWith("revolutions", 2).find("steps/revolutions: give exactly one"), std::string::npos);
   EXPECT_NE(ProblemsWith("velocity_iterations", 0).find("velocity_iterations:"), std::string::npos);
-  EXPECT_NE(ProblemsWith("position_iterations", 2.5).find("position_iterations: expected an integer"), std::string::npos);
+  EXPECT_NE(ProblemsWith("position_iterations", 2.5).find("position_iterations: expected an integer"),
+            std::string::npos);
   EXPECT_NE(ProblemsWith("record_interval", 0).find("record_interval:"), std::string::npos);
   EXPECT_NE(ProblemsWith("snapshot_interval", -1).find("snapshot_interval:"), std::string::npos);
   EXPECT_NE(ProblemsWith("restitution_threshold", -1).find("restitution_threshold:"), std::string::npos);
   EXPECT_NE(ProblemsWith("sleeping", 1).find("sleeping: expected true or false"), std::string::npos);
-  EXPECT_NE(ProblemsWith("intruder_hold", "arm").find("intruder_hold: expected \"joint\" or \"spring\""), std::string::npos);
-  EXPECT_NE(ProblemsWith("intruder_spin", true).find("intruder_spin: expected \"fixed\" or \"free\""), std::string::npos);
-  EXPECT_NE(ProblemsWith("basal_friction", "explicit").find("basal_friction: expected \"paper\" or \"implicit\""), std::string::npos);
+  EXPECT_NE(ProblemsWith("intruder_hold", "arm").find("intruder_hold: expected \"joint\" or \"spring\""),
+            std::string::npos);
+  EXPECT_NE(ProblemsWith("intruder_spin", true).find("intruder_spin: expected \"fixed\" or \"free\""),
+            std::string::npos);
+  EXPECT_NE(ProblemsWith("basal_friction", "explicit").find("basal_friction: expected \"paper\" or \"implicit\""),
+            std::string::npos);
   EXPECT_NE(ProblemsWith("radial_stiffness", -3).find("radial_stiffness:"), std::string::npos);
   EXPECT_NE(ProblemsWith("max_overlap", 0).find("max_overlap:"), std::string::npos);
   EXPECT_NE(ProblemsWith("cell", json{{"inner", {{"radius", -1}}}}).find("cell.inner"), std::string::npos);
@@ -148,11 +154,20 @@ TEST(JobJson, IdIsStableAndCoversWhatChangesTheResult) {
   json by_steps = ValidJob();
   by_steps["steps"] = 1454441;
   EXPECT_EQ(JobId(JobFromJson(by_revolutions)), JobId(JobFromJson(by_steps)));
-  for (const auto& [key, value] : std::vector<std::pair<std::string, json>>{
-           {"seed", 4}, {"phi", 0.7619}, {"mu_d_pb", 0.1}, {"dt", 0.002}, {"velocity_iterations", 10},
-           {"sleeping", true}, {"restitution_threshold", 1.0}, {"record_interval", 50},
-           {"intruder_spin", "free"}, {"basal_friction", "implicit"}, {"stopped_grain_spin", "zeroed"},
-           {"friction_mixing", "fixtures"}, {"cell", json{{"inner", {{"placement", "centre"}}}}}}) {
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, json>>{{"seed", 4},
+                                                 {"phi", 0.7619},
+                                                 {"mu_d_pb", 0.1},
+                                                 {"dt", 0.002},
+                                                 {"velocity_iterations", 10},
+                                                 {"sleeping", true},
+                                                 {"restitution_threshold", 1.0},
+                                                 {"record_interval", 50},
+                                                 {"intruder_spin", "free"},
+                                                 {"basal_friction", "implicit"},
+                                                 {"stopped_grain_spin", "zeroed"},
+                                                 {"friction_mixing", "fixtures"},
+                                                 {"cell", json{{"inner", {{"placement", "centre"}}}}}}) {
     json j = ValidJob();
     j[key] = value;
     EXPECT_NE(JobId(JobFromJson(j)), JobId(a)) << key;

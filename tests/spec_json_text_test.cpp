@@ -1,5 +1,4 @@
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <fstream>
@@ -56,7 +55,8 @@ TEST(JsonText, HundredThousandBracketsInASweepAreRefusedNotACrash) {
     ASSERT_EQ(e.problems().size(), 1u);
     EXPECT_NE(e.problems()[0].find(path + ": nested deeper"), std::string::npos) << e.what();
   }
-  const std::string grid = WriteTemporary("deep_grid.json", R"({"name": "x", "seeds": 1, "grids": )" + Nested(100000) + "}");
+  const std::string grid =
+      WriteTemporary("deep_grid.json", R"({"name": "x", "seeds": 1, "grids": )" + Nested(100000) + "}");
   EXPECT_THROW(ReadSweepFile(grid), SweepError);
   std::remove(path.c_str());
   std::remove(grid.c_str());

@@ -132,10 +132,10 @@ TEST(SweepExpansion, GridValuesOverrideDefaults) {
   sweep["seeds"] = 1;
   const SweepDef def = ParseSweep(sweep);
   ASSERT_EQ(def.jobs.size(), 2u);
-  EXPECT_EQ(def.jobs[0].mu_d_pb, 0.1);    // from the grid
-  EXPECT_EQ(def.jobs[0].phi, 0.6480);     // from the defaults
-  EXPECT_EQ(def.jobs[1].mu_d_pb, 0.36);   // from the defaults
-  EXPECT_EQ(def.jobs[1].phi, 0.7724);     // from the grid
+  EXPECT_EQ(def.jobs[0].mu_d_pb, 0.1);   // from the grid
+  EXPECT_EQ(def.jobs[0].phi, 0.6480);    // from the defaults
+  EXPECT_EQ(def.jobs[1].mu_d_pb, 0.36);  // from the defaults
+  EXPECT_EQ(def.jobs[1].phi, 0.7724);    // from the grid
   for (const JobDef& job : def.jobs) {
     EXPECT_EQ(job.method.velocity_iterations, 10);
     EXPECT_EQ(job.steps, 1000);
@@ -155,8 +155,8 @@ TEST(SweepExpansion, JobsAreParsedLikeJobFiles) {
 TEST(SweepExpansion, AnalysisBlockIsRead) {
   json sweep = ValidSweep();
   EXPECT_EQ(ParseSweep(sweep).analysis.skip_revolutions, AnalysisDef{}.skip_revolutions);
-  sweep["analysis"] = {{"skip_revolutions", 0.02}, {"force_max", 400.0}, {"force_bins", 80},
-                       {"min_sticks_for_statistics", 3}};
+  sweep["analysis"] = {
+      {"skip_revolutions", 0.02}, {"force_max", 400.0}, {"force_bins", 80}, {"min_sticks_for_statistics", 3}};
   const AnalysisDef a = ParseSweep(sweep).analysis;
   EXPECT_EQ(a.skip_revolutions, 0.02);
   EXPECT_EQ(a.force_max, 400.0);
@@ -189,8 +189,9 @@ TEST(SweepExpansion, CanonicalTextAndHashIgnoreKeyOrderAndWhitespace) {
       "defaults":{"steps":1000,"mu_d_pb":0.36,"mu_s_pb":1.0},"seeds":2,"name":"t"})"));
   EXPECT_EQ(a.canonical_text, b.canonical_text);
   EXPECT_EQ(a.hash, b.hash);
-  EXPECT_EQ(a.canonical_text,
-            R"({"defaults":{"mu_d_pb":0.36,"mu_s_pb":1.0,"steps":1000},"grids":[{"phi":0.7724}],"name":"t","seeds":2})");
+  EXPECT_EQ(
+      a.canonical_text,
+      R"({"defaults":{"mu_d_pb":0.36,"mu_s_pb":1.0,"steps":1000},"grids":[{"phi":0.7724}],"name":"t","seeds":2})");
   EXPECT_EQ(a.hash, Fnv1a64Hex(a.canonical_text));
   EXPECT_EQ(a.hash.size(), 16u);
   EXPECT_EQ(a.name, "t");
@@ -301,8 +302,7 @@ TEST(SweepErrors, InvalidJobNamesItsGridCombinationOnce) {
   sweep["seeds"] = 3;
   sweep["grids"] = json::parse(R"([{"phi": 0.7724}, {"phi": [0.7619, 0.9], "mu_d_pb": 0.1}])");
   const std::string problems = ProblemsOf(sweep);
-  EXPECT_TRUE(Has(problems, "grids[1] {mu_d_pb: 0.1, phi: 0.9}, all seeds: phi: packing fraction"))
-      << problems;
+  EXPECT_TRUE(Has(problems, "grids[1] {mu_d_pb: 0.1, phi: 0.9}, all seeds: phi: packing fraction")) << problems;
   EXPECT_EQ(CountOf(problems, "packing fraction"), 1u) << problems;  // once, not once per seed
   EXPECT_FALSE(Has(problems, "0.7619")) << problems;
   sweep["seeds"] = {5};
@@ -313,8 +313,9 @@ TEST(SweepErrors, DynamicAboveStaticFriction) {
   json sweep = ValidSweep();
   sweep["grids"] = json::parse(R"([{"phi": 0.7724, "mu_d_pb": [0.36, 0.5], "mu_s_pb": 0.4}])");
   const std::string problems = ProblemsOf(sweep);
-  EXPECT_TRUE(Has(problems, "grids[0] {mu_d_pb: 0.5, mu_s_pb: 0.4, phi: 0.7724}, all seeds: "
-                            "mu_d_pb: mu_d_pb (0.5) must not exceed mu_s_pb (0.4)"))
+  EXPECT_TRUE(Has(problems,
+                  "grids[0] {mu_d_pb: 0.5, mu_s_pb: 0.4, phi: 0.7724}, all seeds: "
+                  "mu_d_pb: mu_d_pb (0.5) must not exceed mu_s_pb (0.4)"))
       << problems;
   EXPECT_EQ(CountOf(problems, "must not exceed"), 1u) << problems;
 }
@@ -324,8 +325,7 @@ TEST(SweepErrors, ABadDefaultIsReportedOncePerGrid) {
   sweep["defaults"]["dt"] = -0.001;
   sweep["grids"] = json::parse(R"([{"phi": [0.7724, 0.7619, 0.7513]}])");
   const std::string problems = ProblemsOf(sweep);
-  EXPECT_TRUE(Has(problems, "grids[0] {phi: 0.7724}, all seeds and 2 more combinations: dt: must be > 0"))
-      << problems;
+  EXPECT_TRUE(Has(problems, "grids[0] {phi: 0.7724}, all seeds and 2 more combinations: dt: must be > 0")) << problems;
   EXPECT_EQ(CountOf(problems, "dt:"), 1u) << problems;
 }
 
@@ -335,11 +335,13 @@ TEST(SweepErrors, DuplicateJobsNameBothCombinations) {
                                    {"phi": 0.7619, "mu_s_pb": 1.0, "steps": 1000},
                                    {"phi": 0.7513, "mu_d_pb": [0.2, 0.2]}])");
   const std::string problems = ProblemsOf(sweep);
-  EXPECT_TRUE(Has(problems, "grids[1] {mu_s_pb: 1.0, phi: 0.7619, steps: 1000}, all seeds: duplicate job: "
-                            "the same job (same JobId) as grids[0] {phi: 0.7619}"))
+  EXPECT_TRUE(Has(problems,
+                  "grids[1] {mu_s_pb: 1.0, phi: 0.7619, steps: 1000}, all seeds: duplicate job: "
+                  "the same job (same JobId) as grids[0] {phi: 0.7619}"))
       << problems;
-  EXPECT_TRUE(Has(problems, "grids[2] {mu_d_pb: 0.2, phi: 0.7513}, all seeds: duplicate job: "
-                            "the same job (same JobId) as grids[2] {mu_d_pb: 0.2, phi: 0.7513} (a value listed twice)"))
+  EXPECT_TRUE(Has(problems,
+                  "grids[2] {mu_d_pb: 0.2, phi: 0.7513}, all seeds: duplicate job: "
+                  "the same job (same JobId) as grids[2] {mu_d_pb: 0.2, phi: 0.7513} (a value listed twice)"))
       << problems;
   EXPECT_EQ(CountOf(problems, "duplicate job"), 2u) << problems;
 }
@@ -506,10 +508,15 @@ TEST(SweepFiles, ThePapersSweepsHaveTheirIntendedJobs) {
       {"phi_frictionless", 14 * 3},
       {"phi_frictionless_reduced", 8 + 3},  // seeds 2-4 at 0.7724
       {"phi_frictionless_mu_s0", 3},
-      {"mu_d", 14 * 3},           {"mu_d_reduced", 8 + 2 * 2},  // seeds 2 and 3 at 0.02 and 0.05
-      {"mu_s", 12 * 3},           {"mu_s_reduced", 8},
-      {"demo", 3 * 2},           {"method", 420},      {"method_reduced", 420},
-      {"validation", (10 + 5 + 5) * 4}, {"implicit_screen", 32}};
+      {"mu_d", 14 * 3},
+      {"mu_d_reduced", 8 + 2 * 2},  // seeds 2 and 3 at 0.02 and 0.05
+      {"mu_s", 12 * 3},
+      {"mu_s_reduced", 8},
+      {"demo", 3 * 2},
+      {"method", 420},
+      {"method_reduced", 420},
+      {"validation", (10 + 5 + 5) * 4},
+      {"implicit_screen", 32}};
   for (const auto& [name, count] : jobs) {
     SCOPED_TRACE(name);
     const SweepDef def = ReadSweepFile(SweepFile(name));
@@ -597,9 +604,17 @@ TEST(SweepFiles, FrictionlessBaseIsThePapers) {
 // defaults cannot change its jobs (found when the default went from 100 to 5 velocity
 // iterations and the paper's sweeps followed it silently).
 TEST(SweepFiles, ThePapersSweepsPinEveryMethodSetting) {
-  const std::vector<std::string> method_keys = {
-      "dt", "velocity_iterations", "position_iterations", "basal_friction", "intruder_spin", "intruder_hold",
-      "restitution_threshold", "sleeping", "continuous", "record_interval", "save_interval"};
+  const std::vector<std::string> method_keys = {"dt",
+                                                "velocity_iterations",
+                                                "position_iterations",
+                                                "basal_friction",
+                                                "intruder_spin",
+                                                "intruder_hold",
+                                                "restitution_threshold",
+                                                "sleeping",
+                                                "continuous",
+                                                "record_interval",
+                                                "save_interval"};
   for (const char* name : {"phi_frictional", "phi_frictional_reduced", "phi_frictionless", "phi_frictionless_reduced",
                            "phi_frictionless_mu_s0", "mu_d", "mu_d_reduced", "mu_s", "mu_s_reduced"}) {
     SCOPED_TRACE(name);
@@ -617,15 +632,13 @@ TEST(PointDifferences, NameOnlyTheKeysThatDifferBeyondTheShownOnes) {
       R"({"phi": 0.7724, "velocity_iterations": 5, "save_interval": 100000, "intruder_spin": "free"})",
       R"({"phi": 0.648, "velocity_iterations": 10, "save_interval": 100000, "intruder_spin": "fixed"})"};
   EXPECT_EQ(PointDifferences(points, {"phi", "velocity_iterations"}),
-            (std::vector<std::string>{"intruder_spin=fixed save_interval=100000",
-                                      "intruder_spin=fixed save_interval=0",
+            (std::vector<std::string>{"intruder_spin=fixed save_interval=100000", "intruder_spin=fixed save_interval=0",
                                       "intruder_spin=free save_interval=100000",
                                       "intruder_spin=fixed save_interval=100000"}));
   // Points that differ only in shown keys get no label; a key one point lacks reads "-".
   EXPECT_EQ(PointDifferences({points[0], points[3]}, {"phi", "velocity_iterations"}),
             (std::vector<std::string>{"", ""}));
-  EXPECT_EQ(PointDifferences({R"({"a": 1})", R"({})"}, {}),
-            (std::vector<std::string>{"a=1", "a=-"}));
+  EXPECT_EQ(PointDifferences({R"({"a": 1})", R"({})"}, {}), (std::vector<std::string>{"a=1", "a=-"}));
 }
 
 }  // namespace

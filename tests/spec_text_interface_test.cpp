@@ -15,7 +15,9 @@ namespace {
 
 using json = nlohmann::json;
 
-JobDef Job() { return JobFromJson({{"phi", 0.7724}, {"mu_d_pb", 0.36}, {"mu_s_pb", 1.0}, {"seed", 3}, {"steps", 1000}}); }
+JobDef Job() {
+  return JobFromJson({{"phi", 0.7724}, {"mu_d_pb", 0.36}, {"mu_s_pb", 1.0}, {"seed", 3}, {"steps", 1000}});
+}
 
 const char* kSweep = R"({"name": "t", "defaults": {"mu_d_pb": 0.36, "mu_s_pb": 1.0, "steps": 1000}, "seeds": 2,
                          "grids": [{"phi": [0.7, 0.8]}], "analysis": {"force_bins": 9}})";
@@ -78,8 +80,8 @@ TEST(SpecText, SameCellComparesTheRingsAndTheOrbitOnly) {
 TEST(SpecText, JobMessageIsTheSchedulersTextAndRoundTrips) {
   JobMessage message{Job(), AnalysisDef{}, 120.0, 14.5};
   message.analysis.force_bins = 9;
-  json before = {{"analysis", AnalysisToJson(message.analysis)}, {"checkpoint_seconds", 120.0},
-                 {"keep_states_every", 14.5}};
+  json before = {
+      {"analysis", AnalysisToJson(message.analysis)}, {"checkpoint_seconds", 120.0}, {"keep_states_every", 14.5}};
   before["job"] = CanonicalJson(message.job);
   EXPECT_EQ(JobMessageText(message), before.dump());
   const JobMessage back = ParseJobMessage(JobMessageText(message));
@@ -147,8 +149,9 @@ TEST(SpecText, SweepWithAnalysisWritesTheWholeBlock) {
   EXPECT_EQ(again.canonical_text, changed.canonical_text);
   EXPECT_EQ(again.hash, changed.hash);
   other.velocity_frame_interval = 0.55368;
-  EXPECT_EQ(json::parse(SweepWithAnalysis(sweep.canonical_text, other).canonical_text)["analysis"]
-                .at("velocity_frame_interval"), 0.55368);
+  EXPECT_EQ(json::parse(SweepWithAnalysis(sweep.canonical_text, other).canonical_text)["analysis"].at(
+                "velocity_frame_interval"),
+            0.55368);
 }
 
 TEST(SpecText, SweepDifferencesListEachOperation) {

@@ -9,16 +9,15 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "analysis/seed_aggregate.h"
-#include "campaign/h5/h5file.h"
 #include "campaign/exec/reanalysis.h"
 #include "campaign/format/run_file.h"
 #include "campaign/format/stored_analysis.h"
+#include "campaign/h5/h5file.h"
 
 namespace ss {
 namespace {
@@ -44,7 +43,7 @@ void ExpectClose(double cpp, const nlohmann::json& python, const std::string& wh
 }
 
 struct Analysed {
-  std::map<std::string, RunStatistics> runs;  // by job id
+  std::map<std::string, RunStatistics> runs;               // by job id
   std::map<std::string, std::vector<std::string>> points;  // point id -> job ids
 };
 
@@ -143,8 +142,8 @@ TEST(MovedStatistics, PointStatisticsEqualTheOldPython) {
     ExpectClose(agg.stick_rise.se, p["stick_rise"]["stick_rise_se"], point + " stick_rise_se");
     ExpectClose(agg.stick_rise_r2_median, p["stick_rise"]["stick_rise_r2_median"], point + " r2 median");
     // Python's pool carries the share beyond the range as one more bin, as wide as the last.
-    for (const auto& [name, pdf] : {std::pair{"velocity_pdf", agg.velocity_pdf_pooled},
-                                    std::pair{"force_pdf", agg.force_pdf_pooled}}) {
+    for (const auto& [name, pdf] :
+         {std::pair{"velocity_pdf", agg.velocity_pdf_pooled}, std::pair{"force_pdf", agg.force_pdf_pooled}}) {
       const nlohmann::json& q = p[name];
       const std::size_t bins = pdf.density.size();
       ASSERT_EQ(q["density"].size(), bins + 1) << point << " " << name;
@@ -196,9 +195,8 @@ TEST(StoredEvents, AnAnalysisStoredBeforeTheRisesSaysSoAndASlimCopysKeptRisesAre
   h5::File file = h5::File::OpenReadWrite(path);
   h5::Group run = file.Root().OpenGroup("runs/d1f2b0f72a3b566a");
   h5::Group a = run.OpenGroup("analysis");
-  for (const char* name : {"stick_rise_ratio", "stick_rise_r2", "ringdown_time", "ringdown_gap",
-                           "ringdown_peak_energy", "ringdown_near_drive", "release_start", "release_time",
-                           "release_force"})
+  for (const char* name : {"stick_rise_ratio", "stick_rise_r2", "ringdown_time", "ringdown_gap", "ringdown_peak_energy",
+                           "ringdown_near_drive", "release_start", "release_time", "release_force"})
     a.Remove(name);
   RunStatistics older = ReadAnalysis(run);
   EXPECT_FALSE(older.stick_rises_stored);

@@ -12,8 +12,8 @@
 #include "campaign/app/log.h"
 #include "campaign/durable/atomic_file.h"
 #include "campaign/durable/campaign_lock.h"
-#include "campaign/exec/reanalysis.h"
 #include "campaign/durable/storage_error.h"
+#include "campaign/exec/reanalysis.h"
 
 namespace ss {
 
@@ -41,13 +41,17 @@ int AnalyzeCommand(const std::string& path, const std::string& out_path, const A
     return 1;
   }
   if (const auto slim = RunsWithoutSeries(path); !slim.empty()) {
-    Log("stickslip analyze: " + path + ": " + std::to_string(slim.size()) + " run(s) have no series to analyse again"
-        " (the first: " + slim.front() + "; taken from a slim copy, or a slim copy itself); nothing was written");
+    Log("stickslip analyze: " + path + ": " + std::to_string(slim.size()) +
+        " run(s) have no series to analyse again"
+        " (the first: " +
+        slim.front() + "; taken from a slim copy, or a slim copy itself); nothing was written");
     return 1;
   }
-  const bool in_campaign = kind == StoredFile::kArchive || std::filesystem::path(path).parent_path().extension() == ".runs";
+  const bool in_campaign =
+      kind == StoredFile::kArchive || std::filesystem::path(path).parent_path().extension() == ".runs";
   if (out_path.empty() && in_campaign) {
-    Log("stickslip analyze: " + path + " belongs to a campaign and follows its sweep's analysis "
+    Log("stickslip analyze: " + path +
+        " belongs to a campaign and follows its sweep's analysis "
         "settings; write the re-analysis to a new file with -o OUT.h5");
     return 1;
   }

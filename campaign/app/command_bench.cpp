@@ -17,9 +17,9 @@
 #include <stdexcept>
 
 #include "campaign/app/commands.h"
+#include "campaign/exec/resumable_run.h"
 #include "campaign/format/build_info.h"
 #include "campaign/format/checkpoint_file.h"
-#include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
 #include "core/run.h"
 #include "core/warm_start_state.h"
@@ -83,8 +83,8 @@ StateTiming TimeFromState(const JobDef& saved_job, const RunState& saved, const 
   RunLoop product(job, state);
   Simulation bare(job, state.world);
   const LoopTimes t = Alternate(product, bare, state.world.step, steps, chunk);
-  return {1e3 * t.product / steps, 1e3 * t.product / time, 1e3 * t.bare / steps, t.product / t.bare,
-          bare.Measure().contacts, product.output().status == RunStatus::kDone};
+  return {1e3 * t.product / steps, 1e3 * t.product / time,  1e3 * t.bare / steps,
+          t.product / t.bare,      bare.Measure().contacts, product.output().status == RunStatus::kDone};
 }
 
 }  // namespace
@@ -96,8 +96,10 @@ constexpr double kScalingWarmUp = 50.0;  // time units
 int ScalingTable(long long steps_at_reference_dt) {
   const double time = steps_at_reference_dt * kDefaultDt;
   const double dts[] = {0.001, 0.002, 0.005, 0.01};
-  std::printf("ms per simulated time unit, the default method at each dt, %.1f time units each, from a pack "
-              "driven for %.0f:\n", time, kScalingWarmUp);
+  std::printf(
+      "ms per simulated time unit, the default method at each dt, %.1f time units each, from a pack "
+      "driven for %.0f:\n",
+      time, kScalingWarmUp);
   std::printf("%7s %7s %9s", "phi", "grains", "contacts");
   for (double dt : dts) std::printf(" %11s", ("dt " + std::to_string(dt).substr(0, 5)).c_str());
   std::printf("\n");
@@ -155,8 +157,8 @@ int SavePointCost(long long steps, long long chunk) {
   RemoveCheckpoints(path);
   const double per_save_point = (t_saving - t_plain) / std::max(1LL, save_points);
   const double default_interval_seconds = t_plain / steps * MethodDef{}.save_interval;
-  std::printf("reference scene, %lld steps, a save point with a checkpoint every %lld steps (%lld of them)\n",
-              steps, chunk, save_points);
+  std::printf("reference scene, %lld steps, a save point with a checkpoint every %lld steps (%lld of them)\n", steps,
+              chunk, save_points);
   std::printf("without: %.3f ms/step   with: %.3f ms/step   cost per save point + checkpoint: %.1f ms\n",
               1e3 * t_plain / steps, 1e3 * t_saving / steps, 1e3 * per_save_point);
   std::printf("at the default save_interval (%lld steps, %.0f s of run time here): %.3f%% of run time\n",
@@ -194,7 +196,8 @@ int MakeBenchState(const std::string& path, double time, const std::string& job_
   };
   loop.Advance(steps, hooks);
   std::fprintf(stderr, "\n");
-  if (loop.output().status != RunStatus::kDone) throw std::runtime_error("the run went unstable: " + loop.output().reason);
+  if (loop.output().status != RunStatus::kDone)
+    throw std::runtime_error("the run went unstable: " + loop.output().reason);
   if (!saved) WriteCheckpoint(path, job, loop.State(), GitCommit());
   // The contacts the state carries (a save point's rebuilt world has made none of its own yet).
   std::printf("%s: job %s (phi %.4f, seed %llu) after %.1f time units, %zu touching contacts, spring force %.2f m g\n",
@@ -254,7 +257,8 @@ int BenchFromState(const std::string& path, long long steps_at_reference_dt, lon
   const double time = steps_at_reference_dt * kDefaultDt;
   std::printf("from %s: phi %.4f, t = %.1f, %zu touching contacts; %.1f time units per method\n", path.c_str(),
               saved_job.phi, saved->world.step * saved_job.method.dt, saved->world.contacts.size(), time);
-  std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio", "contacts");
+  std::printf("%-26s %12s %12s %12s %8s %9s\n", "method", "ms/step", "ms/time unit", "bare ms/step", "ratio",
+              "contacts");
   for (const BenchMethod& bm : methods) {
     if (!NamesMethod(only, bm.name)) continue;
     const StateTiming t = TimeFromState(saved_job, *saved, bm.method, time, chunk * kDefaultDt);
@@ -272,8 +276,7 @@ int BenchCommand(const BenchOptions& o) {
   if (o.save_points) return SavePointCost(o.steps, o.chunk);
   const long long steps = o.steps, chunk = o.chunk;
   JobDef job;  // the reference scene: phi 0.7724, mu_d_pb 0.36, mu_s_pb 1.0
-  std::printf("reference scene, phi %.4f, %lld steps per loop, alternating every %lld steps\n",
-              job.phi, steps, chunk);
+  std::printf("reference scene, phi %.4f, %lld steps per loop, alternating every %lld steps\n", job.phi, steps, chunk);
   std::printf("%10s %14s %14s %8s %9s\n", "vel. iter", "product ms/st", "bare ms/st", "ratio", "contacts");
   for (int iterations : {100, 10}) {
     job.method.velocity_iterations = iterations;
@@ -281,8 +284,8 @@ int BenchCommand(const BenchOptions& o) {
     RunLoop product(job);
     Simulation bare(ResolveCounts(job));
     const LoopTimes t = Alternate(product, bare, 0, steps, chunk);
-    std::printf("%10d %14.3f %14.3f %8.4f %9d\n", iterations, 1e3 * t.product / steps,
-                1e3 * t.bare / steps, t.product / t.bare, product.output().series.contacts.back());
+    std::printf("%10d %14.3f %14.3f %8.4f %9d\n", iterations, 1e3 * t.product / steps, 1e3 * t.bare / steps,
+                t.product / t.bare, product.output().series.contacts.back());
   }
   return 0;
 }

@@ -8,6 +8,9 @@
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
 #include "campaign/app/progress_line.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/campaign_lock.h"
+#include "campaign/durable/storage_error.h"
 #include "campaign/exec/execute_job.h"
 #include "campaign/exec/mpi_transport.h"
 #include "campaign/exec/scheduler.h"
@@ -15,10 +18,7 @@
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
-#include "campaign/durable/atomic_file.h"
-#include "campaign/durable/campaign_lock.h"
 #include "campaign/store/run_reuse.h"
-#include "campaign/durable/storage_error.h"
 
 namespace ss {
 
@@ -75,20 +75,23 @@ std::vector<ReusableRun> Reusable(const SweepDef& sweep, const std::vector<Store
   return runs;
 }
 
-void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored, const std::vector<ReusableRun>& reusable) {
+void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored,
+                 const std::vector<ReusableRun>& reusable) {
   std::set<std::string> done = IdsOf(stored), taken;
   for (const ReusableRun& run : reusable) taken.insert(run.job_id);
-  std::printf("%-16s %7s %7s %7s %6s %11s %6s %11s  %s\n", "job_id", "phi", "mu_d_pb", "mu_s_pb", "seed",
-              "steps", "grains", "est. time", "state");
+  std::printf("%-16s %7s %7s %7s %6s %11s %6s %11s  %s\n", "job_id", "phi", "mu_d_pb", "mu_s_pb", "seed", "steps",
+              "grains", "est. time", "state");
   double total = 0.0;
   for (const JobDef& job : sweep.jobs) {
     const std::string id = JobId(job);
     const bool stored_run = done.count(id) > 0, reused = taken.count(id) > 0;
     if (!stored_run && !reused) total += EstimatedSeconds(job);
-    std::printf("%-16s %7.4f %7.3f %7.3f %6llu %11lld %6d %11s  %s\n", id.c_str(), job.phi, job.mu_d_pb,
-                job.mu_s_pb, static_cast<unsigned long long>(job.seed), static_cast<long long>(job.steps),
-                job.counts.total(), FormatDuration(EstimatedSeconds(job)).c_str(),
-                stored_run ? "stored" : reused ? "reused" : "to run");
+    std::printf("%-16s %7.4f %7.3f %7.3f %6llu %11lld %6d %11s  %s\n", id.c_str(), job.phi, job.mu_d_pb, job.mu_s_pb,
+                static_cast<unsigned long long>(job.seed), static_cast<long long>(job.steps), job.counts.total(),
+                FormatDuration(EstimatedSeconds(job)).c_str(),
+                stored_run ? "stored"
+                : reused   ? "reused"
+                           : "to run");
   }
   std::printf("%zu jobs, %zu stored%s; about %s of one core to run the rest\n", sweep.jobs.size(), done.size(),
               reusable.empty() ? "" : (", " + std::to_string(reusable.size()) + " to reuse").c_str(),
@@ -107,7 +110,8 @@ void PrintDryRun(const SweepDef& sweep, const std::vector<StoredRun>& stored, co
 JobRunner StoringRunner(const RunStore& store) {
   return [&store](const JobDef& job, const ScheduleDef& def, int rank, const std::function<void(double)>& progress) {
     const std::string id = JobId(job);
-    return ExecuteJob(job, def, store, rank, progress, [&](const std::string& line) { Log("job " + id + ": " + line); });
+    return ExecuteJob(job, def, store, rank, progress,
+                      [&](const std::string& line) { Log("job " + id + ": " + line); });
   };
 }
 
@@ -142,7 +146,8 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
     return 0;
   }
   if (IsSlimCopy(archive_path)) {
-    Log("stickslip campaign: " + archive_path + " is a slim copy (stickslip slim: no time series), not an archive a "
+    Log("stickslip campaign: " + archive_path +
+        " is a slim copy (stickslip slim: no time series), not an archive a "
         "campaign can resume; refusing to replace it. Run the campaign into another file");
     return 1;
   }
@@ -163,7 +168,8 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
       runs = store.StoredRuns();
     }
   } else if (folder_empty && FileExists(archive_path)) {
-    Log("stickslip campaign: " + archive_path + " exists and is not a stickslip campaign archive; refusing to replace it");
+    Log("stickslip campaign: " + archive_path +
+        " exists and is not a stickslip campaign archive; refusing to replace it");
     return 1;
   }
   if (const auto stored_text = store.ReadSweepText()) {
@@ -182,8 +188,9 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   if (o.retry_failed) {
     for (const StoredRun& run : runs)
       if (run.status != RunStatus::kDone) store.SetAside(run.job_id);
-    runs.erase(std::remove_if(runs.begin(), runs.end(), [](const StoredRun& r) { return r.status != RunStatus::kDone; }),
-               runs.end());
+    runs.erase(
+        std::remove_if(runs.begin(), runs.end(), [](const StoredRun& r) { return r.status != RunStatus::kDone; }),
+        runs.end());
   }
   if (!sources.empty()) {
     const auto reusable = Reusable(sweep, runs, sources);
@@ -204,10 +211,9 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   std::set<std::string> checkpointed;  // run first (RunMaster)
   for (const JobDef& job : pending)
     if (FileExists(store.CheckpointPathOf(JobId(job)))) checkpointed.insert(JobId(job));
-  Log("campaign " + sweep.name + ": " + std::to_string(sweep.jobs.size()) + " jobs, " +
-      std::to_string(stored.size()) + " stored, " + std::to_string(pending.size()) + " to run on " +
-      std::to_string(transport.size()) + " rank(s), " + std::to_string(checkpointed.size()) +
-      " from a checkpoint first");
+  Log("campaign " + sweep.name + ": " + std::to_string(sweep.jobs.size()) + " jobs, " + std::to_string(stored.size()) +
+      " stored, " + std::to_string(pending.size()) + " to run on " + std::to_string(transport.size()) + " rank(s), " +
+      std::to_string(checkpointed.size()) + " from a checkpoint first");
 
   std::size_t failed = 0;
   SchedulerEvents events;
@@ -229,7 +235,8 @@ int Master(const CampaignOptions& o, MpiTransport& transport, bool& scheduled) {
   };
   scheduled = true;  // from here on the scheduler tells the workers when to stop
   const std::size_t unfinished =
-      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds, o.keep_states_every}, StoringRunner(store), events, checkpointed);
+      RunMaster(transport, pending, {sweep.analysis, o.checkpoint_seconds, o.keep_states_every}, StoringRunner(store),
+                events, checkpointed);
   if (const std::string note = archive.Complete(); !note.empty()) Log(note);
   if (unfinished > 0) {
     Log("campaign " + sweep.name + " stopped on request: " + std::to_string(unfinished) +
@@ -264,8 +271,10 @@ int CampaignCommand(const CampaignOptions& options) {
     Log(std::string("stickslip campaign: ") + e.what());
     rc = 1;
   }
-  if (!scheduled) StopWorkers(transport);  // after a refusal, the workers' only word
-  else if (rc != 0 && rc != kInterruptedExitCode) transport.Abort(rc);
+  if (!scheduled)
+    StopWorkers(transport);  // after a refusal, the workers' only word
+  else if (rc != 0 && rc != kInterruptedExitCode)
+    transport.Abort(rc);
   return rc;
 }
 

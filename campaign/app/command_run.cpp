@@ -6,14 +6,14 @@
 #include <optional>
 #include <sstream>
 
+#include "campaign/app/commands.h"
+#include "campaign/app/log.h"
+#include "campaign/app/progress_line.h"
 #include "campaign/durable/atomic_file.h"
 #include "campaign/format/build_info.h"
 #include "campaign/format/checkpoint_file.h"
-#include "campaign/app/commands.h"
-#include "campaign/app/log.h"
-#include "campaign/spec/job_json.h"
-#include "campaign/app/progress_line.h"
 #include "campaign/format/run_file.h"
+#include "campaign/spec/job_json.h"
 #include "core/warm_start_state.h"
 
 namespace ss {
@@ -92,7 +92,9 @@ int RunCommand(const std::string& job_path, const std::string& out_path, bool ov
   RunHooks hooks;
   const bool terminal = ::isatty(STDERR_FILENO);
   if (terminal)
-    hooks.progress = [&](const RunProgress& p) { std::cerr << "\r" << ProgressLine(p, job.method.dt) << "   " << std::flush; };
+    hooks.progress = [&](const RunProgress& p) {
+      std::cerr << "\r" << ProgressLine(p, job.method.dt) << "   " << std::flush;
+    };
   RunMeta meta{HostName(), 0, UtcNow(), "", from, state ? WithThisBuild(ReadCheckpointBuilds(from_path)) : GitCommit()};
   RunOutput out;
   if (state) {

@@ -10,8 +10,8 @@
 
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
-#include "campaign/format/slim_copy.h"
 #include "campaign/durable/storage_error.h"
+#include "campaign/format/slim_copy.h"
 
 namespace ss {
 

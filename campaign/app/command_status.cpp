@@ -10,13 +10,13 @@
 #include "campaign/app/commands.h"
 #include "campaign/app/log.h"
 #include "campaign/app/progress_line.h"
-#include "campaign/spec/parameter_point.h"
-#include "campaign/spec/run_outcome.h"
 #include "campaign/durable/atomic_file.h"
 #include "campaign/durable/campaign_lock.h"
 #include "campaign/format/checkpoint_file.h"
 #include "campaign/format/format_version.h"
 #include "campaign/h5/h5file.h"
+#include "campaign/spec/parameter_point.h"
+#include "campaign/spec/run_outcome.h"
 #include "campaign/store/run_store.h"
 
 namespace ss {
@@ -31,21 +31,24 @@ constexpr double kWaitForTheMasterSeconds = 30.0;
 // it may count fewer runs than are stored: said, lest a point look short of its seeds.
 void PrintTable(const h5::Group& table, std::size_t stored) {
   const auto column = [&](const char* name) { return table.ReadDoubles(name); };
-  const auto phi = column("phi"), mu_d = column("mu_d_pb"), mu_s = column("mu_s_pb"), vi = column("velocity_iterations");
+  const auto phi = column("phi"), mu_d = column("mu_d_pb"), mu_s = column("mu_s_pb"),
+             vi = column("velocity_iterations");
   const auto dt = column("dt"), seeds = column("n_seeds"), done = column("n_done"), bad_u = column("n_unstable");
   const auto bad_f = column("n_failed"), force = column("mean_force"), force_se = column("mean_force_se");
   const auto stuck = column("stuck_fraction"), sticks = column("total_sticks"), wait = column("waiting_time");
   double counted = 0;
   for (std::size_t i = 0; i < phi.size(); ++i) counted += done[i] + bad_u[i] + bad_f[i];
   if (counted < static_cast<double>(stored))
-    std::printf("(the table counts %.0f of the %zu stored runs: a running campaign rewrites it every 10 minutes, "
-                "and at its end)\n", counted, stored);
+    std::printf(
+        "(the table counts %.0f of the %zu stored runs: a running campaign rewrites it every 10 minutes, "
+        "and at its end)\n",
+        counted, stored);
   // Whatever else sets points apart (a save interval, the intruder's spin) ends the row.
   const std::vector<std::string> method =
       PointDifferences(table.ReadStrings("point_json"), {"phi", "mu_d_pb", "mu_s_pb", "dt", "velocity_iterations"});
   const bool labelled = std::any_of(method.begin(), method.end(), [](const std::string& m) { return !m.empty(); });
-  std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s%s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter",
-              "runs", "force", "+-", "stuck", "sticks", "waiting", labelled ? "  also" : "");
+  std::printf("%7s %7s %7s %7s %5s %9s %10s %9s %8s %7s %9s%s\n", "phi", "mu_d_pb", "mu_s_pb", "dt", "iter", "runs",
+              "force", "+-", "stuck", "sticks", "waiting", labelled ? "  also" : "");
   for (std::size_t i = 0; i < phi.size(); ++i) {
     char runs[32];
     std::snprintf(runs, sizeof runs, "%.0f/%.0f%s", done[i], seeds[i], bad_u[i] + bad_f[i] > 0 ? "!" : "");
@@ -61,8 +64,9 @@ void PrintInProgress(const std::string& archive_path) {
   if (!FileExists(store.directory())) return;  // an archive copied away from its run folder
   const bool running = CampaignLockHeld(archive_path + ".lock");
   const std::vector<std::string> ids = store.CheckpointedJobs();
-  std::printf("%s; unfinished jobs with a checkpoint: %zu%s\n", running ? "running (a campaign holds its lock)" : "not running",
-              ids.size(), !running && !ids.empty() ? " (a resumed campaign goes on from them)" : "");
+  std::printf("%s; unfinished jobs with a checkpoint: %zu%s\n",
+              running ? "running (a campaign holds its lock)" : "not running", ids.size(),
+              !running && !ids.empty() ? " (a resumed campaign goes on from them)" : "");
   for (const std::string& id : ids) {
     std::optional<CheckpointProgress> p = ReadCheckpointProgress(store.CheckpointPathOf(id));
     if (!p) p = ReadCheckpointProgress(store.CheckpointPathOf(id) + ".prev");
@@ -83,7 +87,8 @@ int StatusCommand(const std::string& path) {
   // HDF5 itself can stall or crash on a damaged file, so the checker process reads it whole
   // first; the file held open here keeps the master from writing meanwhile.
   if (!h5::IsReadableHdf5(path)) {
-    Log("stickslip status: " + path + " is damaged (HDF5 cannot read it whole); the next `stickslip campaign` "
+    Log("stickslip status: " + path +
+        " is damaged (HDF5 cannot read it whole); the next `stickslip campaign` "
         "on it rebuilds it from its run folder");
     return 1;
   }

@@ -11,12 +11,12 @@
 #include "analysis/track_occupancy.h"
 #include "analysis/window_statistics.h"
 #include "campaign/app/commands.h"
-#include "campaign/spec/job_json.h"
+#include "campaign/exec/reanalysis.h"
 #include "campaign/format/checkpoint_file.h"
 #include "campaign/format/format_version.h"
-#include "campaign/h5/h5file.h"
-#include "campaign/exec/reanalysis.h"
 #include "campaign/format/run_file.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/spec/job_json.h"
 #include "core/units.h"
 
 namespace ss {
@@ -80,24 +80,24 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
                    const AnalysisChanges& changes, bool csv) {
   const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
                         : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
-  std::printf(csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,velocity_mode,"
-                    "velocity_mode_over_drive,mean_force,creep_velocity,track_fraction\n"
-                  : "| run | from rev | to rev | samples | sticks | stuck fraction | of it slack | velocity mode (rad/tu) | "
-                    "mode / drive | mean F (m g) | creep (rad/tu) | track fraction |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,velocity_mode,"
+            "velocity_mode_over_drive,mean_force,creep_velocity,track_fraction\n"
+          : "| run | from rev | to rev | samples | sticks | stuck fraction | of it slack | velocity mode (rad/tu) | "
+            "mode / drive | mean F (m g) | creep (rad/tu) | track fraction |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : paths) {
     const AnalysisDef def = ReanalysisSettings(path, changes);
     for (const RunSeries& run : ReadRuns(path)) {
       const Series& s = run.series;
       if (s.size() < 2) continue;
       const double dt = (s.time.back() - s.time.front()) / static_cast<double>(s.step.back() - s.step.front());
-      for (const WindowStatistics& w :
-           StatisticsByWindow(s.time, s.theta_drive, s.theta_intruder, s.omega_intruder, s.spring_force, def, window,
-                              first_revolution)) {
+      for (const WindowStatistics& w : StatisticsByWindow(s.time, s.theta_drive, s.theta_intruder, s.omega_intruder,
+                                                          s.spring_force, def, window, first_revolution)) {
         const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, run.orbit);
         std::printf(row, run.name.c_str(), w.revolution_begin, w.revolution_end, w.samples, w.n_sticks,
-                    w.stuck_fraction, w.slack_stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force,
-                    w.creep_velocity, track);
+                    w.stuck_fraction, w.slack_stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega,
+                    w.mean_force, w.creep_velocity, track);
       }
     }
   }

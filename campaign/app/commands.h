@@ -21,11 +21,11 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
 struct BenchOptions {
   long long steps = 3000, chunk = 250;
   bool scaling = false, save_points = false;
-  std::string state_path;        // start from this checkpoint's state (a loaded, jammed pack)
-  std::string make_state_path;   // instead: run the reference job (or make_state_job) and save its state here
-  std::string make_state_job;    // a job file: its state at its first save point at or after make_state_time
+  std::string state_path;           // start from this checkpoint's state (a loaded, jammed pack)
+  std::string make_state_path;      // instead: run the reference job (or make_state_job) and save its state here
+  std::string make_state_job;       // a job file: its state at its first save point at or after make_state_time
   double make_state_time = 1454.4;  // time units before the state is saved: one revolution
-  std::string only;              // with state_path: only this method (its name or bracketed label)
+  std::string only;                 // with state_path: only this method (its name or bracketed label)
 };
 int BenchCommand(const BenchOptions& options);
 struct CampaignOptions {

@@ -22,9 +22,7 @@ spdlog::logger& Logger() {
 
 }  // namespace
 
-void SetLogRank(int rank) {
-  Logger().set_pattern(Pattern(rank), spdlog::pattern_time_type::utc);
-}
+void SetLogRank(int rank) { Logger().set_pattern(Pattern(rank), spdlog::pattern_time_type::utc); }
 
 void Log(const std::string& line) { Logger().info(line); }
 

@@ -9,9 +9,12 @@ std::string FormatDuration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
   const long s = std::lround(seconds);
   char text[32];
-  if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
-  else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
-  else std::snprintf(text, sizeof text, "%lds", s);
+  if (s >= 3600)
+    std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s % 3600) / 60);
+  else if (s >= 60)
+    std::snprintf(text, sizeof text, "%ldm%02lds", s / 60, s % 60);
+  else
+    std::snprintf(text, sizeof text, "%lds", s);
   return text;
 }
 
@@ -19,9 +22,8 @@ std::string ProgressLine(const RunProgress& p, double dt) {
   const double rate = p.wall_seconds > 0 ? p.step / p.wall_seconds : 0.0;
   const double left = rate > 0 ? (p.total_steps - p.step) / rate : NAN;
   char text[160];
-  std::snprintf(text, sizeof text, "%5.1f%%  t = %.1f of %.1f  %.0f steps/s  %s left",
-                100.0 * p.step / p.total_steps, p.step * dt, p.total_steps * dt, rate,
-                FormatDuration(left).c_str());
+  std::snprintf(text, sizeof text, "%5.1f%%  t = %.1f of %.1f  %.0f steps/s  %s left", 100.0 * p.step / p.total_steps,
+                p.step * dt, p.total_steps * dt, rate, FormatDuration(left).c_str());
   return text;
 }
 

@@ -35,9 +35,7 @@ bool FileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-std::string TemporaryPathFor(const std::string& path) {
-  return path + ".tmp." + std::to_string(::getpid());
-}
+std::string TemporaryPathFor(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
 
 std::vector<std::string> NamesIn(const std::string& folder) {
   std::vector<std::string> names;

@@ -5,8 +5,8 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -38,7 +38,8 @@ CampaignLock::CampaignLock(const std::string& path) {
     }
     ::close(fd_);
     fd_ = -1;
-    throw std::runtime_error(why + "; this file system does not lock files (on Lustre mount it with -o flock, on "
+    throw std::runtime_error(why +
+                             "; this file system does not lock files (on Lustre mount it with -o flock, on "
                              "NFS run its lock service), or run with HDF5_USE_FILE_LOCKING=FALSE and never two "
                              "campaigns on one archive: README, \"Several hosts\"");
   }

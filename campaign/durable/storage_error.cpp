@@ -15,7 +15,8 @@ StorageError::StorageError(const std::string& path, const std::string& reason)
     : std::runtime_error("cannot write " + path + ": " + reason) {}
 
 std::string StorageProblem(const std::string& folder, const std::string& what) {
-  const bool said = what.find(std::strerror(ENOSPC)) != std::string::npos || what.find("errno = 28,") != std::string::npos;
+  const bool said =
+      what.find(std::strerror(ENOSPC)) != std::string::npos || what.find("errno = 28,") != std::string::npos;
   if (what.find(std::strerror(EDQUOT)) != std::string::npos) return "no space left (disk quota exceeded)";
   struct statvfs fs {};
   const bool full = ::statvfs(folder.c_str(), &fs) == 0 && fs.f_bavail == 0;

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "campaign/durable/storage_error.h"
 #include "campaign/exec/resumable_run.h"
 #include "campaign/spec/job_json.h"
-#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

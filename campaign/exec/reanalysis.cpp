@@ -4,14 +4,14 @@
 #include <stdexcept>
 
 #include "analysis/camera_frames.h"
-#include "campaign/spec/analysis_json.h"
-#include "campaign/spec/run_outcome.h"
-#include "campaign/spec/sweep.h"
 #include "campaign/format/format_version.h"
-#include "campaign/h5/h5file.h"
 #include "campaign/format/point_table.h"
 #include "campaign/format/run_file.h"
 #include "campaign/format/stored_analysis.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/spec/analysis_json.h"
+#include "campaign/spec/run_outcome.h"
+#include "campaign/spec/sweep.h"
 
 namespace ss {
 
@@ -44,9 +44,8 @@ void CheckFramesFitRuns(const std::string& path, const h5::Group& root, const An
     if (!run.Has("series")) continue;  // refused on its own (RunsWithoutSeries)
     const double recorded = LongestRecordedInterval(run.OpenGroup("series").ReadDoubles("time"));
     if (!FramesSpanRecordedInterval(def.velocity_frame_interval, recorded))
-      throw std::runtime_error(path + ": analysis.velocity_frame_interval: " +
-                               Rounded(def.velocity_frame_interval) + " is shorter than run " + id +
-                               "'s recorded interval, " + Rounded(recorded) +
+      throw std::runtime_error(path + ": analysis.velocity_frame_interval: " + Rounded(def.velocity_frame_interval) +
+                               " is shorter than run " + id + "'s recorded interval, " + Rounded(recorded) +
                                "; a frame must span at least one recorded interval");
   }
 }

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <memory>
 
+#include "campaign/exec/stop_request.h"
 #include "campaign/format/build_info.h"
 #include "campaign/format/checkpoint_file.h"
-#include "campaign/exec/stop_request.h"
 
 namespace ss {
 
@@ -35,7 +35,7 @@ std::optional<RunState> NewestCheckpoint(const JobDef& job, const ResumableRunDe
 std::optional<RunOutput> RunResumable(const JobDef& job, const ResumableRunDef& def, std::string* builds_out) {
   std::unique_ptr<RunLoop> loop;
   double wall_seconds = 0.0;  // of earlier sessions
-  std::string builds;  // that computed the run
+  std::string builds;         // that computed the run
   if (auto state = NewestCheckpoint(job, def, &builds)) {
     const std::string earlier = builds;
     builds = WithThisBuild(earlier);

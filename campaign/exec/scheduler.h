@@ -31,8 +31,8 @@ struct ScheduleDef {
 
 // Runs one job on `rank` and stores its result; returns its status, or nothing when it stopped
 // at a save point on request. `progress` takes the fraction done.
-using JobRunner = std::function<std::optional<RunStatus>(
-    const JobDef& job, const ScheduleDef& def, int rank, const std::function<void(double)>& progress)>;
+using JobRunner = std::function<std::optional<RunStatus>(const JobDef& job, const ScheduleDef& def, int rank,
+                                                         const std::function<void(double)>& progress)>;
 
 // What the master knows of the campaign, for its progress line.
 struct CampaignProgress {

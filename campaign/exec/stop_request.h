@@ -7,8 +7,8 @@ namespace ss {
 
 void InstallStopHandlers();
 bool StopRequested();
-void RequestStop();         // as if a signal came (tests)
-void ClearStopRequests();   // tests only
+void RequestStop();        // as if a signal came (tests)
+void ClearStopRequests();  // tests only
 
 constexpr int kInterruptedExitCode = 3;  // stopped on request; the same command resumes
 

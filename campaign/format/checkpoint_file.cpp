@@ -7,12 +7,12 @@
 #include <stdexcept>
 
 #include "campaign/durable/atomic_file.h"
-#include "campaign/h5/h5file.h"
-#include "campaign/spec/job_json.h"
+#include "campaign/durable/storage_error.h"
 #include "campaign/format/run_file.h"
 #include "campaign/format/state_digest.h"
+#include "campaign/h5/h5file.h"
+#include "campaign/spec/job_json.h"
 #include "core/warm_start_state.h"
-#include "campaign/durable/storage_error.h"
 
 namespace ss {
 
@@ -149,8 +149,9 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
     h5::File file = h5::File::OpenReadOnly(path);
     h5::Group root = file.Root();
     if (const auto found = root.GetAttrInt("checkpoint_format"); found != kCheckpointFormat) {
-      *problem = path + " has checkpoint_format " + std::to_string(found) + "; this stickslip reads checkpoint_format " +
-                 std::to_string(kCheckpointFormat) + " (campaign/format/layout.json)";
+      *problem = path + " has checkpoint_format " + std::to_string(found) +
+                 "; this stickslip reads checkpoint_format " + std::to_string(kCheckpointFormat) +
+                 " (campaign/format/layout.json)";
       return std::nullopt;
     }
     if (root.GetAttrString("job_json") != CanonicalJsonText(job)) {
@@ -170,9 +171,8 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
     state.snapshots = ReadSnapshotsGroup(root);
     const std::size_t n = static_cast<std::size_t>(job.counts.total());
     if (intruder.size() != 1 || state.world.grains.size() != n || state.world.grain_radius.size() != n ||
-        state.world.joint_impulses.size() != JointStateSize(job.method, n) ||
-        state.series.step.empty() || state.series.step.back() > state.world.step ||
-        state.world.step <= 0 || state.world.step >= job.steps) {
+        state.world.joint_impulses.size() != JointStateSize(job.method, n) || state.series.step.empty() ||
+        state.series.step.back() > state.world.step || state.world.step <= 0 || state.world.step >= job.steps) {
       *problem = path + " is inconsistent with its job";
       return std::nullopt;
     }

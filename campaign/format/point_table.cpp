@@ -5,9 +5,9 @@
 
 #include "analysis/histogram.h"
 #include "analysis/seed_aggregate.h"
+#include "campaign/format/run_file.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
-#include "campaign/format/run_file.h"
 
 namespace ss {
 
@@ -54,17 +54,36 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
     jobs_of[point].push_back(&job);
   }
   std::vector<Column> cols = {
-      {"phi", "1", {}}, {"mu_d_pb", "1", {}}, {"mu_s_pb", "1", {}}, {"dt", "sqrt(d/g)", {}},
-      {"velocity_iterations", "1", {}}, {"position_iterations", "1", {}}, {"steps", "step", {}},
-      {"n_seeds", "1", {}}, {"n_done", "1", {}}, {"n_unstable", "1", {}}, {"n_failed", "1", {}},
-      {"mean_force", "m g", {}}, {"mean_force_se", "m g", {}}, {"force_p10", "m g", {}},
-      {"force_p90", "m g", {}}, {"creep_velocity", "rad/sqrt(d/g)", {}},
-      {"creep_velocity_se", "rad/sqrt(d/g)", {}}, {"waiting_time", "sqrt(d/g)", {}},
-      {"waiting_time_se", "sqrt(d/g)", {}}, {"stuck_fraction", "1", {}}, {"stuck_fraction_se", "1", {}},
-      {"total_sticks", "1", {}}, {"few_stick_runs", "1", {}},
+      {"phi", "1", {}},
+      {"mu_d_pb", "1", {}},
+      {"mu_s_pb", "1", {}},
+      {"dt", "sqrt(d/g)", {}},
+      {"velocity_iterations", "1", {}},
+      {"position_iterations", "1", {}},
+      {"steps", "step", {}},
+      {"n_seeds", "1", {}},
+      {"n_done", "1", {}},
+      {"n_unstable", "1", {}},
+      {"n_failed", "1", {}},
+      {"mean_force", "m g", {}},
+      {"mean_force_se", "m g", {}},
+      {"force_p10", "m g", {}},
+      {"force_p90", "m g", {}},
+      {"creep_velocity", "rad/sqrt(d/g)", {}},
+      {"creep_velocity_se", "rad/sqrt(d/g)", {}},
+      {"waiting_time", "sqrt(d/g)", {}},
+      {"waiting_time_se", "sqrt(d/g)", {}},
+      {"stuck_fraction", "1", {}},
+      {"stuck_fraction_se", "1", {}},
+      {"total_sticks", "1", {}},
+      {"few_stick_runs", "1", {}},
       // Added after format 1's first table, after its columns (readers of it find them unchanged).
-      {"force_p10_se", "m g", {}}, {"force_p90_se", "m g", {}}, {"stick_rise", "1", {}},
-      {"stick_rise_se", "1", {}}, {"stick_rise_sticks", "1", {}}, {"stick_rise_r2_median", "1", {}},
+      {"force_p10_se", "m g", {}},
+      {"force_p90_se", "m g", {}},
+      {"stick_rise", "1", {}},
+      {"stick_rise_se", "1", {}},
+      {"stick_rise_sticks", "1", {}},
+      {"stick_rise_r2_median", "1", {}},
       {"runs_without_stick_rises", "1", {}}};
   const AnalysisDef& def = sweep.analysis;
   PdfColumn velocity{NormalizedHistogram({}, def.velocity_bins, def.velocity_min, def.velocity_max).edges, {}, {}};
@@ -78,22 +97,46 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
       const std::string id = JobId(*job);
       auto found = status.find(id);
       if (found == status.end()) continue;
-      if (found->second == RunStatus::kDone) done.push_back(stats.at(id));
-      else if (found->second == RunStatus::kUnstable) ++unstable;
-      else ++failed;
+      if (found->second == RunStatus::kDone)
+        done.push_back(stats.at(id));
+      else if (found->second == RunStatus::kUnstable)
+        ++unstable;
+      else
+        ++failed;
     }
     if (done.empty() && unstable + failed == 0) continue;
     const JobDef& job = *jobs_of[point].front();
     const PointAggregate a = AggregateSeeds(done);
-    const double row[] = {job.phi, job.mu_d_pb, job.mu_s_pb, job.method.dt,
-                          double(job.method.velocity_iterations), double(job.method.position_iterations),
-                          double(job.steps), double(jobs_of[point].size()), double(done.size()),
-                          double(unstable), double(failed), a.mean_force.mean, a.mean_force.se,
-                          a.force_p10.mean, a.force_p90.mean, a.creep_velocity.mean, a.creep_velocity.se,
-                          a.waiting_time.mean, a.waiting_time.se, a.stuck_fraction.mean,
-                          a.stuck_fraction.se, double(a.total_sticks), double(a.few_stick_runs),
-                          a.force_p10.se, a.force_p90.se, a.stick_rise.mean, a.stick_rise.se,
-                          double(a.stick_rise.n), a.stick_rise_r2_median, double(a.runs_without_stick_rises)};
+    const double row[] = {job.phi,
+                          job.mu_d_pb,
+                          job.mu_s_pb,
+                          job.method.dt,
+                          double(job.method.velocity_iterations),
+                          double(job.method.position_iterations),
+                          double(job.steps),
+                          double(jobs_of[point].size()),
+                          double(done.size()),
+                          double(unstable),
+                          double(failed),
+                          a.mean_force.mean,
+                          a.mean_force.se,
+                          a.force_p10.mean,
+                          a.force_p90.mean,
+                          a.creep_velocity.mean,
+                          a.creep_velocity.se,
+                          a.waiting_time.mean,
+                          a.waiting_time.se,
+                          a.stuck_fraction.mean,
+                          a.stuck_fraction.se,
+                          double(a.total_sticks),
+                          double(a.few_stick_runs),
+                          a.force_p10.se,
+                          a.force_p90.se,
+                          a.stick_rise.mean,
+                          a.stick_rise.se,
+                          double(a.stick_rise.n),
+                          a.stick_rise_r2_median,
+                          double(a.runs_without_stick_rises)};
     static_assert(sizeof row / sizeof row[0] == 30, "one value per column");
     for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
     point_ids.push_back(point);

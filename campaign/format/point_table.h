@@ -6,9 +6,9 @@
 #include <string>
 
 #include "analysis/run_statistics.h"
+#include "campaign/h5/h5file.h"
 #include "campaign/spec/run_outcome.h"
 #include "campaign/spec/sweep.h"
-#include "campaign/h5/h5file.h"
 
 namespace ss {
 

@@ -6,13 +6,13 @@
 #include <ctime>
 #include <utility>
 
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
+#include "campaign/format/build_info.h"
+#include "campaign/format/stored_analysis.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
-#include "campaign/durable/atomic_file.h"
-#include "campaign/format/build_info.h"
-#include "campaign/format/stored_analysis.h"
-#include "campaign/durable/storage_error.h"
 #include "core/units.h"
 
 namespace ss {
@@ -277,7 +277,8 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
   for (std::size_t i = 0; i + 1 < sticks.size(); i += 2) st.sticks.push_back({0, 0, sticks[i], sticks[i + 1]});
   st.velocity_pdf = {a.ReadDoubles("velocity_pdf_edges"), a.ReadDoubles("velocity_pdf"),
                      a.GetAttrDouble("velocity_outside_fraction")};
-  st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"), a.GetAttrDouble("force_outside_fraction")};
+  st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"),
+                  a.GetAttrDouble("force_outside_fraction")};
   ReadEvents(run, a, st);
   return st;
 }
@@ -291,12 +292,11 @@ const char* const kContentDigest = "content_digest";
 void WriteContentDigest(h5::Group& group) { group.SetAttr(kContentDigest, group.ContentDigest(kContentDigest)); }
 
 bool ContentDigestMatches(const h5::Group& group) {
-  return !group.HasAttr(kContentDigest) ||
-         group.GetAttrString(kContentDigest) == group.ContentDigest(kContentDigest);
+  return !group.HasAttr(kContentDigest) || group.GetAttrString(kContentDigest) == group.ContentDigest(kContentDigest);
 }
 
-RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
-                           const RunMeta& meta, const AnalysisDef& def) {
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output, const RunMeta& meta,
+                           const AnalysisDef& def) {
   const std::string temporary = TemporaryPathFor(path);
   RunStatistics stats;
   WriteOrRemove(path, temporary, [&] {

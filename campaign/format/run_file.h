@@ -58,8 +58,8 @@ void WriteContentDigest(h5::Group& group);
 bool ContentDigestMatches(const h5::Group& group);  // true also for a group without one
 
 // A whole single-run file, written to a temporary name, fsynced and renamed: whole or absent.
-RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
-                           const RunMeta& meta, const AnalysisDef& def);
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output, const RunMeta& meta,
+                           const AnalysisDef& def);
 
 std::string UtcNow();
 std::string HostName();

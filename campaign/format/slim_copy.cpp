@@ -4,11 +4,11 @@
 #include <stdexcept>
 
 #include "analysis/stick_rise.h"
-#include "campaign/spec/job_json.h"
 #include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
 #include "campaign/format/format_version.h"
 #include "campaign/h5/h5file.h"
-#include "campaign/durable/storage_error.h"
+#include "campaign/spec/job_json.h"
 
 namespace ss {
 
@@ -24,12 +24,13 @@ constexpr double kWaitForTheMasterSeconds = 30.0;
 bool WriteStickRises(const h5::Group& run, const h5::Group& constants, h5::Group& target) {
   if (!run.Has("series/time") || !run.Has("series/spring_force") || !run.Has("analysis/sticks")) return false;
   const double orbit_radius = JobFromJsonText(run.GetAttrString("job_json")).cell.intruder_orbit_radius;
-  const double stuck_rate = constants.ReadDoubles("spring_constant").at(0) *
-                            constants.ReadDoubles("drive_omega").at(0) / orbit_radius;
+  const double stuck_rate =
+      constants.ReadDoubles("spring_constant").at(0) * constants.ReadDoubles("drive_omega").at(0) / orbit_radius;
   // Only the sticks' times select the samples a rise is measured over.
   const std::vector<double> bounds = run.ReadDoubles("analysis/sticks");
   std::vector<Stick> sticks(bounds.size() / 2);
-  for (std::size_t i = 0; i < sticks.size(); ++i) sticks[i].t_begin = bounds[2 * i], sticks[i].t_end = bounds[2 * i + 1];
+  for (std::size_t i = 0; i < sticks.size(); ++i)
+    sticks[i].t_begin = bounds[2 * i], sticks[i].t_end = bounds[2 * i + 1];
   const std::vector<StickRise> rises =
       StickRises(run.ReadDoubles("series/time"), run.ReadDoubles("series/spring_force"), sticks, stuck_rate);
   std::vector<double> rows;

@@ -1,9 +1,9 @@
 #include "campaign/format/state_digest.h"
 
-#include "campaign/spec/fnv1a64.h"
-
 #include <cstdint>
 #include <vector>
+
+#include "campaign/spec/fnv1a64.h"
 
 namespace ss {
 

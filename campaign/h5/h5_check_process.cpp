@@ -51,181 +51,158 @@ namespace {
 constexpr const char* kCheckerVariable = "STICKSLIP_HDF5_CHECKER";
 
 // The child's life: answer checks until the parent goes.
-[[noreturn]] void ServeChecks()
-{
-	const rlimit noCore{0, 0};
-	::setrlimit(RLIMIT_CORE, &noCore); // a crash here is an answer, not a core dump
-	std::string path;
-	char c;
-	while (::read(STDIN_FILENO, &c, 1) == 1)
-	{
-		if (c != '\n')
-		{
-			path += c;
-			continue;
-		}
-		const char* answer = ReadsWholeFile(path) ? "1\n" : "0\n";
-		if (::write(STDOUT_FILENO, answer, 2) != 2)
-		{
-			break;
-		}
-		path.clear();
-	}
-	::_exit(0);
+[[noreturn]] void ServeChecks() {
+  const rlimit noCore{0, 0};
+  ::setrlimit(RLIMIT_CORE, &noCore);  // a crash here is an answer, not a core dump
+  std::string path;
+  char c;
+  while (::read(STDIN_FILENO, &c, 1) == 1) {
+    if (c != '\n') {
+      path += c;
+      continue;
+    }
+    const char* answer = ReadsWholeFile(path) ? "1\n" : "0\n";
+    if (::write(STDOUT_FILENO, answer, 2) != 2) {
+      break;
+    }
+    path.clear();
+  }
+  ::_exit(0);
 }
 
 // Before main, in every executable that links this file: a checker child never gets further.
 [[maybe_unused]] const bool g_isChecker = [] {
-	if (std::getenv(kCheckerVariable) != nullptr)
-	{
-		ServeChecks();
-	}
-	return false;
+  if (std::getenv(kCheckerVariable) != nullptr) {
+    ServeChecks();
+  }
+  return false;
 }();
 
 // The parent's end: one child, started on first use and again after it died.
-class Checker
-{
-public:
-	~Checker() { Stop(); }
+class Checker {
+ public:
+  ~Checker() { Stop(); }
 
-	// The child's answer: 1 readable, 0 not (or it died reading, or took longer than
-	// max_seconds), -1 no child could be started.
-	int Check(const std::string& path, double max_seconds)
-	{
-		std::lock_guard<std::mutex> lock(m_mutex);
-		if (m_pid >= 0 && ::waitpid(m_pid, nullptr, WNOHANG) == m_pid) // killed meanwhile: not by this file
-		{
-			::close(m_socket);
-			m_pid = -1;
-		}
-		if (m_pid < 0 && !Start())
-		{
-			return -1;
-		}
-		const std::string line = path + "\n";
-		char answer[2] = {0, 0};
-		bool answered = ::send(m_socket, line.data(), line.size(), MSG_NOSIGNAL) == ssize_t(line.size()) &&
-			AnswerCame(max_seconds) && ::recv(m_socket, answer, 2, MSG_WAITALL) == 2;
-		if (!answered) // it died on this file, or is still reading it
-		{
-			::kill(m_pid, SIGKILL);
-			Stop();
-			return 0;
-		}
-		return answer[0] == '1' ? 1 : 0;
-	}
+  // The child's answer: 1 readable, 0 not (or it died reading, or took longer than
+  // max_seconds), -1 no child could be started.
+  int Check(const std::string& path, double max_seconds) {
+    std::lock_guard<std::mutex> lock(m_mutex);
+    if (m_pid >= 0 && ::waitpid(m_pid, nullptr, WNOHANG) == m_pid)  // killed meanwhile: not by this file
+    {
+      ::close(m_socket);
+      m_pid = -1;
+    }
+    if (m_pid < 0 && !Start()) {
+      return -1;
+    }
+    const std::string line = path + "\n";
+    char answer[2] = {0, 0};
+    bool answered = ::send(m_socket, line.data(), line.size(), MSG_NOSIGNAL) == ssize_t(line.size()) &&
+                    AnswerCame(max_seconds) && ::recv(m_socket, answer, 2, MSG_WAITALL) == 2;
+    if (!answered)  // it died on this file, or is still reading it
+    {
+      ::kill(m_pid, SIGKILL);
+      Stop();
+      return 0;
+    }
+    return answer[0] == '1' ? 1 : 0;
+  }
 
-private:
-	// Whether the child's socket has something to read (an answer, or its end) within seconds.
-	bool AnswerCame(double seconds) const
-	{
-		using Clock = std::chrono::steady_clock;
-		const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
-		pollfd socket{m_socket, POLLIN, 0};
-		for (;;)
-		{
-			const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
-			const int ready = ::poll(&socket, 1, int(std::max<long long>(left.count(), 0)));
-			if (ready > 0)
-			{
-				return true;
-			}
-			if (ready == 0 || errno != EINTR)
-			{
-				return false;
-			}
-		}
-	}
+ private:
+  // Whether the child's socket has something to read (an answer, or its end) within seconds.
+  bool AnswerCame(double seconds) const {
+    using Clock = std::chrono::steady_clock;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+    pollfd socket{m_socket, POLLIN, 0};
+    for (;;) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+      const int ready = ::poll(&socket, 1, int(std::max<long long>(left.count(), 0)));
+      if (ready > 0) {
+        return true;
+      }
+      if (ready == 0 || errno != EINTR) {
+        return false;
+      }
+    }
+  }
 
-	bool Start()
-	{
-		int ends[2];
-		if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0)
-		{
-			return false;
-		}
-		std::vector<std::string> variables{std::string(kCheckerVariable) + "=1"};
-		for (char** v = environ; *v != nullptr; ++v)
-		{
-			variables.emplace_back(*v);
-		}
-		std::vector<char*> envp;
-		for (std::string& v : variables)
-		{
-			envp.push_back(v.data());
-		}
-		envp.push_back(nullptr);
-		char name[] = "stickslip-hdf5-checker";
-		char* argv[] = {name, nullptr};
-		posix_spawn_file_actions_t actions;
-		posix_spawn_file_actions_init(&actions);
-		posix_spawn_file_actions_adddup2(&actions, ends[1], STDIN_FILENO);
-		posix_spawn_file_actions_adddup2(&actions, ends[1], STDOUT_FILENO);
-		posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
-		pid_t pid = -1;
-		const int spawned = ::posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv, envp.data());
-		posix_spawn_file_actions_destroy(&actions);
-		::close(ends[1]);
-		if (spawned != 0)
-		{
-			::close(ends[0]);
-			return false;
-		}
-		m_pid = pid;
-		m_socket = ends[0];
-		return true;
-	}
+  bool Start() {
+    int ends[2];
+    if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) {
+      return false;
+    }
+    std::vector<std::string> variables{std::string(kCheckerVariable) + "=1"};
+    for (char** v = environ; *v != nullptr; ++v) {
+      variables.emplace_back(*v);
+    }
+    std::vector<char*> envp;
+    for (std::string& v : variables) {
+      envp.push_back(v.data());
+    }
+    envp.push_back(nullptr);
+    char name[] = "stickslip-hdf5-checker";
+    char* argv[] = {name, nullptr};
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, ends[1], STDIN_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, ends[1], STDOUT_FILENO);
+    posix_spawn_file_actions_addclosefrom_np(&actions, STDERR_FILENO + 1);
+    pid_t pid = -1;
+    const int spawned = ::posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv, envp.data());
+    posix_spawn_file_actions_destroy(&actions);
+    ::close(ends[1]);
+    if (spawned != 0) {
+      ::close(ends[0]);
+      return false;
+    }
+    m_pid = pid;
+    m_socket = ends[0];
+    return true;
+  }
 
-	void Stop()
-	{
-		if (m_pid < 0)
-		{
-			return;
-		}
-		::close(m_socket); // the child ends at end of input
-		::waitpid(m_pid, nullptr, 0);
-		m_pid = -1;
-		m_socket = -1;
-	}
+  void Stop() {
+    if (m_pid < 0) {
+      return;
+    }
+    ::close(m_socket);  // the child ends at end of input
+    ::waitpid(m_pid, nullptr, 0);
+    m_pid = -1;
+    m_socket = -1;
+  }
 
-	std::mutex m_mutex;
-	pid_t m_pid = -1;
-	int m_socket = -1;
+  std::mutex m_mutex;
+  pid_t m_pid = -1;
+  int m_socket = -1;
 };
 
-} // namespace
+}  // namespace
 
-double CheckSecondsFor(const std::string& path) noexcept
-{
-	// 20 s, and 1 s per 5 MB: generous for a loaded shared file system, and a file wrongly called
-	// damaged costs a rerun or an archive rebuild, never data. STICKSLIP_CHECK_SECONDS replaces
-	// the 20 s (a slower file system, or a test of a stalling file that need not wait so long).
-	static const double base = [] {
-		const char* text = std::getenv("STICKSLIP_CHECK_SECONDS");
-		if (text == nullptr)
-		{
-			return 20.0;
-		}
-		char* end = nullptr;
-		const double value = std::strtod(text, &end);
-		if (end == text || *end != '\0' || !(value > 0.0) || !std::isfinite(value))
-		{
-			std::fprintf(stderr, "stickslip: STICKSLIP_CHECK_SECONDS=%s is no positive number of seconds: 20 used\n", text);
-			return 20.0;
-		}
-		return value;
-	}();
-	std::error_code error;
-	const auto bytes = std::filesystem::file_size(path, error);
-	return base + (error ? 0.0 : double(bytes) / 5e6);
+double CheckSecondsFor(const std::string& path) noexcept {
+  // 20 s, and 1 s per 5 MB: generous for a loaded shared file system, and a file wrongly called
+  // damaged costs a rerun or an archive rebuild, never data. STICKSLIP_CHECK_SECONDS replaces
+  // the 20 s (a slower file system, or a test of a stalling file that need not wait so long).
+  static const double base = [] {
+    const char* text = std::getenv("STICKSLIP_CHECK_SECONDS");
+    if (text == nullptr) {
+      return 20.0;
+    }
+    char* end = nullptr;
+    const double value = std::strtod(text, &end);
+    if (end == text || *end != '\0' || !(value > 0.0) || !std::isfinite(value)) {
+      std::fprintf(stderr, "stickslip: STICKSLIP_CHECK_SECONDS=%s is no positive number of seconds: 20 used\n", text);
+      return 20.0;
+    }
+    return value;
+  }();
+  std::error_code error;
+  const auto bytes = std::filesystem::file_size(path, error);
+  return base + (error ? 0.0 : double(bytes) / 5e6);
 }
 
-bool CheckerReadsWholeFile(const std::string& path, double max_seconds) noexcept
-{
-	static Checker checker;
-	const int answer = path.find('\n') == std::string::npos ? checker.Check(path, max_seconds) : -1;
-	return answer < 0 ? ReadsWholeFile(path) : answer == 1; // no child: check here, as before
+bool CheckerReadsWholeFile(const std::string& path, double max_seconds) noexcept {
+  static Checker checker;
+  const int answer = path.find('\n') == std::string::npos ? checker.Check(path, max_seconds) : -1;
+  return answer < 0 ? ReadsWholeFile(path) : answer == 1;  // no child: check here, as before
 }
 
-} // namespace ss::h5::detail
+}  // namespace ss::h5::detail

@@ -11,26 +11,23 @@
 namespace ss::h5::detail {
 
 // Owns one identifier and closes it with the matching H5?close.
-class Owned
-{
-public:
-	Owned(hid_t id, herr_t (*close)(hid_t)) : m_id(id), m_close(close) {}
-	Owned(Owned&& other) noexcept : m_id(std::exchange(other.m_id, -1)), m_close(other.m_close) {}
-	Owned(const Owned&) = delete;
-	Owned& operator=(const Owned&) = delete;
-	~Owned()
-	{
-		if (m_id >= 0)
-		{
-			m_close(m_id);
-		}
-	}
-	hid_t Get() const { return m_id; }
-	bool Valid() const { return m_id >= 0; }
+class Owned {
+ public:
+  Owned(hid_t id, herr_t (*close)(hid_t)) : m_id(id), m_close(close) {}
+  Owned(Owned&& other) noexcept : m_id(std::exchange(other.m_id, -1)), m_close(other.m_close) {}
+  Owned(const Owned&) = delete;
+  Owned& operator=(const Owned&) = delete;
+  ~Owned() {
+    if (m_id >= 0) {
+      m_close(m_id);
+    }
+  }
+  hid_t Get() const { return m_id; }
+  bool Valid() const { return m_id >= 0; }
 
-private:
-	hid_t m_id;
-	herr_t (*m_close)(hid_t);
+ private:
+  hid_t m_id;
+  herr_t (*m_close)(hid_t);
 };
 
 // HDF5 prints its whole error stack to stderr by default; we report errors as exceptions instead.

@@ -27,217 +27,171 @@ const int kMaxGroupDepth = 64;
 // ---- reading a whole file back, for IsReadableHdf5. Every helper throws on the first failure.
 
 // Frees what HDF5 allocated for variable-length values (strings) in a read buffer.
-void ReclaimVariableLength(hid_t memType, hid_t memSpace, void* buffer)
-{
-	if (H5Tdetect_class(memType, H5T_VLEN) > 0 || H5Tdetect_class(memType, H5T_STRING) > 0)
-	{
-		H5Dvlen_reclaim(memType, memSpace, H5P_DEFAULT, buffer);
-	}
+void ReclaimVariableLength(hid_t memType, hid_t memSpace, void* buffer) {
+  if (H5Tdetect_class(memType, H5T_VLEN) > 0 || H5Tdetect_class(memType, H5T_STRING) > 0) {
+    H5Dvlen_reclaim(memType, memSpace, H5P_DEFAULT, buffer);
+  }
 }
 
-hid_t NativeTypeOf(hid_t fileType)
-{
-	hid_t memType = H5Tget_native_type(fileType, H5T_DIR_ASCEND);
-	if (memType < 0)
-	{
-		Fail("cannot map a stored type to memory");
-	}
-	return memType;
+hid_t NativeTypeOf(hid_t fileType) {
+  hid_t memType = H5Tget_native_type(fileType, H5T_DIR_ASCEND);
+  if (memType < 0) {
+    Fail("cannot map a stored type to memory");
+  }
+  return memType;
 }
 
-void ReadAttributeValues(hid_t obj, const std::string& name)
-{
-	Owned attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
-	Owned fileType(H5Aget_type(attr.Get()), H5Tclose);
-	Owned space(H5Aget_space(attr.Get()), H5Sclose);
-	if (!attr.Valid() || !fileType.Valid() || !space.Valid())
-	{
-		Fail("cannot open attribute", obj, name);
-	}
-	Owned memType(NativeTypeOf(fileType.Get()), H5Tclose);
-	hssize_t count = H5Sget_simple_extent_npoints(space.Get());
-	std::size_t size = H5Tget_size(memType.Get());
-	if (count < 0 || size == 0)
-	{
-		Fail("cannot inspect attribute", obj, name);
-	}
-	std::vector<unsigned char> buffer(std::size_t(count) * size);
-	if (buffer.empty())
-	{
-		return;
-	}
-	if (H5Aread(attr.Get(), memType.Get(), buffer.data()) < 0)
-	{
-		Fail("cannot read attribute", obj, name);
-	}
-	ReclaimVariableLength(memType.Get(), space.Get(), buffer.data());
+void ReadAttributeValues(hid_t obj, const std::string& name) {
+  Owned attr(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose);
+  Owned fileType(H5Aget_type(attr.Get()), H5Tclose);
+  Owned space(H5Aget_space(attr.Get()), H5Sclose);
+  if (!attr.Valid() || !fileType.Valid() || !space.Valid()) {
+    Fail("cannot open attribute", obj, name);
+  }
+  Owned memType(NativeTypeOf(fileType.Get()), H5Tclose);
+  hssize_t count = H5Sget_simple_extent_npoints(space.Get());
+  std::size_t size = H5Tget_size(memType.Get());
+  if (count < 0 || size == 0) {
+    Fail("cannot inspect attribute", obj, name);
+  }
+  std::vector<unsigned char> buffer(std::size_t(count) * size);
+  if (buffer.empty()) {
+    return;
+  }
+  if (H5Aread(attr.Get(), memType.Get(), buffer.data()) < 0) {
+    Fail("cannot read attribute", obj, name);
+  }
+  ReclaimVariableLength(memType.Get(), space.Get(), buffer.data());
 }
 
-void ReadAllAttributes(hid_t obj)
-{
-	for (const std::string& name : AttributeNames(obj))
-	{
-		ReadAttributeValues(obj, name);
-	}
+void ReadAllAttributes(hid_t obj) {
+  for (const std::string& name : AttributeNames(obj)) {
+    ReadAttributeValues(obj, name);
+  }
 }
 
 // Reads the dataset in blocks of whole rows (first dimension).
-void ReadDatasetValues(hid_t dataset)
-{
-	Owned fileType(H5Dget_type(dataset), H5Tclose);
-	Owned space(H5Dget_space(dataset), H5Sclose);
-	if (!fileType.Valid() || !space.Valid())
-	{
-		Fail("cannot inspect dataset", dataset);
-	}
-	Owned memType(NativeTypeOf(fileType.Get()), H5Tclose);
-	std::size_t elementSize = H5Tget_size(memType.Get());
-	int rank = H5Sget_simple_extent_ndims(space.Get());
-	if (rank < 0 || elementSize == 0)
-	{
-		Fail("cannot inspect dataset", dataset);
-	}
-	if (H5Sget_simple_extent_type(space.Get()) == H5S_NULL)
-	{
-		return;
-	}
-	std::vector<hsize_t> dims(std::size_t(std::max(rank, 1)), 1);
-	if (rank > 0)
-	{
-		H5Sget_simple_extent_dims(space.Get(), dims.data(), nullptr);
-	}
-	std::size_t rowBytes = elementSize;
-	for (std::size_t i = 1; i < dims.size(); ++i)
-	{
-		rowBytes *= dims[i];
-	}
-	if (rowBytes == 0 || dims[0] == 0)
-	{
-		return;
-	}
-	hsize_t rowsPerBlock = std::max<hsize_t>(1, kReadBlockBytes / rowBytes);
-	std::vector<unsigned char> buffer(std::size_t(std::min(rowsPerBlock, dims[0])) * rowBytes);
+void ReadDatasetValues(hid_t dataset) {
+  Owned fileType(H5Dget_type(dataset), H5Tclose);
+  Owned space(H5Dget_space(dataset), H5Sclose);
+  if (!fileType.Valid() || !space.Valid()) {
+    Fail("cannot inspect dataset", dataset);
+  }
+  Owned memType(NativeTypeOf(fileType.Get()), H5Tclose);
+  std::size_t elementSize = H5Tget_size(memType.Get());
+  int rank = H5Sget_simple_extent_ndims(space.Get());
+  if (rank < 0 || elementSize == 0) {
+    Fail("cannot inspect dataset", dataset);
+  }
+  if (H5Sget_simple_extent_type(space.Get()) == H5S_NULL) {
+    return;
+  }
+  std::vector<hsize_t> dims(std::size_t(std::max(rank, 1)), 1);
+  if (rank > 0) {
+    H5Sget_simple_extent_dims(space.Get(), dims.data(), nullptr);
+  }
+  std::size_t rowBytes = elementSize;
+  for (std::size_t i = 1; i < dims.size(); ++i) {
+    rowBytes *= dims[i];
+  }
+  if (rowBytes == 0 || dims[0] == 0) {
+    return;
+  }
+  hsize_t rowsPerBlock = std::max<hsize_t>(1, kReadBlockBytes / rowBytes);
+  std::vector<unsigned char> buffer(std::size_t(std::min(rowsPerBlock, dims[0])) * rowBytes);
 
-	for (hsize_t first = 0; first < dims[0]; first += rowsPerBlock)
-	{
-		std::vector<hsize_t> start(dims.size(), 0);
-		std::vector<hsize_t> count = dims;
-		start[0] = first;
-		count[0] = std::min(rowsPerBlock, dims[0] - first);
+  for (hsize_t first = 0; first < dims[0]; first += rowsPerBlock) {
+    std::vector<hsize_t> start(dims.size(), 0);
+    std::vector<hsize_t> count = dims;
+    start[0] = first;
+    count[0] = std::min(rowsPerBlock, dims[0] - first);
 
-		Owned fileSpace(H5Scopy(space.Get()), H5Sclose);
-		Owned memSpace(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
-		if (!fileSpace.Valid() || !memSpace.Valid() ||
-			(rank > 0 && H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start.data(),
-				nullptr, count.data(), nullptr) < 0) ||
-			H5Dread(dataset, memType.Get(), rank > 0 ? memSpace.Get() : H5S_ALL,
-				fileSpace.Get(), H5P_DEFAULT, buffer.data()) < 0)
-		{
-			Fail("cannot read dataset", dataset);
-		}
-		ReclaimVariableLength(memType.Get(), rank > 0 ? memSpace.Get() : space.Get(),
-			buffer.data());
-	}
+    Owned fileSpace(H5Scopy(space.Get()), H5Sclose);
+    Owned memSpace(H5Screate_simple(int(count.size()), count.data(), nullptr), H5Sclose);
+    if (!fileSpace.Valid() || !memSpace.Valid() ||
+        (rank > 0 &&
+         H5Sselect_hyperslab(fileSpace.Get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr) < 0) ||
+        H5Dread(dataset, memType.Get(), rank > 0 ? memSpace.Get() : H5S_ALL, fileSpace.Get(), H5P_DEFAULT,
+                buffer.data()) < 0) {
+      Fail("cannot read dataset", dataset);
+    }
+    ReclaimVariableLength(memType.Get(), rank > 0 ? memSpace.Get() : space.Get(), buffer.data());
+  }
 }
 
-void ReadGroupTree(hid_t group, int depth)
-{
-	if (depth > kMaxGroupDepth)
-	{
-		throw std::runtime_error("h5: groups nested too deep at " + PathOf(group));
-	}
-	ReadAllAttributes(group);
-	for (const std::string& name : LinkNames(group))
-	{
-		H5L_info_t link;
-		if (H5Lget_info(group, name.c_str(), &link, H5P_DEFAULT) < 0)
-		{
-			Fail("cannot inspect link", group, name);
-		}
-		if (link.type != H5L_TYPE_HARD)
-		{
-			continue; // soft and external links lead to objects stored elsewhere
-		}
-		Owned object(H5Oopen(group, name.c_str(), H5P_DEFAULT), H5Oclose);
-		if (!object.Valid())
-		{
-			Fail("cannot open", group, name);
-		}
-		switch (H5Iget_type(object.Get()))
-		{
-		case H5I_GROUP:
-			ReadGroupTree(object.Get(), depth + 1);
-			break;
-		case H5I_DATASET:
-			ReadAllAttributes(object.Get());
-			ReadDatasetValues(object.Get());
-			break;
-		case H5I_DATATYPE:
-			ReadAllAttributes(object.Get());
-			break;
-		default:
-			Fail("unknown object", group, name);
-		}
-	}
+void ReadGroupTree(hid_t group, int depth) {
+  if (depth > kMaxGroupDepth) {
+    throw std::runtime_error("h5: groups nested too deep at " + PathOf(group));
+  }
+  ReadAllAttributes(group);
+  for (const std::string& name : LinkNames(group)) {
+    H5L_info_t link;
+    if (H5Lget_info(group, name.c_str(), &link, H5P_DEFAULT) < 0) {
+      Fail("cannot inspect link", group, name);
+    }
+    if (link.type != H5L_TYPE_HARD) {
+      continue;  // soft and external links lead to objects stored elsewhere
+    }
+    Owned object(H5Oopen(group, name.c_str(), H5P_DEFAULT), H5Oclose);
+    if (!object.Valid()) {
+      Fail("cannot open", group, name);
+    }
+    switch (H5Iget_type(object.Get())) {
+      case H5I_GROUP: ReadGroupTree(object.Get(), depth + 1); break;
+      case H5I_DATASET:
+        ReadAllAttributes(object.Get());
+        ReadDatasetValues(object.Get());
+        break;
+      case H5I_DATATYPE: ReadAllAttributes(object.Get()); break;
+      default: Fail("unknown object", group, name);
+    }
+  }
 }
 
-} // namespace
+}  // namespace
 
-namespace detail
-{
+namespace detail {
 
-bool ReadsWholeFile(const std::string& path) noexcept
-{
-	try
-	{
-		SilenceErrorPrinting();
-		Owned access(CreateAccessList(), H5Pclose);
-		Owned file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.Get()), H5Fclose);
-		Owned root(H5Gopen2(file.Get(), "/", H5P_DEFAULT), H5Gclose);
-		if (!file.Valid() || !root.Valid())
-		{
-			return false;
-		}
-		ReadGroupTree(root.Get(), 0);
-		return true;
-	}
-	catch (...)
-	{
-		H5Eclear2(H5E_DEFAULT);
-		return false;
-	}
+bool ReadsWholeFile(const std::string& path) noexcept {
+  try {
+    SilenceErrorPrinting();
+    Owned access(CreateAccessList(), H5Pclose);
+    Owned file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.Get()), H5Fclose);
+    Owned root(H5Gopen2(file.Get(), "/", H5P_DEFAULT), H5Gclose);
+    if (!file.Valid() || !root.Valid()) {
+      return false;
+    }
+    ReadGroupTree(root.Get(), 0);
+    return true;
+  } catch (...) {
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
 }
 
-} // namespace detail
+}  // namespace detail
 
-bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then) noexcept
-{
-	if (!CheckerReadsWholeFile(path, CheckSecondsFor(path)))
-	{
-		return false;
-	}
-	if (!then)
-	{
-		return true;
-	}
-	try
-	{
-		SilenceErrorPrinting();
-		Owned access(CreateAccessList(), H5Pclose);
-		Owned file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.Get()), H5Fclose);
-		Group group(file.Valid() ? H5Gopen2(file.Get(), "/", H5P_DEFAULT) : -1);
-		if (group.m_id < 0)
-		{
-			return false;
-		}
-		then(group);
-		return true;
-	}
-	catch (...)
-	{
-		H5Eclear2(H5E_DEFAULT);
-		return false;
-	}
+bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then) noexcept {
+  if (!CheckerReadsWholeFile(path, CheckSecondsFor(path))) {
+    return false;
+  }
+  if (!then) {
+    return true;
+  }
+  try {
+    SilenceErrorPrinting();
+    Owned access(CreateAccessList(), H5Pclose);
+    Owned file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, access.Get()), H5Fclose);
+    Group group(file.Valid() ? H5Gopen2(file.Get(), "/", H5P_DEFAULT) : -1);
+    if (group.m_id < 0) {
+      return false;
+    }
+    then(group);
+    return true;
+  } catch (...) {
+    H5Eclear2(H5E_DEFAULT);
+    return false;
+  }
 }
 
-} // namespace ss::h5
+}  // namespace ss::h5

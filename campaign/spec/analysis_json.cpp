@@ -50,7 +50,8 @@ AnalysisDef AnalysisFromJson(const nlohmann::json& j, std::vector<std::string>& 
     } else if (v.is_number()) {
       read = v.get<Value>();
     }
-    if (read) value = *read;
+    if (read)
+      value = *read;
     else
       problems.push_back(std::string("analysis.") + key + ": expected " + (is_int ? "an integer" : "a number") +
                          ", got " + v.dump());

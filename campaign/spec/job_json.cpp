@@ -28,15 +28,19 @@ class FieldReader {
 
   void Number(const char* key, double& out) {
     if (const json* v = Find(key)) {
-      if (v->is_number()) out = v->get<double>();
-      else Wrong(key, "a number");
+      if (v->is_number())
+        out = v->get<double>();
+      else
+        Wrong(key, "a number");
     }
   }
   template <typename Int>
   void Integer(const char* key, Int& out) {
     if (const json* v = Find(key)) {
-      if (const std::optional<Int> whole = WholeNumber<Int>(*v)) out = *whole;
-      else Wrong(key, "an integer (of at most " + std::to_string(std::numeric_limits<Int>::digits10) + " digits)");
+      if (const std::optional<Int> whole = WholeNumber<Int>(*v))
+        out = *whole;
+      else
+        Wrong(key, "an integer (of at most " + std::to_string(std::numeric_limits<Int>::digits10) + " digits)");
     }
   }
   // One of a few names, each standing for a value of an enum; the error lists them all.
@@ -56,8 +60,10 @@ class FieldReader {
   }
   void Bool(const char* key, bool& out) {
     if (const json* v = Find(key)) {
-      if (v->is_boolean()) out = v->get<bool>();
-      else Wrong(key, "true or false");
+      if (v->is_boolean())
+        out = v->get<bool>();
+      else
+        Wrong(key, "true or false");
     }
   }
   const json* Find(const char* key) const {
@@ -104,11 +110,34 @@ JobError::JobError(const std::vector<std::string>& problems)
     : std::runtime_error(JoinLines(problems)), problems_(problems) {}
 
 const std::vector<std::string>& JobKeys() {
-  static const std::vector<std::string> keys = {
-      "phi", "mu_d_pb", "mu_s_pb", "seed", "steps", "revolutions", "dt", "velocity_iterations",
-      "position_iterations", "restitution_threshold", "sleeping", "continuous", "bullets", "intruder_hold",
-      "radial_stiffness", "intruder_spin", "basal_friction", "stopped_grain_spin", "friction_mixing", "record_interval", "record_every", "snapshot_interval", "save_interval", "max_overlap", "max_radius_error",
-      "n_large", "n_small", "cell"};
+  static const std::vector<std::string> keys = {"phi",
+                                                "mu_d_pb",
+                                                "mu_s_pb",
+                                                "seed",
+                                                "steps",
+                                                "revolutions",
+                                                "dt",
+                                                "velocity_iterations",
+                                                "position_iterations",
+                                                "restitution_threshold",
+                                                "sleeping",
+                                                "continuous",
+                                                "bullets",
+                                                "intruder_hold",
+                                                "radial_stiffness",
+                                                "intruder_spin",
+                                                "basal_friction",
+                                                "stopped_grain_spin",
+                                                "friction_mixing",
+                                                "record_interval",
+                                                "record_every",
+                                                "snapshot_interval",
+                                                "save_interval",
+                                                "max_overlap",
+                                                "max_radius_error",
+                                                "n_large",
+                                                "n_small",
+                                                "cell"};
   return keys;
 }
 
@@ -127,11 +156,11 @@ JobDef JobFromJson(const json& j) {
   if (const json* seed = r.Find("seed")) {
     if (seed->is_number_unsigned() || (seed->is_number_integer() && seed->get<std::int64_t>() >= 0))
       job.seed = seed->get<std::uint64_t>();
-    else r.Wrong("seed", "a non-negative integer");
+    else
+      r.Wrong("seed", "a non-negative integer");
   }
   const bool has_steps = r.Find("steps"), has_revolutions = r.Find("revolutions");
-  if (has_steps == has_revolutions)
-    problems.push_back("steps/revolutions: give exactly one run length");
+  if (has_steps == has_revolutions) problems.push_back("steps/revolutions: give exactly one run length");
   r.Integer("steps", job.steps);
   double revolutions = 0.0;
   r.Number("revolutions", revolutions);
@@ -225,19 +254,32 @@ json CanonicalJson(const JobDef& job) {
     if (r.placement != RingPlacement::kBase) j["placement"] = ToString(r.placement);
     return j;
   };
-  json canonical{
-      {"phi", job.phi}, {"mu_d_pb", job.mu_d_pb}, {"mu_s_pb", job.mu_s_pb}, {"seed", job.seed},
-      {"steps", job.steps}, {"dt", m.dt}, {"velocity_iterations", m.velocity_iterations},
-      {"position_iterations", m.position_iterations}, {"restitution_threshold", m.restitution_threshold},
-      {"sleeping", m.sleeping}, {"continuous", m.continuous}, {"intruder_hold", ToString(m.intruder_hold)},
-      {"radial_stiffness", m.radial_stiffness}, {"intruder_spin", ToString(m.intruder_spin)},
-      {"basal_friction", ToString(m.basal_friction)}, {"record_interval", m.record_interval},
-      {"snapshot_interval", m.snapshot_interval}, {"save_interval", m.save_interval},
-      {"max_overlap", job.monitor.max_overlap},
-      {"max_radius_error", job.monitor.max_radius_error}, {"n_large", job.counts.large},
-      {"n_small", job.counts.small},
-      {"cell", {{"inner", ring(job.cell.inner)}, {"outer", ring(job.cell.outer)},
-                {"intruder_orbit_radius", job.cell.intruder_orbit_radius}}}};
+  json canonical{{"phi", job.phi},
+                 {"mu_d_pb", job.mu_d_pb},
+                 {"mu_s_pb", job.mu_s_pb},
+                 {"seed", job.seed},
+                 {"steps", job.steps},
+                 {"dt", m.dt},
+                 {"velocity_iterations", m.velocity_iterations},
+                 {"position_iterations", m.position_iterations},
+                 {"restitution_threshold", m.restitution_threshold},
+                 {"sleeping", m.sleeping},
+                 {"continuous", m.continuous},
+                 {"intruder_hold", ToString(m.intruder_hold)},
+                 {"radial_stiffness", m.radial_stiffness},
+                 {"intruder_spin", ToString(m.intruder_spin)},
+                 {"basal_friction", ToString(m.basal_friction)},
+                 {"record_interval", m.record_interval},
+                 {"snapshot_interval", m.snapshot_interval},
+                 {"save_interval", m.save_interval},
+                 {"max_overlap", job.monitor.max_overlap},
+                 {"max_radius_error", job.monitor.max_radius_error},
+                 {"n_large", job.counts.large},
+                 {"n_small", job.counts.small},
+                 {"cell",
+                  {{"inner", ring(job.cell.inner)},
+                   {"outer", ring(job.cell.outer)},
+                   {"intruder_orbit_radius", job.cell.intruder_orbit_radius}}}};
   if (m.bullets) canonical["bullets"] = true;
   if (m.stopped_grain_spin != StoppedGrainSpin::kKept) canonical["stopped_grain_spin"] = ToString(m.stopped_grain_spin);
   if (m.friction_mixing != FrictionMixing::kPairs) canonical["friction_mixing"] = ToString(m.friction_mixing);
@@ -263,11 +305,16 @@ std::vector<CanonicalScalar> CanonicalScalars(const JobDef& job) {
     const json& v = it.value();
     CanonicalScalar s;
     s.key = it.key();
-    if (v.is_boolean()) s.kind = CanonicalScalar::Kind::kFlag, s.integer = v.get<bool>() ? 1 : 0;
-    else if (v.is_number_integer()) s.kind = CanonicalScalar::Kind::kInteger, s.integer = v.get<std::int64_t>();
-    else if (v.is_number()) s.kind = CanonicalScalar::Kind::kNumber, s.number = v.get<double>();
-    else if (v.is_string()) s.kind = CanonicalScalar::Kind::kText, s.text = v.get<std::string>();
-    else continue;
+    if (v.is_boolean())
+      s.kind = CanonicalScalar::Kind::kFlag, s.integer = v.get<bool>() ? 1 : 0;
+    else if (v.is_number_integer())
+      s.kind = CanonicalScalar::Kind::kInteger, s.integer = v.get<std::int64_t>();
+    else if (v.is_number())
+      s.kind = CanonicalScalar::Kind::kNumber, s.number = v.get<double>();
+    else if (v.is_string())
+      s.kind = CanonicalScalar::Kind::kText, s.text = v.get<std::string>();
+    else
+      continue;
     scalars.push_back(s);
   }
   return scalars;

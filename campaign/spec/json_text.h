@@ -12,11 +12,10 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace ss {
 
@@ -39,7 +38,8 @@ std::optional<Int> WholeNumber(const nlohmann::json& v) {
     if (u <= static_cast<std::uint64_t>(Limits::max())) return static_cast<Int>(u);
   } else if (v.is_number_integer()) {
     const auto i = v.get<std::int64_t>();
-    const bool fits = i < 0 ? i >= static_cast<std::int64_t>(Limits::min()) : static_cast<std::uint64_t>(i) <= Limits::max();
+    const bool fits =
+        i < 0 ? i >= static_cast<std::int64_t>(Limits::min()) : static_cast<std::uint64_t>(i) <= Limits::max();
     if (fits) return static_cast<Int>(i);
   } else if (v.is_number_float()) {
     // Limits::max() + 1 is a power of two, exactly a double; max() itself may not be.

@@ -4,10 +4,9 @@
 // dependency fence (tests/dependency_fence.py).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/analysis_settings.h"
 #include "campaign/spec/sweep.h"

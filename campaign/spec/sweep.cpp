@@ -50,7 +50,8 @@ void CheckTopLevelKeys(const json& sweep, Problems& problems) {
     if (Contains(JobKeys(), it.key()))  // most likely a job file given where a sweep belongs
       problems.push_back(it.key() + ": unknown key; job keys go in \"defaults\" or a grid");
     else
-      problems.push_back(it.key() + ": unknown key (a sweep holds name, description, defaults, "
+      problems.push_back(it.key() +
+                         ": unknown key (a sweep holds name, description, defaults, "
                          "seeds, grids, analysis)");
   }
 }
@@ -70,8 +71,7 @@ std::string ReadName(const json& sweep, Problems& problems) {
 
 void CheckDescription(const json& sweep, Problems& problems) {
   auto it = sweep.find("description");
-  if (it != sweep.end() && !it->is_string())
-    problems.push_back("description: expected a string, got " + Shown(*it));
+  if (it != sweep.end() && !it->is_string()) problems.push_back("description: expected a string, got " + Shown(*it));
 }
 
 // `where` is "seeds" at the top level, "grids[i].seeds" for a grid's own.
@@ -119,8 +119,7 @@ std::vector<std::uint64_t> SeedsFromList(const json& list, const std::string& wh
 std::vector<std::uint64_t> SeedsFrom(const json& value, const std::string& where, Problems& problems) {
   if (value.is_number()) return SeedsFromCount(value, where, problems);
   if (value.is_array()) return SeedsFromList(value, where, problems);
-  problems.push_back(where + ": expected a positive integer or a list of non-negative integers, got " +
-                     Shown(value));
+  problems.push_back(where + ": expected a positive integer or a list of non-negative integers, got " + Shown(value));
   return {};
 }
 
@@ -213,7 +212,7 @@ struct Axis {
 
 struct Grid {
   std::size_t index = 0;
-  std::vector<Axis> axes;  // sorted by key, so the key order in the file does not matter
+  std::vector<Axis> axes;            // sorted by key, so the key order in the file does not matter
   std::vector<std::uint64_t> seeds;  // the grid's own "seeds"; empty: the sweep's
 };
 
@@ -239,16 +238,17 @@ bool ReadGrid(const json& object, std::size_t index, Grid& grid, Problems& probl
       continue;
     }
     Axis axis{it.key(), {}};
-    if (!it->is_array()) axis.values.push_back(*it);
-    else for (const json& value : *it) axis.values.push_back(value);
+    if (!it->is_array())
+      axis.values.push_back(*it);
+    else
+      for (const json& value : *it) axis.values.push_back(value);
     if (axis.values.empty()) {
       problems.push_back(where + "." + it.key() + ": empty list");
       ok = false;
     }
     grid.axes.push_back(std::move(axis));
   }
-  std::sort(grid.axes.begin(), grid.axes.end(),
-            [](const Axis& a, const Axis& b) { return a.key < b.key; });
+  std::sort(grid.axes.begin(), grid.axes.end(), [](const Axis& a, const Axis& b) { return a.key < b.key; });
   return ok;
 }
 
@@ -307,8 +307,7 @@ std::string CombinationLabel(std::size_t grid_index, const json& combination) {
 class JobProblemLog {
  public:
   void Add(const std::string& label, std::uint64_t seed, const std::string& text) {
-    auto it = std::find_if(entries_.begin(), entries_.end(),
-                           [&](const Entry& e) { return e.text == text; });
+    auto it = std::find_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.text == text; });
     if (it == entries_.end()) {
       entries_.push_back({text, label, {seed}, 1, label});
     } else if (it->last_label != label) {
@@ -324,8 +323,7 @@ class JobProblemLog {
     for (const Entry& e : entries_) {
       std::string where = e.first_label + (seeds_valid ? SeedPhrase(e.seeds, seed_count) : "");
       if (e.combinations > 1)
-        where += " and " + std::to_string(e.combinations - 1) + " more combination" +
-                 (e.combinations > 2 ? "s" : "");
+        where += " and " + std::to_string(e.combinations - 1) + " more combination" + (e.combinations > 2 ? "s" : "");
       problems.push_back(where + ": " + e.text);
     }
   }
@@ -335,7 +333,7 @@ class JobProblemLog {
     std::string text;
     std::string first_label;
     std::vector<std::uint64_t> seeds;  // the seeds of first_label that have it
-    std::size_t combinations;    // combinations that have it, first_label included
+    std::size_t combinations;          // combinations that have it, first_label included
     std::string last_label;
   };
 
@@ -352,8 +350,7 @@ class JobProblemLog {
 // Expands every grid into jobs: defaults, then the combination, then the seed, each parsed
 // like a job file. Two jobs with the same JobId are reported as duplicates.
 std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& grids,
-                               const std::vector<std::uint64_t>& seeds, bool seeds_valid,
-                               Problems& problems) {
+                               const std::vector<std::uint64_t>& seeds, bool seeds_valid, Problems& problems) {
   const auto seeds_of = [&](const Grid& grid) -> const std::vector<std::uint64_t>& {
     return grid.seeds.empty() ? seeds : grid.seeds;
   };
@@ -382,8 +379,9 @@ std::vector<JobDef> ExpandJobs(const json& defaults, const std::vector<Grid>& gr
         }
         const auto [it, fresh] = label_of_id.emplace(JobId(jobs.back()), label);
         if (!fresh)
-          log.Add(label, seed, "duplicate job: the same job (same JobId) as " + it->second +
-                                   (it->second == label ? " (a value listed twice)" : ""));
+          log.Add(label, seed,
+                  "duplicate job: the same job (same JobId) as " + it->second +
+                      (it->second == label ? " (a value listed twice)" : ""));
       }
     }
     log.AppendTo(problems, seeds_of(grid).size(), seeds_valid || !grid.seeds.empty());
@@ -397,8 +395,7 @@ SweepError::SweepError(const std::vector<std::string>& problems)
     : std::runtime_error(JoinLines(problems)), problems_(problems) {}
 
 const std::vector<std::string>& SweepKeys() {
-  static const std::vector<std::string> keys = {"name",  "description", "defaults",
-                                                "seeds", "grids",       "analysis"};
+  static const std::vector<std::string> keys = {"name", "description", "defaults", "seeds", "grids", "analysis"};
   return keys;
 }
 
@@ -487,9 +484,7 @@ double EstimatedCost(const JobDef& job) {
 constexpr double kSecondsPerCostUnit = 3.0e-7;
 constexpr double kSecondsPerJobSetup = 1.0;
 
-double EstimatedSeconds(const JobDef& job) {
-  return kSecondsPerJobSetup + kSecondsPerCostUnit * EstimatedCost(job);
-}
+double EstimatedSeconds(const JobDef& job) { return kSecondsPerJobSetup + kSecondsPerCostUnit * EstimatedCost(job); }
 
 double MeasuredOverEstimated(const std::vector<JobDef>& jobs, const std::map<std::string, double>& measured_seconds) {
   double measured = 0.0, estimated = 0.0;

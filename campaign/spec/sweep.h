@@ -26,9 +26,9 @@ struct SweepDef {
   std::string name;
   // Grid by grid, combination by combination (first key in sorted order slowest), seed fastest.
   std::vector<JobDef> jobs;
-  AnalysisDef analysis;         // campaign-wide; AnalysisDef's defaults where the file says nothing
-  std::string canonical_text;   // the sweep's JSON dumped canonically (sorted keys, no whitespace)
-  std::string hash;             // Fnv1a64Hex(canonical_text)
+  AnalysisDef analysis;        // campaign-wide; AnalysisDef's defaults where the file says nothing
+  std::string canonical_text;  // the sweep's JSON dumped canonically (sorted keys, no whitespace)
+  std::string hash;            // Fnv1a64Hex(canonical_text)
 };
 
 // The keys a sweep file may hold at its top level.

@@ -4,14 +4,14 @@
 #include <set>
 #include <stdexcept>
 
-#include "campaign/spec/job_json.h"
-#include "campaign/spec/parameter_point.h"
-#include "campaign/spec/run_outcome.h"
 #include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
 #include "campaign/format/point_table.h"
 #include "campaign/format/run_file.h"
 #include "campaign/format/stored_analysis.h"
-#include "campaign/durable/storage_error.h"
+#include "campaign/spec/job_json.h"
+#include "campaign/spec/parameter_point.h"
+#include "campaign/spec/run_outcome.h"
 
 namespace ss {
 
@@ -82,8 +82,8 @@ std::string Archive::Synchronize(const std::vector<StoredRun>& runs) {
   // an unreadable one: it was a campaign's exit 1, and is now rebuilt too.
   if (!Matches(runs) || !RememberArchivedRuns()) {
     Rebuild(runs);
-    return "archive missing, damaged or out of step with the run files: rebuilt from " +
-           std::to_string(stats_.size()) + " stored runs";
+    return "archive missing, damaged or out of step with the run files: rebuilt from " + std::to_string(stats_.size()) +
+           " stored runs";
   }
   const bool stale = table_hash_ != RunsHash();
   const std::string note = Complete();
@@ -96,8 +96,7 @@ namespace {
 // A run stored before runs carried their point id and reason code gets them on its way into the
 // archive, from what it does carry, so readers of the archive need no second path for it.
 void AddWhatOlderRunsLack(h5::Group run) {
-  if (!run.HasAttr("point_id"))
-    run.SetAttr("point_id", PointId(JobFromJsonText(run.GetAttrString("job_json"))));
+  if (!run.HasAttr("point_id")) run.SetAttr("point_id", PointId(JobFromJsonText(run.GetAttrString("job_json"))));
   if (!run.HasAttr("reason_code")) {
     const auto status = ParseRunStatus(run.GetAttrString("status"));
     run.SetAttr("reason_code", status ? LegacyReasonCode(*status) : "unstable");
@@ -133,8 +132,10 @@ void Archive::CopyIn(h5::Group& root, const std::string& job_id) {
   // a new one in every session that writes a string unless one with room is already loaded.
   // Reading the string written last loads the newest collection, so this run's strings fill it:
   // without this, every stored run grew the archive by about 4 KB beyond its own size.
-  if (!last_added_.empty() && root.Has("runs/" + last_added_)) root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
-  else if (root.Has("campaign/table")) root.OpenGroup("campaign/table").GetAttrString("runs_hash");
+  if (!last_added_.empty() && root.Has("runs/" + last_added_))
+    root.OpenGroup("runs/" + last_added_).GetAttrString("job_json");
+  else if (root.Has("campaign/table"))
+    root.OpenGroup("campaign/table").GetAttrString("runs_hash");
   h5::Group runs = root.OpenGroup("runs");
   if (runs.Has(job_id)) runs.Remove(job_id);
   {
@@ -237,8 +238,7 @@ void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const R
   });
 }
 
-std::size_t ImportArchive(const std::string& archive_path, const RunStore& store,
-                          const std::set<std::string>& stored) {
+std::size_t ImportArchive(const std::string& archive_path, const RunStore& store, const std::set<std::string>& stored) {
   h5::File file = OpenFormatFile(archive_path);
   const h5::Group root = file.Root();
   store.CreateDirectory();

@@ -50,8 +50,7 @@ void ImportArchivedRun(const h5::Group& runs, const std::string& job_id, const R
 // part of it): the campaign's sweep text if the store has none, written first, then every
 // archived run not in `stored` that is whole and named by its own job id, as its own run file.
 // Interrupted, it leaves a store the next call completes. Returns the runs imported.
-std::size_t ImportArchive(const std::string& archive_path, const RunStore& store,
-                          const std::set<std::string>& stored);
+std::size_t ImportArchive(const std::string& archive_path, const RunStore& store, const std::set<std::string>& stored);
 
 class Archive {
  public:
@@ -96,8 +95,8 @@ class Archive {
   const SweepDef& sweep_;
   std::map<std::string, RunStatistics> stats_;  // per stored run, for the table
   std::map<std::string, RunStatus> status_;
-  std::string table_hash_;  // RunsHash() of the runs the archive's table shows
-  std::string last_added_;  // the run copied in last
+  std::string table_hash_;          // RunsHash() of the runs the archive's table shows
+  std::string last_added_;          // the run copied in last
   std::vector<StoredRun> waiting_;  // stored, not yet in the archive: a reader held it
 };
 

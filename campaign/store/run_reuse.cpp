@@ -4,12 +4,12 @@
 #include <map>
 #include <stdexcept>
 
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
+#include "campaign/format/format_version.h"
 #include "campaign/spec/analysis_json.h"
 #include "campaign/spec/sweep.h"
 #include "campaign/store/archive.h"
-#include "campaign/durable/atomic_file.h"
-#include "campaign/format/format_version.h"
-#include "campaign/durable/storage_error.h"
 
 namespace ss {
 

@@ -24,7 +24,7 @@ struct ReuseSource {
   std::string archive;                 // as given to --reuse
   std::optional<RunStore> run_folder;  // ARCHIVE.runs with its sweep.json; else the archive file
   std::string sweep_text;
-  bool slim = false;                   // the archive file is a slim copy
+  bool slim = false;  // the archive file is a slim copy
 };
 
 struct ReusableRun {

@@ -10,10 +10,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "campaign/spec/run_outcome.h"
 #include "campaign/durable/atomic_file.h"
-#include "campaign/format/format_version.h"
 #include "campaign/durable/storage_error.h"
+#include "campaign/format/format_version.h"
+#include "campaign/spec/run_outcome.h"
 
 namespace ss {
 

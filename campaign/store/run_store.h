@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "analysis/analysis_settings.h"
-#include "campaign/spec/job_json.h"
 #include "campaign/format/run_file.h"
+#include "campaign/spec/job_json.h"
 
 namespace ss {
 
@@ -37,8 +37,7 @@ class RunStore {
   // Jobs with a checkpoint and no run file yet (running, or stopped before they finished), sorted.
   std::vector<std::string> CheckpointedJobs() const;
   // Runs the job's analysis and writes its file atomically. Never leaves a partial file.
-  void Write(const JobDef& job, const RunOutput& output, const RunMeta& meta,
-             const AnalysisDef& analysis) const;
+  void Write(const JobDef& job, const RunOutput& output, const RunMeta& meta, const AnalysisDef& analysis) const;
   // Removes temporary files left by a process killed while writing (call under the lock).
   void RemoveLeftovers() const;
   // Moves a stored run aside (kept as <id>.h5.retried-N) so the job runs again.
