@@ -1,11 +1,10 @@
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <fstream>
 
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/storage_error.h"
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
 
 namespace ss {
 namespace {

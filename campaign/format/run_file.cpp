@@ -1,4 +1,4 @@
-#include "campaign/store/run_file.h"
+#include "campaign/format/run_file.h"
 
 #include <unistd.h>
 
@@ -6,12 +6,13 @@
 #include <ctime>
 #include <utility>
 
+#include "campaign/durable/atomic_file.h"
+#include "campaign/durable/storage_error.h"
+#include "campaign/format/build_info.h"
+#include "campaign/format/stored_analysis.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
 #include "campaign/spec/run_outcome.h"
-#include "campaign/store/atomic_file.h"
-#include "campaign/store/build_info.h"
-#include "campaign/store/storage_error.h"
 #include "core/units.h"
 
 namespace ss {
@@ -276,30 +277,10 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
   for (std::size_t i = 0; i + 1 < sticks.size(); i += 2) st.sticks.push_back({0, 0, sticks[i], sticks[i + 1]});
   st.velocity_pdf = {a.ReadDoubles("velocity_pdf_edges"), a.ReadDoubles("velocity_pdf"),
                      a.GetAttrDouble("velocity_outside_fraction")};
-  st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"), a.GetAttrDouble("force_outside_fraction")};
+  st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"),
+                  a.GetAttrDouble("force_outside_fraction")};
   ReadEvents(run, a, st);
   return st;
-}
-
-RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
-  h5::Group series = run.OpenGroup("series");
-  const std::vector<double> time = series.ReadDoubles("time"), force = series.ReadDoubles("spring_force"),
-                            theta = series.ReadDoubles("theta_intruder"), omega = series.ReadDoubles("omega_intruder");
-  RunStatistics st = AnalyzeRun(time, series.ReadDoubles("theta_drive"), theta, omega, force, def);
-  // The run's own cell and save points: what its job says, as it was run.
-  const JobDef job = JobFromJsonText(run.GetAttrString("job_json"));
-  const double stuck_rate = kSpringConstant * kDriveOmega / job.cell.intruder_orbit_radius;  // m g per time unit
-  st.stick_rises = StickRises(time, force, st.sticks, stuck_rate);
-  st.slip_ringdowns = SlipRingdowns(time, series.ReadDoubles("kinetic_energy"), omega, kDriveOmega, st.sticks);
-  st.releases = ReleasesFromSavePoints(series.ReadInt64s("step"), time, theta, force, job.method.save_interval);
-  return st;
-}
-
-RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
-  const RunStatistics stats = AnalyzeSeries(run, def);
-  WriteAnalysis(run, stats, def);
-  WriteContentDigest(run);
-  return stats;
 }
 
 namespace {
@@ -311,12 +292,11 @@ const char* const kContentDigest = "content_digest";
 void WriteContentDigest(h5::Group& group) { group.SetAttr(kContentDigest, group.ContentDigest(kContentDigest)); }
 
 bool ContentDigestMatches(const h5::Group& group) {
-  return !group.HasAttr(kContentDigest) ||
-         group.GetAttrString(kContentDigest) == group.ContentDigest(kContentDigest);
+  return !group.HasAttr(kContentDigest) || group.GetAttrString(kContentDigest) == group.ContentDigest(kContentDigest);
 }
 
-RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
-                           const RunMeta& meta, const AnalysisDef& def) {
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output, const RunMeta& meta,
+                           const AnalysisDef& def) {
   const std::string temporary = TemporaryPathFor(path);
   RunStatistics stats;
   WriteOrRemove(path, temporary, [&] {

@@ -7,8 +7,8 @@
 
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
-#include "campaign/store/format_version.h"
-#include "campaign/store/h5file.h"
+#include "campaign/format/format_version.h"
+#include "campaign/h5/h5file.h"
 #include "core/job.h"
 #include "core/run.h"
 
@@ -43,7 +43,7 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef
 // only (their sample indices are not stored). For a run without its series.
 RunStatistics ReadAnalysis(const h5::Group& run);
 
-// The attribute of a run that came from a slim copy (stickslip slim, store/slim_copy.h) without its series and
+// The attribute of a run that came from a slim copy (stickslip slim, format/slim_copy.h) without its series and
 // snapshots: it names the copy. Such a run is done, with its analysis, but cannot be analysed
 // again.
 constexpr const char* kSeriesDropped = "series_dropped";
@@ -57,14 +57,9 @@ constexpr const char* kSeriesDropped = "series_dropped";
 void WriteContentDigest(h5::Group& group);
 bool ContentDigestMatches(const h5::Group& group);  // true also for a group without one
 
-// Analyses a stored run's series without writing anything.
-RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
-// Analyses a stored run's series and stores the result next to it, with a new content digest.
-RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
-
 // A whole single-run file, written to a temporary name, fsynced and renamed: whole or absent.
-RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output,
-                           const RunMeta& meta, const AnalysisDef& def);
+RunStatistics WriteRunFile(const std::string& path, const JobDef& job, const RunOutput& output, const RunMeta& meta,
+                           const AnalysisDef& def);
 
 std::string UtcNow();
 std::string HostName();
