@@ -53,7 +53,13 @@ full_disk() {
   grep -qiE "cannot write $pattern: no space left" "$root/$name.log" \
     || fail "$name: no message naming $pattern and saying 'no space left'"
   grep -qiE "core dumped|Segmentation|terminate called|Signal: " "$root/$name.log" && fail "$name: a crash in the log"
-  [[ -z $(find "$dir" -name '*.tmp.*') ]] || fail "$name: temporary files left: $(find "$dir" -name '*.tmp.*')"
+  # The writer that met the full disk removes its temporary. A rank the stop killed in the middle
+  # of a write of its own may leave one; the resume removes it (checked there).
+  local failed others
+  failed=$(grep -oiE "cannot write [^:]+: no space left" "$root/$name.log" | head -1 | sed -E 's/^cannot write //I; s/: no space left$//I')
+  [[ -z $(find "$dir" -path "$failed.tmp.*") ]] || fail "$name: the failing writer left its temporary: $(find "$dir" -path "$failed.tmp.*")"
+  others=$(find "$dir" -name '*.tmp.*')
+  [[ -z $others ]] || echo "    left by a rank the stop killed mid-write (the resume removes them): $others"
   check_stored_runs "$dir/a.h5.runs" "$root/ref-$sweep.h5" "$name"
   echo "    $checked_runs run file(s) stored before the disk was full, each equal to the reference's"
 }
