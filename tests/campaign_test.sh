@@ -572,6 +572,9 @@ test_reuse_takes_done_runs_from_a_slim_copy_when_the_run_folder_is_gone() {
 import sys, h5py, numpy as np
 ref, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
 shared = open(sys.argv[3]).read().split()
+# A run analysed since the rises are stored (analysis/stick_rise_*) gets no second copy of them.
+for job, run in h5py.File("slim.h5", "r")["runs"].items():
+    assert "analysis/stick_rise_ratio" in run and "stick_rise" not in run, job
 for job in shared:
     run = b["runs"][job]
     assert "series" not in run and run.attrs["series_dropped"] == "slim.h5", dict(run.attrs)

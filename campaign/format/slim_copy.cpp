@@ -53,9 +53,11 @@ void WriteSlimRuns(const h5::Group& source, h5::Group& root) {
     target.CopyAttributesFrom(run);
     for (const std::string& name : run.Children())
       if (!kDropped.count(name)) target.CopyFrom(run, name);
-    // A run reused from a slim copy has its rises already (copied above), or neither them nor
-    // series (from a copy older than the rises).
-    if (!run.Has(kStickRise)) WriteStickRises(run, source.OpenGroup("constants"), target);
+    // A run analysed since the rises are stored has them in its analysis (copied above); one
+    // reused from a slim copy has them as kStickRise (copied above), or neither them nor series
+    // (from a copy older than the rises). Only a run analysed before gets them from its series.
+    if (!run.Has(kStickRise) && !run.Has("analysis/stick_rise_ratio"))
+      WriteStickRises(run, source.OpenGroup("constants"), target);
   }
 }
 

@@ -1,8 +1,9 @@
 // A slim copy of a campaign archive: the archive without each run's series and snapshots, small
 // enough to commit beside a study's results (a paper-cell run of 2.5 revolutions takes about
 // 0.9 MB of an archive and 33 kB of its slim copy). Its planned jobs, per-point table, constants
-// and every run's attributes and analysis stay, with each run's force rise in its sticks
-// (analysis/stick_rise.h) in kStickRise, since that needs the series. The readers take it as
+// and every run's attributes and analysis stay; a run analysed before the force's rise in its
+// sticks (analysis/stick_rise.h) was stored in its analysis gets it in kStickRise, since that
+// needs the series. The readers take it as
 // they take the archive; `campaign` refuses to write to it (IsSlimCopy) and takes its done runs
 // with --reuse, without their series. Its runs' content digests still describe the series.
 #pragma once
