@@ -28,12 +28,14 @@ std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time
                                                  const std::vector<double>& theta_drive,
                                                  const std::vector<double>& theta_intruder,
                                                  const std::vector<double>& omega, const std::vector<double>& force,
-                                                 const AnalysisDef& def, double window_revolutions,
+                                                 double drive_omega, const AnalysisDef& def, double window_revolutions,
                                                  double first_revolution) {
   if (!(window_revolutions > 0.0) || !std::isfinite(window_revolutions))
     throw std::invalid_argument("window: must be > 0 drive revolutions");
   if (!(first_revolution >= 0.0) || !std::isfinite(first_revolution))
     throw std::invalid_argument("from: must be >= 0 drive revolutions");
+  if (!(drive_omega > 0.0) || !std::isfinite(drive_omega))
+    throw std::invalid_argument("drive_omega: must be > 0 rad per time unit");
   AnalysisDef alone = def;
   alone.skip_revolutions = 0.0;
   std::vector<WindowStatistics> windows;
@@ -61,6 +63,13 @@ std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time
       for (std::size_t i = begin; i < end; ++i)
         slack += time[i] >= stick.t_begin && time[i] <= stick.t_end && force[i] <= 0.0;
     w.slack_stuck_fraction = static_cast<double>(slack) / static_cast<double>(end - begin);
+    std::size_t below = 0, near_drive = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      below += std::fabs(omega[i]) < def.omega_threshold;
+      near_drive += std::fabs(omega[i] - drive_omega) < 0.5 * drive_omega;
+    }
+    w.below_threshold_fraction = static_cast<double>(below) / static_cast<double>(end - begin);
+    w.near_drive_fraction = static_cast<double>(near_drive) / static_cast<double>(end - begin);
     windows.push_back(w);
     begin = end;
   }

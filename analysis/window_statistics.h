@@ -24,16 +24,25 @@ struct WindowStatistics {
   // the intruder ran ahead of the drive in a slip and waits for it, held by nothing but the grains
   // it stopped against. A part of stuck_fraction (as a share of samples, not of time).
   double slack_stuck_fraction = 0.0;
+  // The share of the window's samples with |omega| < def.omega_threshold. Unlike stuck_fraction it
+  // counts every such sample, in a stick of min_stick_duration or not, as a share of samples (not
+  // of time), and reads the recorded omega even with camera frames: at or a little above
+  // stuck_fraction where the intruder rests briefly between slips.
+  double below_threshold_fraction = 0.0;
+  // The share of the window's samples with |omega - drive_omega| < drive_omega / 2 (recorded
+  // omega): the intruder moving with the drive, the flow that stuck_fraction cannot tell from a
+  // slip; a window neither stuck nor near the drive is in slips (or creep above the threshold).
+  double near_drive_fraction = 0.0;
 };
 
 // Windows from first_revolution up to the last sample; a last window shorter than w is kept and
 // says so by its revolution_end. Throws std::invalid_argument for window_revolutions <= 0,
-// first_revolution < 0 or what AnalyzeRun refuses.
+// first_revolution < 0, drive_omega <= 0 (rad per time unit) or what AnalyzeRun refuses.
 std::vector<WindowStatistics> StatisticsByWindow(const std::vector<double>& time,
                                                  const std::vector<double>& theta_drive,
                                                  const std::vector<double>& theta_intruder,
                                                  const std::vector<double>& omega, const std::vector<double>& force,
-                                                 const AnalysisDef& def, double window_revolutions,
+                                                 double drive_omega, const AnalysisDef& def, double window_revolutions,
                                                  double first_revolution = 0.0);
 
 }  // namespace ss

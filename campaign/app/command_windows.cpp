@@ -78,14 +78,16 @@ double TrackFraction(const Snapshots& s, double dt, double begin, double end, do
 
 int WindowsCommand(const std::vector<std::string>& paths, double window, double first_revolution,
                    const AnalysisChanges& changes, bool csv) {
-  const char* row = csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
-                        : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
+  const char* row =
+      csv ? "%s,%.3f,%.3f,%zu,%d,%.4f,%.4f,%.4f,%.4f,%.6f,%.3f,%.2f,%.3e,%.4f\n"
+          : "| %s | %.3f | %.3f | %zu | %d | %.4f | %.4f | %.4f | %.4f | %.6f | %.3f | %.2f | %.3e | %.4f |\n";
   std::printf(
-      csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,velocity_mode,"
-            "velocity_mode_over_drive,mean_force,creep_velocity,track_fraction\n"
-          : "| run | from rev | to rev | samples | sticks | stuck fraction | of it slack | velocity mode (rad/tu) | "
-            "mode / drive | mean F (m g) | creep (rad/tu) | track fraction |\n"
-            "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      csv ? "run,revolution_begin,revolution_end,samples,sticks,stuck_fraction,slack_stuck_fraction,"
+            "below_threshold_fraction,near_drive_fraction,velocity_mode,velocity_mode_over_drive,mean_force,"
+            "creep_velocity,track_fraction\n"
+          : "| run | from rev | to rev | samples | sticks | stuck fraction | of it slack | below threshold | "
+            "near drive | velocity mode (rad/tu) | mode / drive | mean F (m g) | creep (rad/tu) | track fraction |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& path : paths) {
     const AnalysisDef def = ReanalysisSettings(path, changes);
     for (const RunSeries& run : ReadRuns(path)) {
@@ -93,11 +95,11 @@ int WindowsCommand(const std::vector<std::string>& paths, double window, double 
       if (s.size() < 2) continue;
       const double dt = (s.time.back() - s.time.front()) / static_cast<double>(s.step.back() - s.step.front());
       for (const WindowStatistics& w : StatisticsByWindow(s.time, s.theta_drive, s.theta_intruder, s.omega_intruder,
-                                                          s.spring_force, def, window, first_revolution)) {
+                                                          s.spring_force, kDriveOmega, def, window, first_revolution)) {
         const double track = TrackFraction(run.snapshots, dt, w.revolution_begin, w.revolution_end, run.orbit);
         std::printf(row, run.name.c_str(), w.revolution_begin, w.revolution_end, w.samples, w.n_sticks,
-                    w.stuck_fraction, w.slack_stuck_fraction, w.velocity_mode, w.velocity_mode / kDriveOmega,
-                    w.mean_force, w.creep_velocity, track);
+                    w.stuck_fraction, w.slack_stuck_fraction, w.below_threshold_fraction, w.near_drive_fraction,
+                    w.velocity_mode, w.velocity_mode / kDriveOmega, w.mean_force, w.creep_velocity, track);
       }
     }
   }
