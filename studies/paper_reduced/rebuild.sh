@@ -48,7 +48,13 @@ for s in "${sweeps[@]}"; do
   "$top/analysis/figures" "$dir/$s.h5" -o "$out" > /dev/null
   "$top/analysis/figures" "$dir/$s.h5" -o "$out/lab_units" --lab-units > /dev/null
   "${STICKSLIP_BIN:-$top/build/stickslip}" slim "$dir/$s.h5" -o "$slim/$s.h5" > /dev/null
-  /usr/bin/python3 "$results/stuck_by_half_revolution.py" "$dir/$s.h5" > "$out/stuck_by_half_revolution.md"
+  # Each run's windows (C++, stickslip windows): half revolution by half revolution, then the
+  # analysed window (from revolution 1, the sweeps' skip_revolutions, to the end); its columns
+  # "below threshold" and "near drive" are the shares this table is read for.
+  { "${STICKSLIP_BIN:-$top/build/stickslip}" windows "$dir/$s.h5" --window 0.5
+    echo
+    "${STICKSLIP_BIN:-$top/build/stickslip}" windows "$dir/$s.h5" --from 1 --window 10
+  } > "$out/stuck_by_half_revolution.md"
   /usr/bin/python3 "$results/slip_ringdown.py" "$dir/$s.h5" > "$out/slip_ringdown.md"
   echo "rebuild: $out"
 done
