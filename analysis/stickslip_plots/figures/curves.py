@@ -6,10 +6,11 @@ what (the densest phi runs longer to count its sticks), so none of them is held 
 import json
 from dataclasses import dataclass
 
+from ..read.points import GRAIN_COUNTS, REGIME_AXES
 from . import note
 
-PHYSICS = ("phi", "mu_d_pb", "mu_s_pb")
-NOT_FIXED = ("n_large", "n_small", "steps")
+PHYSICS = REGIME_AXES  # what a figure sweeps, and names on its curves
+NOT_FIXED = GRAIN_COUNTS + ("steps",)
 SYMBOL = {"phi": r"$\phi$", "mu_d_pb": r"$\mu_{\rm d}^{\rm pb}$",
           "mu_s_pb": r"$\mu_{\rm s}^{\rm pb}$"}
 FILE_NAME = {"phi": "phi", "mu_d_pb": "mu_d", "mu_s_pb": "mu_s"}

@@ -200,6 +200,11 @@ def pareto(rows):
 REGIME_NAMES = {0.36: "stick-slip", 0.05: "intermittent"}
 
 
+def regime_name(mu_d):
+    """The name of the regime at mu_d_pb (REGIME_NAMES), or None: exact, as the sweeps spell it."""
+    return REGIME_NAMES.get(mu_d)
+
+
 @dataclass
 class Regime:
     key: str
@@ -221,7 +226,7 @@ class Regime:
 
 def regime_label(physics, varying):
     """"mu_d_pb = 0.36 (stick-slip)", with phi and mu_s_pb where they vary between regimes."""
-    name = REGIME_NAMES.get(round(physics["mu_d_pb"], 9))
+    name = regime_name(physics["mu_d_pb"])
     text = f"mu_d_pb = {physics['mu_d_pb']:g}" + (f" ({name})" if name else "")
     return text + "".join(f", {k} = {physics[k]:g}" for k in ("phi", "mu_s_pb") if k in varying)
 

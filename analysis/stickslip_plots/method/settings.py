@@ -1,15 +1,14 @@
 """Settings (methods) and regimes (physics): how a method campaign's points are grouped.
 
 A point is every job key but the seed. Its job keys split in two: the physics (phi, mu_d_pb,
-mu_s_pb and the grain counts that follow phi), which makes the regime, and the rest, which is
-the method, the setting. One setting in one regime is exactly one point."""
+mu_s_pb and the grain counts that follow phi: read.points.REGIME_KEYS), which makes the regime,
+and the rest, which is the method, the setting. One setting in one regime is exactly one point."""
 
 import json
 from dataclasses import dataclass, field
 
+from ..read.points import REGIME_KEYS, regime_of
 from .formatting import short_number
-
-PHYSICS = ("phi", "mu_d_pb", "mu_s_pb", "n_large", "n_small")
 
 # The reference every setting is compared with: the paper's method (Sec. II: dt 0.001, "typically
 # 100" iterations, the intruder held on its circle, no sleeping, restitution 0.05 applied at every
@@ -23,12 +22,8 @@ def described(reference_def):
     return ", ".join(f"{k} {json.dumps(v)}" for k, v in reference_def.items())
 
 
-def physics_of(job):
-    return {k: job[k] for k in PHYSICS if k in job}
-
-
 def method_of(job):
-    return {k: v for k, v in job.items() if k not in PHYSICS and k != "seed"}
+    return {k: v for k, v in job.items() if k not in REGIME_KEYS and k != "seed"}
 
 
 def key_of(values):
@@ -56,7 +51,7 @@ def make_settings(points, reference_def):
     for point in points:
         method = method_of(point.job)
         setting = settings.setdefault(key_of(method), Setting(key_of(method), method))
-        setting.points[key_of(physics_of(point.job))] = point
+        setting.points[key_of(regime_of(point.job))] = point
     settings = list(settings.values())
     for s in settings:
         s.reference = all(s.method.get(k) == v for k, v in reference_def.items())

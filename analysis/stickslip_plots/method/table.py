@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from .accuracy import FEW_SAMPLES, PDFS, REGIME_NAMES, SCALARS, STATISTICS, pareto
+from .accuracy import FEW_SAMPLES, PDFS, REGIME_NAMES, SCALARS, STATISTICS, pareto, regime_name
 from .formatting import fmt, fmt_dev
 
 SHORT = {"mean_force": "mean F", "stuck_fraction": "stuck frac", "creep_velocity": "creep v",
@@ -176,14 +176,14 @@ def missing_report(regimes):
         if regime.problem:
             lines.append(f"{regime.label}: {regime.problem}")
     for mu_d, name in REGIME_NAMES.items():
-        if not any(abs(r.mu_d - mu_d) < 1e-9 for r in regimes):
+        if not any(regime_name(r.mu_d) == name for r in regimes):
             lines.append(f"mu_d_pb = {mu_d:g} ({name}): no runs and none planned")
     return lines
 
 
 def compared_regimes(regimes):
     """The regimes a verdict covers: the named ones (stick-slip, intermittent) where present."""
-    return [r for r in regimes if round(r.mu_d, 9) in REGIME_NAMES] or regimes
+    return [r for r in regimes if regime_name(r.mu_d)] or regimes
 
 
 def verdict_of(regimes, settings, reference):

@@ -15,6 +15,15 @@ from .attributes import strings
 from .constants import read_constants
 from .runs import read_runs
 
+# A point is the archive's point_id (C++: the hash of every job key but the seed); its values are
+# not its identity. A regime (the physics) groups the points that differ only in method: they
+# share these job keys, exactly, and every other key but the seed is the method. The grain counts
+# follow phi (Table I's for its phi values), so a sweep varies, and a figure's axes and a claim's
+# physics name, REGIME_AXES alone.
+REGIME_AXES = ("phi", "mu_d_pb", "mu_s_pb")
+GRAIN_COUNTS = ("n_large", "n_small")
+REGIME_KEYS = REGIME_AXES + GRAIN_COUNTS
+
 JOBS = "campaign/jobs"
 TABLE = "campaign/table"
 POOLED_PDFS = ("velocity_pdf", "force_pdf")
@@ -94,6 +103,11 @@ def read_table(h5):
                 pdfs[p], outside[p] = Pdf(edges[p], density), share
         rows[point_id] = (scalars, pdfs, outside)
     return rows
+
+
+def regime_of(job):
+    """A job's regime: its REGIME_KEYS values (those it holds), exact."""
+    return {k: job[k] for k in REGIME_KEYS if k in job}
 
 
 def without_seed(job):

@@ -15,8 +15,8 @@ import sys
 
 from ..plotting import announce, notes_of
 from ..read.archive import ArchiveError
-from ..read.points import read_campaigns
-from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_reference, physics_of
+from ..read.points import read_campaigns, regime_of
+from ..method.settings import PAPER_METHOD, make_settings, name_settings, pick_reference
 from .chart import validation_chart
 from .compare import compare_all
 from .figure import validation_figure
@@ -39,7 +39,7 @@ def read_comparisons(paths, reference_keys):
         raise ArchiveError(f"no setting is the reference ({json.dumps(reference_keys)}) in {', '.join(paths)}")
     name_settings(settings, reference, reference_keys)
     comparisons = compare_all(settings, reference, constants.revolution_time)
-    labels = {key: label_of(physics_of(point.job)) for key, point in reference.points.items()}
+    labels = {key: label_of(regime_of(point.job)) for key, point in reference.points.items()}
     return comparisons, labels, constants.revolution_time
 
 

@@ -2,9 +2,9 @@
 
 A point is the archive's (its point_id). A claim speaks of physics (phi, mu_d_pb, mu_s_pb), not
 of a sweep file: phi 0.7724 on the frictional base is a point of the phi, the mu_d and the mu_s
-sweeps alike. So the claims take one point per physics, a rule of theirs (`physics_of`): points
-of any archive given whose three values are equal, exactly, are one physics, and of those the
-point analysed over more time is kept.
+sweeps alike. So the claims take one point per physics (`physics_of`: the regime's axes,
+stickslip_plots.read.points.REGIME_AXES): points of any archive given whose three values are
+equal, exactly, are one physics, and of those the point analysed over more time is kept.
 
 Error bars. A point of the reduced sweeps has one seed, so its own error bar (the block-averaged
 standard error of the mean force, the spread over its sticks for creep and waiting time) leaves
@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from stickslip_plots.figures.summaries import summary_of
-from stickslip_plots.read.points import read_campaign
+from stickslip_plots.read.points import REGIME_AXES, read_campaign
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity", "waiting_time")
 
@@ -56,7 +56,7 @@ class PhysicsPoint:
 def physics_of(job):
     """The claims' rule for one physics across archives: a job's (phi, mu_d_pb, mu_s_pb), exact.
     Every sweep spells a value the same (0.7724, not 0.77240001), so equal means the same."""
-    return (job["phi"], job["mu_d_pb"], job["mu_s_pb"])
+    return tuple(job[k] for k in REGIME_AXES)
 
 
 @dataclass

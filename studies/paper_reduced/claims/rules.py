@@ -329,7 +329,7 @@ def claim_velocity_pdf_mu_d(s):
 
 
 def claim_transition(s):
-    points = {round(p.mu_d, 3): p for p in mu_d_curve(s)}
+    points = {p.mu_d: p for p in mu_d_curve(s)}  # exact: physics_of's values, as the sweeps spell them
     a, b, c = (points.get(k) for k in (0.36, 0.1, 0.02))
     if not (a and b and c):
         return "no data", "", "mu_d_pb 0.36, 0.1 and 0.02 needed"
