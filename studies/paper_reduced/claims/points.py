@@ -133,7 +133,10 @@ def relative_spread(groups):
     """{statistic: relative seed-to-seed standard deviation} of groups of runs of one physics
     and method each: each run's value over its group's mean, the squared residuals pooled over
     the groups, over n minus the number of groups. A statistic under 2 degrees of freedom is
-    left out."""
+    left out. It reads the runs' stats, not the point table's mean and se: the table stores one
+    count per point (n_done), not each statistic's (creep and waiting time leave out runs with
+    too few sticks, so their n can be smaller), and tables written before issue 37, the
+    committed ones among them, have no force_p10_se or force_p90_se."""
     spread = {}
     for name in SCALARS:
         residuals, dof = [], 0
