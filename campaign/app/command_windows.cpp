@@ -37,7 +37,7 @@ std::vector<RunSeries> ReadRuns(const std::string& path) {
   std::vector<RunSeries> runs;
   h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
-  if (root.Has("runs")) {
+  if (!IsCheckpoint(root)) {
     RequireKnownFormat(root, path);
     const h5::Group all = root.OpenGroup("runs");
     for (const std::string& id : all.Children()) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "analysis/camera_frames.h"
+#include "campaign/format/checkpoint_file.h"
 #include "campaign/format/format_version.h"
 #include "campaign/format/point_table.h"
 #include "campaign/format/run_file.h"
@@ -56,7 +57,7 @@ AnalysisDef ReanalysisSettings(const std::string& path, const AnalysisChanges& c
   h5::File file = h5::File::OpenReadOnly(path);
   const h5::Group root = file.Root();
   // A checkpoint or a kept state carries checkpoint_format instead, checked where it is read.
-  if (!root.HasAttr("checkpoint_format")) RequireKnownFormat(root, path);
+  if (!IsCheckpoint(root)) RequireKnownFormat(root, path);
   const std::string sweep_text = root.Has("campaign") ? root.OpenGroup("campaign").GetAttrString("sweep_json") : "";
   std::vector<std::string> problems;
   const AnalysisDef def = AnalysisWithChanges(sweep_text, changes, problems);

@@ -21,6 +21,7 @@ namespace {
 // 2: warm-start impulses of contacts and joints (core/warm_start.h). A format-1 checkpoint is
 // refused as unknown, and its run starts over.
 constexpr int kCheckpointFormat = 2;
+constexpr const char* kCheckpointFormatAttr = "checkpoint_format";
 
 // Bodies as an [n, 6] float table: x, y, angle, vx, vy, omega.
 std::vector<float> Flatten(const std::vector<BodyState>& bodies) {
@@ -78,12 +79,14 @@ std::vector<ContactImpulse> ReadContacts(const h5::Group& root) {
 
 }  // namespace
 
+bool IsCheckpoint(const h5::Group& root) { return root.HasAttr(kCheckpointFormatAttr); }
+
 void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state, const std::string& builds) {
   const std::string temporary = TemporaryPathFor(path);
   WriteOrRemove(path, temporary, [&] {
     h5::File file = h5::File::Create(temporary);
     h5::Group root = file.Root();
-    root.SetAttr("checkpoint_format", kCheckpointFormat);
+    root.SetAttr(kCheckpointFormatAttr, kCheckpointFormat);
     root.SetAttr("job_json", CanonicalJsonText(job));
     root.SetAttr("builds", builds);
     root.SetAttr("step", state.world.step);
@@ -148,7 +151,7 @@ std::optional<RunState> ReadCheckpoint(const std::string& path, const JobDef& jo
   try {
     h5::File file = h5::File::OpenReadOnly(path);
     h5::Group root = file.Root();
-    if (const auto found = root.GetAttrInt("checkpoint_format"); found != kCheckpointFormat) {
+    if (const auto found = root.GetAttrInt(kCheckpointFormatAttr); found != kCheckpointFormat) {
       *problem = path + " has checkpoint_format " + std::to_string(found) +
                  "; this stickslip reads checkpoint_format " + std::to_string(kCheckpointFormat) +
                  " (campaign/format/layout.json)";

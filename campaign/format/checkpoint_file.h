@@ -8,10 +8,16 @@
 #include <optional>
 #include <string>
 
+#include "campaign/h5/h5file.h"
 #include "core/job.h"
 #include "core/run_state.h"
 
 namespace ss {
+
+// Whether a file's root is a checkpoint's or a kept state's (both WriteCheckpoint's): it carries
+// checkpoint_format, whatever its value, where run files and archives carry format_version and
+// runs. The one test every reader of stored files uses to tell them apart.
+bool IsCheckpoint(const h5::Group& root);
 
 // `builds`: the commits that computed the state (build_info.h, WithThisBuild).
 void WriteCheckpoint(const std::string& path, const JobDef& job, const RunState& state, const std::string& builds);
