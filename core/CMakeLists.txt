@@ -14,3 +14,6 @@ add_library(stickslip_box2d_timers OBJECT box2d_timers.cpp)
 target_link_libraries(stickslip_box2d_timers PRIVATE box2d::box2d)
 set_property(TARGET stickslip_box2d_timers PROPERTY STICKSLIP_OWNS box2d)
 target_link_libraries(stickslip_core INTERFACE $<TARGET_OBJECTS:stickslip_box2d_timers>)
+# $<TARGET_OBJECTS> in a link interface adds no build order: without this, `make stickslip` in a
+# fresh build folder asks for the object before anything has compiled it.
+add_dependencies(stickslip_core stickslip_box2d_timers)
