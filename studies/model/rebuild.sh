@@ -9,7 +9,7 @@
 #    runs;
 # 3. the screens: each run-only candidate from the packings' kept states (screen.py): half a
 #    revolution at each point, then 2 revolutions at phi 0.648;
-# 4. the tables in results/: the steady state window by window (stickslip windows), the screen.
+# 4. the screens' tables in results/ (the windows tables name their own command).
 # STICKSLIP_BIN picks the binary (default build/stickslip).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -28,7 +28,26 @@ if ! $tables_only; then
     STICKSLIP_BIN=$bin "$here/screen.py" "$here/sweeps/$s.json" "$dir" --lanes 2 > "$dir/$s.csv"
   done
 fi
-for s in steady_state_phi0648 steady_state_mu_d005 steady_state_phi07724 scene_phi0648 author_conventions_phi0648; do
-  [[ -f $dir/$s.h5 ]] && "$bin" windows "$dir/$s.h5" --window 0.5 > "$here/results/${s}_windows.md"
+# The window-by-window tables (results/*_windows.md) are read from checkpoints and kept states
+# while their campaigns run, so each names the `stickslip windows` command that made it and is
+# redrawn by hand; an archive holds a run only once it is done.
+# The screens' ranking tables, each in the noise floors of its own point.
+declare -A point=([screen_phi0648_half]="phi 0.648, mu_d_pb 0.36, mu_s_pb 1"
+                  [screen_mu_d005_half]="phi 0.7724, mu_d_pb 0.05, mu_s_pb 1"
+                  [screen_phi07724_half]="phi 0.7724, mu_d_pb 0.36, mu_s_pb 1")
+declare -A cost=([screen_phi0648_half]="--cost $here/results/cost_phi0648.md")
+for s in "${!point[@]}"; do
+  [[ -s $dir/$s.csv ]] && cp "$dir/$s.csv" "$here/results/$s.csv"
+  [[ -s $here/results/$s.csv ]] || continue
+  command="studies/model/screen_table.py studies/model/results/$s.csv --point \"${point[$s]}\" ${cost[$s]:-}"
+  { /usr/bin/python3 -c 'import json, sys; print("# " + sys.argv[2] + "\n\n" + json.load(open(sys.argv[1]))["description"])' \
+      "$here/sweeps/$s.json" "$s"
+    echo
+    echo "Made by \`${command//$here/studies/model}\` (rebuild.sh --tables), from the CSV of \`stickslip windows\` over"
+    echo "the continuations and the reference (screen.py). \"d\" is the paired deviation from the model as built"
+    echo "over the same window, its 90% interval in noise floors (t with n - 1 degrees of freedom: 6.31 for 2 packings)."
+    echo
+    "$here/screen_table.py" "$here/results/$s.csv" --point "${point[$s]}" ${cost[$s]:-}
+  } > "$here/results/$s.md"
 done
 echo "rebuild: tables in $here/results"
