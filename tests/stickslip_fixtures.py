@@ -166,7 +166,7 @@ def write_campaign(h5, jobs, name="test"):
     columns = {k: [] for k in ("phi", "mu_d_pb", "mu_s_pb", "n_seeds", "n_done", "n_unstable",
                                "n_failed", "total_sticks", "few_stick_runs")}
     for k in SCALARS:
-        columns[k], columns[f"{k}_se"] = [], []
+        columns[k], columns[f"{k}_se"], columns[f"{k}_n"] = [], [], []
     pooled = {"velocity_pdf": [], "force_pdf": []}
     all_samples = {"velocity_pdf": [], "force_pdf": []}
     edges = {}
@@ -182,9 +182,11 @@ def write_campaign(h5, jobs, name="test"):
         columns["total_sticks"].append(sum(int(g["analysis"].attrs["n_sticks"]) for g in done))
         columns["few_stick_runs"].append(sum(int(g["analysis"].attrs["few_sticks"]) for g in done))
         for k in SCALARS:
-            m, se = mean_se([float(g["analysis"].attrs.get(k, math.nan)) for g in done])
+            values = [float(g["analysis"].attrs.get(k, math.nan)) for g in done]
+            m, se = mean_se(values)
             columns[k].append(m)
             columns[f"{k}_se"].append(se)
+            columns[f"{k}_n"].append(int(np.isfinite(values).sum()))
         for name in pooled:
             densities = [g["analysis"][name][()] for g in done if name in g["analysis"]]
             shares = [float(g["analysis"].attrs.get(name.replace("_pdf", "_outside_fraction"), 0.0))

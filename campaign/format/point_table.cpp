@@ -84,7 +84,15 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
       {"stick_rise_se", "1", {}},
       {"stick_rise_sticks", "1", {}},
       {"stick_rise_r2_median", "1", {}},
-      {"runs_without_stick_rises", "1", {}}};
+      {"runs_without_stick_rises", "1", {}},
+      // Then the runs behind each seed mean (AggregateValue::n): creep and waiting time leave out
+      // runs with too few sticks, so a statistic's count can be below n_done.
+      {"mean_force_n", "1", {}},
+      {"force_p10_n", "1", {}},
+      {"force_p90_n", "1", {}},
+      {"creep_velocity_n", "1", {}},
+      {"waiting_time_n", "1", {}},
+      {"stuck_fraction_n", "1", {}}};
   const AnalysisDef& def = sweep.analysis;
   PdfColumn velocity{NormalizedHistogram({}, def.velocity_bins, def.velocity_min, def.velocity_max).edges, {}, {}};
   PdfColumn force{NormalizedHistogram({}, def.force_bins, def.force_min, def.force_max).edges, {}, {}};
@@ -136,8 +144,14 @@ void WritePointTable(h5::Group& campaign, const SweepDef& sweep, const std::map<
                           a.stick_rise.se,
                           double(a.stick_rise.n),
                           a.stick_rise_r2_median,
-                          double(a.runs_without_stick_rises)};
-    static_assert(sizeof row / sizeof row[0] == 30, "one value per column");
+                          double(a.runs_without_stick_rises),
+                          double(a.mean_force.n),
+                          double(a.force_p10.n),
+                          double(a.force_p90.n),
+                          double(a.creep_velocity.n),
+                          double(a.waiting_time.n),
+                          double(a.stuck_fraction.n)};
+    static_assert(sizeof row / sizeof row[0] == 36, "one value per column");
     for (std::size_t c = 0; c < cols.size(); ++c) cols[c].values.push_back(row[c]);
     point_ids.push_back(point);
     point_texts.push_back(PointJsonText(job));
