@@ -9,9 +9,13 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "analysis/seed_aggregate.h"
+#include "campaign/format/run_file.h"
+#include "campaign/format/slim_copy.h"
 #include "campaign/format/stored_analysis.h"
 #include "campaign/spec/job_json.h"
 #include "campaign/spec/parameter_point.h"
@@ -367,6 +371,52 @@ TEST_F(ArchiveTest, RunsStoredBeforePointIdsGetThemInTheArchive) {
   const h5::Group run = file.Root().OpenGroup("runs/" + JobId(sweep_.jobs[0]));
   EXPECT_EQ(run.GetAttrString("point_id"), PointId(sweep_.jobs[0]));
   EXPECT_EQ(run.GetAttrString("reason_code"), "none");
+}
+
+// Every dataset of a file's /campaign/table, by name, as text or numbers (NaN = NaN).
+std::map<std::string, std::vector<std::string>> TableOf(const std::string& path) {
+  h5::File file = h5::File::OpenReadOnly(path);
+  const h5::Group table = file.Root().OpenGroup("campaign/table");
+  std::map<std::string, std::vector<std::string>> columns;
+  for (const std::string& name : table.Children()) {
+    if (name == "point_id" || name == "point_json") {
+      columns[name] = table.ReadStrings(name);
+      continue;
+    }
+    for (double v : table.ReadDoubles(name)) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.17g", v);
+      columns[name].push_back(text);
+    }
+  }
+  return columns;
+}
+
+// A slim copy copied its archive's table, so the copies committed before the table gained
+// columns (force_p10_se, the per-statistic counts) never got them: re-slimming a copy gave the
+// old table back. Its table is now built from its runs' stored analysis, as a campaign reusing
+// them builds it: equal to the archive's, and whole even when the archive's table is older.
+TEST_F(ArchiveTest, ASlimCopysTableIsBuiltFromItsRunsWithEveryCurrentColumn) {
+  for (int i : {0, 1, 2}) Store(sweep_.jobs[i]);
+  Archive archive(ArchivePath(), store_, sweep_);
+  archive.Synchronize(store_.StoredRuns());
+  const auto current = TableOf(ArchivePath());
+  ASSERT_TRUE(current.count("mean_force_n") && current.count("force_p10_se"));
+  {
+    // The archive's table as one written before those columns.
+    h5::File file = h5::File::OpenReadWrite(ArchivePath());
+    h5::Group table = file.Root().OpenGroup("campaign/table");
+    table.Remove("force_p10_se");
+    table.Remove("mean_force_n");
+  }
+  const std::string slim = (dir_ / "slim.h5").string(), again = (dir_ / "again.h5").string();
+  WriteSlimCopy(ArchivePath(), slim);
+  EXPECT_EQ(TableOf(slim), current);
+  WriteSlimCopy(slim, again);  // a copy of a copy, as the committed ones are refreshed
+  EXPECT_EQ(TableOf(again), current);
+  h5::File file = h5::File::OpenReadOnly(again);
+  EXPECT_EQ(file.Root().GetAttrString("slim_of"), "slim.h5");
+  EXPECT_TRUE(ContentDigestMatches(file.Root().OpenGroup("campaign")));
 }
 
 }  // namespace

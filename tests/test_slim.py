@@ -1,68 +1,116 @@
-"""stickslip slim: a campaign archive without its series, read by the claims as the archive is."""
+"""stickslip slim: a campaign archive without its series, read by the claims as the archive is.
+A copy's table is built again from its runs, so the archives here are ones the binary wrote (a
+campaign's, or a committed copy): h5py fixtures have job ids and a sweep the binary cannot
+expand."""
+
+import json
+import os
+import shutil
 
 import h5py
 import numpy as np
 import pytest
 
-from conftest import launcher, run, stickslip_binary
-from test_claims import CLAIMS, paper_like
+from conftest import ROOT, launcher, run, stickslip_binary
+from test_claims import CLAIMS
 
 pytestmark = pytest.mark.integration
+
+# 2 points x 2 seeds on the small cell, 400 steps each: about a second.
+TINY_SWEEP = {
+    "name": "slim_test", "seeds": 2,
+    "defaults": {"phi": 0.75, "mu_s_pb": 0.8, "steps": 400, "velocity_iterations": 10, "position_iterations": 5,
+                 "record_interval": 10,
+                 "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
+                          "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
+    "grids": [{"mu_d_pb": [0.2, 0.3]}],
+    "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5, "velocity_bins": 12, "force_bins": 9}}
 
 
 def slim(*args):
     return run([stickslip_binary(), "slim", *map(str, args)])
 
 
-def add_series(path):
-    with h5py.File(path, "a") as h5:
-        for run_group in h5["runs"].values():
-            run_group["series"].create_dataset("spring_force", data=np.arange(1000.0))
+def tiny_campaign(tmp_path):
+    """A campaign archive the binary wrote, with its series."""
+    sweep = tmp_path / "tiny.json"
+    sweep.write_text(json.dumps(TINY_SWEEP))
+    r = run([stickslip_binary(), "campaign", str(sweep), "-o", str(tmp_path / "fr.h5")])
+    assert r.returncode == 0, r.stderr
+    return str(tmp_path / "fr.h5")
 
 
-def test_slim_keeps_the_analysis_drops_the_series_and_gives_the_same_claims(tmp_path):
-    paths = paper_like(tmp_path)
-    add_series(paths[0])
-    copies = [str(tmp_path / f"slim{i}.h5") for i in range(2)]
-    for full, copy in zip(paths, copies):
-        r = slim(full, "-o", copy)
-        assert r.returncode == 0, r.stderr
-    with h5py.File(paths[0], "r") as full, h5py.File(copies[0], "r") as copy:
-        assert copy.attrs["slim_of"] == "fr.h5"
-        assert sorted(copy["runs"]) == sorted(full["runs"])
-        assert sorted(copy["campaign"]) == sorted(full["campaign"])
-        for job_id, run_group in full["runs"].items():
-            assert "series" in run_group and "series" not in copy["runs"][job_id]
-            assert dict(copy["runs"][job_id].attrs) == dict(run_group.attrs)
-            a, b = run_group["analysis"], copy["runs"][job_id]["analysis"]
-            assert dict(a.attrs) == dict(b.attrs)
+def table_of(path):
+    with h5py.File(path, "r") as h5:
+        return {k: v[()] for k, v in h5["campaign/table"].items()}, dict(h5["campaign/table"].attrs)
+
+
+def test_slim_keeps_the_analysis_drops_the_series_and_gives_the_same_table_and_claims(tmp_path):
+    full = tiny_campaign(tmp_path)
+    copy = str(tmp_path / "slim0.h5")
+    r = slim(full, "-o", copy)
+    assert r.returncode == 0, r.stderr
+    with h5py.File(full, "r") as f, h5py.File(copy, "r") as c:
+        assert c.attrs["slim_of"] == "fr.h5"
+        assert sorted(c["runs"]) == sorted(f["runs"])
+        assert sorted(c["campaign"]) == sorted(f["campaign"])
+        for job_id, run_group in f["runs"].items():
+            assert "series" in run_group and "series" not in c["runs"][job_id]
+            assert dict(c["runs"][job_id].attrs) == dict(run_group.attrs)
+            a, b = run_group["analysis"], c["runs"][job_id]["analysis"]
+            assert a.attrs.keys() == b.attrs.keys()
+            assert all(np.array_equal(a.attrs[k], b.attrs[k], equal_nan=True) for k in a.attrs)
             assert np.array_equal(a["force_pdf"][()], b["force_pdf"][()])
-    for name, sources in (("full", paths), ("slim", copies)):
-        r = run([CLAIMS, *sources, "-o", str(tmp_path / name)])
+    # The table built from the copy's stored analysis is the one the archive built from the series.
+    (columns, attrs), (slim_columns, slim_attrs) = table_of(full), table_of(copy)
+    assert sorted(slim_columns) == sorted(columns) and slim_attrs == attrs
+    for k, v in columns.items():
+        assert (np.array_equal(v, slim_columns[k], equal_nan=True) if v.dtype.kind == "f"
+                else list(v) == list(slim_columns[k])), k
+    assert list(columns["mean_force_n"]) == [2, 2]
+    for name, source in (("full", full), ("slim", copy)):
+        r = run([CLAIMS, source, "-o", str(tmp_path / name)])
         assert r.returncode == 0, r.stderr
     full_text = (tmp_path / "full" / "claims.md").read_text()
-    slim_text = (tmp_path / "slim" / "claims.md").read_text().replace("slim0.h5", "fr.h5").replace("slim1.h5", "fl.h5")
-    assert slim_text == full_text
+    assert (tmp_path / "slim" / "claims.md").read_text().replace("slim0.h5", "fr.h5") == full_text
+
+
+def test_a_copy_of_a_copy_whose_table_predates_columns_gets_them(tmp_path):
+    """The committed copies were made before the table stored the force percentiles' errors and
+    the per-statistic counts; slimming one again gives them, the rest of its table unchanged."""
+    full = tiny_campaign(tmp_path)
+    old, again = tmp_path / "old.h5", tmp_path / "again.h5"
+    assert slim(full, "-o", old).returncode == 0
+    with h5py.File(old, "a") as h5:
+        for name in ("force_p10_se", "force_p90_se", "mean_force_n", "creep_velocity_n"):
+            del h5["campaign/table"][name]
+    r = slim(old, "-o", again)
+    assert r.returncode == 0, r.stderr
+    (columns, _), (again_columns, _) = table_of(full), table_of(again)
+    assert sorted(again_columns) == sorted(columns)
+    with h5py.File(again, "r") as h5:
+        assert h5.attrs["slim_of"] == "old.h5"
 
 
 def test_a_failed_slim_leaves_the_copy_already_there(tmp_path):
-    paths = paper_like(tmp_path)
+    full = tiny_campaign(tmp_path)
     copy = tmp_path / "slim.h5"
-    assert slim(paths[0], "-o", str(copy)).returncode == 0
+    assert slim(full, "-o", str(copy)).returncode == 0
     before = copy.read_bytes()
     not_a_campaign = tmp_path / "notes.h5"
     not_a_campaign.write_text("a user's notes")
     r = slim(str(not_a_campaign), "-o", str(copy))
     assert r.returncode == 2 and "notes.h5" in r.stderr
-    assert slim(paths[0], "-o", paths[0]).returncode == 2
+    assert slim(full, "-o", full).returncode == 2
     assert copy.read_bytes() == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["fl.h5", "fr.h5", "notes.h5", "slim.h5"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fr.h5", "fr.h5.lock", "fr.h5.runs", "notes.h5",
+                                                          "slim.h5", "tiny.json"]
 
 
 def test_all_done_says_whether_every_planned_job_is_done(tmp_path):
-    paths = paper_like(tmp_path)
+    full = tiny_campaign(tmp_path)
     copy = tmp_path / "slim.h5"
-    assert slim(paths[0], "-o", str(copy)).returncode == 0
+    assert slim(full, "-o", str(copy)).returncode == 0
     assert slim("--all-done", str(copy)).returncode == 0
     # Given the job ids of a sweep grown since, one more than it planned: not done.
     with h5py.File(copy, "r") as h5:
@@ -84,10 +132,9 @@ def test_all_done_says_whether_every_planned_job_is_done(tmp_path):
 
 
 def test_the_validation_table_from_a_slim_copy_is_the_archives(tmp_path):
-    from test_validation import write_validation
+    """The committed validation copy read as the archive, and its copy made now."""
     archive, copy = tmp_path / "validation.h5", tmp_path / "slim" / "validation.h5"
-    write_validation(archive)
-    add_series(archive)
+    shutil.copy(os.path.join(ROOT, "studies", "validation", "archives", "validation.h5"), archive)
     copy.parent.mkdir()
     assert slim(str(archive), "-o", str(copy)).returncode == 0
     for source, out in ((archive, "full"), (copy, "from_slim")):

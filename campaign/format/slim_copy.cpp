@@ -1,5 +1,6 @@
 #include "campaign/format/slim_copy.h"
 
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -7,8 +8,12 @@
 #include "campaign/durable/atomic_file.h"
 #include "campaign/durable/storage_error.h"
 #include "campaign/format/format_version.h"
+#include "campaign/format/point_table.h"
+#include "campaign/format/stored_analysis.h"
 #include "campaign/h5/h5file.h"
 #include "campaign/spec/job_json.h"
+#include "campaign/spec/run_outcome.h"
+#include "campaign/spec/sweep.h"
 
 namespace ss {
 
@@ -61,6 +66,28 @@ void WriteSlimRuns(const h5::Group& source, h5::Group& root) {
   }
 }
 
+// The archive's campaign group but its table, which is built again from the copy's runs (their
+// stored analysis, StatisticsForTable) as a campaign reusing them builds its table: a copy made
+// of a copy gets the columns of the code that makes it, not those of the archive's first table.
+void WriteSlimCampaign(const h5::Group& source, const std::string& archive_path, h5::Group& root) {
+  const h5::Group from = source.OpenGroup("campaign");
+  if (!from.HasAttr("sweep_json")) throw std::runtime_error(archive_path + ": its /campaign has no sweep_json");
+  h5::Group campaign = root.CreateGroup("campaign");
+  campaign.CopyAttributesFrom(from);
+  for (const std::string& name : from.Children())
+    if (name != "table") campaign.CopyFrom(from, name);
+  const SweepDef sweep = ParseSweepText(from.GetAttrString("sweep_json"));
+  std::map<std::string, RunStatus> status;
+  std::map<std::string, RunStatistics> stats;
+  const h5::Group runs = root.OpenGroup("runs");
+  for (const std::string& id : runs.Children()) {
+    const h5::Group run = runs.OpenGroup(id);
+    status[id] = ParseRunStatus(run.GetAttrString("status")).value_or(RunStatus::kFailed);
+    stats[id] = StatisticsForTable(run, sweep.analysis);
+  }
+  WritePointTable(campaign, sweep, status, stats);
+}
+
 std::string BaseName(const std::string& path) {
   const auto slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
@@ -91,8 +118,9 @@ void WriteSlimCopy(const std::string& archive_path, const std::string& slim_path
     root.SetAttr(kSlimOf, BaseName(archive_path));
     root.SetAttr(kSlimDropped, "series, snapshots");
     for (const std::string& name : source.Children())
-      if (name != "runs") root.CopyFrom(source, name);
+      if (name != "runs" && name != "campaign") root.CopyFrom(source, name);
     WriteSlimRuns(source, root);
+    WriteSlimCampaign(source, archive_path, root);
     copy.Close();
     CommitFile(temporary, slim_path);
   });

@@ -1,7 +1,9 @@
 // A slim copy of a campaign archive: the archive without each run's series and snapshots, small
 // enough to commit beside a study's results (a paper-cell run of 2.5 revolutions takes about
-// 0.9 MB of an archive and 33 kB of its slim copy). Its planned jobs, per-point table, constants
-// and every run's attributes and analysis stay; a run analysed before the force's rise in its
+// 0.9 MB of an archive and 33 kB of its slim copy). Its planned jobs, constants and every run's
+// attributes and analysis stay; its per-point table is built again from the runs' stored
+// analysis, as a campaign reusing them builds it, so a copy of a copy has the table's current
+// columns (an archive's table may predate some). A run analysed before the force's rise in its
 // sticks (analysis/stick_rise.h) was stored in its analysis gets it in kStickRise, since that
 // needs the series. The readers take it as
 // they take the archive; `campaign` refuses to write to it (IsSlimCopy) and takes its done runs

@@ -29,4 +29,8 @@ RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def) {
   return stats;
 }
 
+RunStatistics StatisticsForTable(const h5::Group& run, const AnalysisDef& def) {
+  return run.Has("series") ? AnalyzeSeries(run, def) : ReadAnalysis(run);
+}
+
 }  // namespace ss

@@ -13,5 +13,10 @@ namespace ss {
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
 // Analyses a stored run's series and stores the result next to it, with a new content digest.
 RunStatistics AnalyzeStoredRun(h5::Group& run, const AnalysisDef& def);
+// The statistics a point table is built from (format/point_table.h): the run's series analysed
+// under def when it has them, else its stored analysis (a run from a slim copy). One rule for
+// an archive's table and a slim copy's, so a slim copy's table is what a campaign reusing its
+// runs would write.
+RunStatistics StatisticsForTable(const h5::Group& run, const AnalysisDef& def);
 
 }  // namespace ss

@@ -55,7 +55,7 @@ bool Archive::Matches(const std::vector<StoredRun>& stored) const {
 
 void Archive::RememberStatistics(const std::string& job_id, const h5::Group& run) {
   status_[job_id] = ParseRunStatus(run.GetAttrString("status")).value_or(RunStatus::kFailed);
-  stats_[job_id] = run.Has("series") ? AnalyzeSeries(run, sweep_.analysis) : ReadAnalysis(run);
+  stats_[job_id] = StatisticsForTable(run, sweep_.analysis);
 }
 
 std::string Archive::RunsHash() const { return PointTableRunsHash(status_); }

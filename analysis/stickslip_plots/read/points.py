@@ -28,8 +28,8 @@ JOBS = "campaign/jobs"
 TABLE = "campaign/table"
 POOLED_PDFS = ("velocity_pdf", "force_pdf")
 # What adds to a table what it was written without: a re-analysis rewrites it from the series.
-REWRITE_TABLE = ("`stickslip analyze FILE -o NEW` writes them for an archive with its series "
-                 "(a slim copy keeps the table it was made with)")
+REWRITE_TABLE = ("`stickslip analyze FILE -o NEW` writes them for an archive with its series, "
+                 "`stickslip slim COPY -o NEW` for a slim copy")
 
 
 @dataclass
