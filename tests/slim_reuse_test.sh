@@ -57,8 +57,28 @@ while read -r copy; do
   if ((done == planned)); then
     "$bin" slim --all-done "$copy" || fail "$copy holds every job done, --all-done says not"
   fi
+  "$bin" slim "$copy" -o "re$n.h5" > /dev/null || fail "stickslip slim of $copy"
 done < committed.txt
 echo "dry runs reuse every done run of the $n committed slim copies"
+
+# A copy's table is built from its runs (format/slim_copy.h): each committed copy's table is what
+# this build makes of its runs, every column, with the per-statistic counts. A change to how the
+# table is computed that would change a committed copy fails here until the copies are re-slimmed.
+"$python" - committed.txt <<'PY' || fail "a committed copy's table is not what its runs give"
+import sys, h5py, numpy as np
+for n, copy in enumerate(open(sys.argv[1]).read().split(), start=1):
+    with h5py.File(copy, "r") as old, h5py.File(f"re{n}.h5", "r") as new:
+        a, b = old["campaign/table"], new["campaign/table"]
+        assert sorted(a) == sorted(b), (copy, sorted(set(a) ^ set(b)))
+        assert "creep_velocity_n" in a and "force_p10_se" in a, copy
+        for k in a:
+            x, y = a[k][()], b[k][()]
+            same = (np.array_equal(x, y, equal_nan=True) if x.dtype.kind == "f" else
+                    x.shape == y.shape and all(p == q for p, q in zip(x.ravel(), y.ravel())))
+            assert same, (copy, k)
+        assert dict(a.attrs) == dict(b.attrs), copy
+print(f"re-slimmed, every committed copy's table is the one its runs give")
+PY
 
 # The smallest committed copy whose jobs are all done: a real campaign runs none of them.
 smallest=$(xargs ls -S < committed.txt | tail -1)

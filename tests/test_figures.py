@@ -8,12 +8,13 @@ often on a frictional base and rarely on a frictionless one. Enough to give ever
 import csv
 import math
 import os
+import shutil
 
 import h5py
 import numpy as np
 import pytest
 
-from conftest import launcher, run, stickslip_binary
+from conftest import ROOT, launcher, run, stickslip_binary
 from stickslip_fixtures import CONSTANTS, SMALL_CELL, job, new_file, png_ok, write_campaign, write_run
 
 FIGURES = launcher("figures")
@@ -244,15 +245,18 @@ def test_campaign_writes_each_points_numbers_and_what_stands_behind_them(files, 
     assert md.count("\n") == len(rows) + 2 and "revolutions analysed" in md
 
 
-def test_the_force_rise_is_the_tables_and_a_table_without_it_says_so(files, tmp_path):
+def test_the_force_rise_is_the_tables_and_a_table_without_it_says_so(tmp_path):
     """The rise in sticks is stored by C++ in the table: the points' table drawn from a slim copy
-    (no series) is the archive's, and from a table written before the rise the column is empty
+    (no series; a committed one, as slim builds its table from runs the binary wrote) and from its
+    copy made now are the same, and from a table written before the rise the column is empty
     and a note says how to add it."""
+    archive = str(tmp_path / "phi_frictional_reduced.h5")
+    shutil.copy(os.path.join(ROOT, "studies", "paper_reduced", "archives", "phi_frictional_reduced.h5"), archive)
     slim = str(tmp_path / "slim.h5")
-    proc = run([stickslip_binary(), "slim", files["campaign"], "-o", slim])
+    proc = run([stickslip_binary(), "slim", archive, "-o", slim])
     assert proc.returncode == 0, proc.stderr
     tables = {}
-    for name, source in (("full", files["campaign"]), ("slim", slim)):
+    for name, source in (("full", archive), ("slim", slim)):
         proc = run([FIGURES, source, "-o", str(tmp_path / name)])
         assert proc.returncode == 0, proc.stderr
         with open(tmp_path / name / "points.csv") as f:
