@@ -250,6 +250,33 @@ def test_the_frictionless_base_takes_its_own_spread_where_it_has_seeds(tmp_path)
 
 
 @pytest.mark.integration
+def test_the_spread_is_the_tables_and_each_statistic_counts_its_own_runs(tmp_path):
+    """The seed-to-seed spread comes from the point table's mean, se and the statistic's own
+    count (C++), not from the runs again in Python: se sqrt(n) is the seeds' standard deviation,
+    and creep, which a run without sticks leaves out, counts 3 of the 4 done runs. A table
+    written before the counts is refused, naming the archive, rather than read as no spread."""
+    frictional, _ = paper_like(tmp_path)
+    seeded = tmp_path / "fl_seeds.h5"
+    write_sweep(seeded, 0.0, [5, 6, 7, 8, 20, 16, 24, 20], [5e-4] * 4 + [4e-4, 6e-4, np.nan, 5e-4],
+                [np.nan] * 8, [0] * 8, [True] * 8, [2.0] * 8, phis=PHIS + [0.7724] * 3, seeds=[1] * 5 + [2, 3, 4])
+    sweeps = read_sweeps([frictional, str(seeded)])
+    # Creep residuals -0.2, 0.2, 0 over its own 3 runs: 2 degrees of freedom, not 3.
+    assert sweeps.frictionless_spread["creep_velocity"] == pytest.approx(0.2)
+    with h5py.File(seeded, "a") as h5:
+        table = h5["campaign/table"]
+        row = [i for i, n in enumerate(table["n_done"][()]) if n == 4][0]
+        se = table["mean_force_se"][()]
+        se[row] = 3.0
+        table["mean_force_se"][...] = se
+    spread = read_sweeps([frictional, str(seeded)]).frictionless_spread["mean_force"]
+    assert spread == pytest.approx(3.0 * np.sqrt(4) / 20)
+    with h5py.File(seeded, "a") as h5:
+        del h5["campaign/table/creep_velocity_n"]
+    r = run([CLAIMS, frictional, str(seeded), "-o", str(tmp_path / "out")])
+    assert r.returncode == 2 and "fl_seeds.h5" in r.stderr and "creep_velocity_n" in r.stderr, r.stderr
+
+
+@pytest.mark.integration
 def test_claims_takes_the_spread_from_json_and_refuses_a_bad_one(tmp_path):
     paths = paper_like(tmp_path)
     good = tmp_path / "spread.json"

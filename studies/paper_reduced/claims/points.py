@@ -26,10 +26,9 @@ before the frictionless phi sweep's results and its seeds 2-4 at phi 0.7724.)"""
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from stickslip_plots.figures.summaries import summary_of
-from stickslip_plots.read.points import REGIME_AXES, read_campaign
+from stickslip_plots.read.archive import ArchiveError
+from stickslip_plots.read.points import REGIME_AXES, REWRITE_TABLE, read_campaign
 
 SCALARS = ("mean_force", "force_p10", "force_p90", "stuck_fraction", "creep_velocity", "waiting_time")
 
@@ -118,37 +117,47 @@ def packing_spread(validation_path, phi=0.7724, mu_d=0.36, mu_s=1.0):
     pooled over the reference and the default: each run's value over its method's mean, the
     squared residuals summed over both methods, over n - 2 degrees of freedom. Empty below 3 runs."""
     _, points = read_campaign(validation_path)
-    groups = []
+    tables = []
     for point in points:
         job = point.job
         if physics_of(job) != (phi, mu_d, mu_s):
             continue
         if all(job.get(k) == v for k, v in SPREAD_COMMON.items()) and any(
                 all(job.get(k) == v for k, v in m.items()) for m in SPREAD_METHODS):
-            groups.append([r for r in point.done_runs if r.stats])
-    return relative_spread(groups)
+            tables.append(counted(validation_path, point))
+    return relative_spread(tables)
 
 
-def relative_spread(groups):
-    """{statistic: relative seed-to-seed standard deviation} of groups of runs of one physics
-    and method each: each run's value over its group's mean, the squared residuals pooled over
-    the groups, over n minus the number of groups. A statistic under 2 degrees of freedom is
-    left out. It reads the runs' stats, not the point table's mean and se: the table stores one
-    count per point (n_done), not each statistic's (creep and waiting time leave out runs with
-    too few sticks, so their n can be smaller), and tables written before issue 37, the
-    committed ones among them, have no force_p10_se or force_p90_se."""
+def relative_spread(tables):
+    """{statistic: relative seed-to-seed standard deviation} of points of one physics and method
+    each, from their point-table rows (C++, analysis/seed_aggregate.h): each run's value over its
+    point's mean, the squared residuals pooled over the points, over n minus the number of
+    points. A point's squared residuals are (n - 1) (sd / mean)^2, its runs' sample standard
+    deviation sd (ddof 1) being the table's se times sqrt(n), n the statistic's own count
+    (`<name>_n`: creep and waiting time leave out runs with too few sticks). A point adds
+    nothing where n < 2 or its mean is 0; a statistic under 2 degrees of freedom is left out."""
     spread = {}
     for name in SCALARS:
-        residuals, dof = [], 0
-        for runs in groups:
-            x = np.array([r.stats.get(name, math.nan) for r in runs], dtype=float)
-            x = x[np.isfinite(x)]
-            if x.size >= 2 and x.mean() != 0:
-                residuals.extend(x / x.mean() - 1.0)
-                dof += x.size - 1
+        squares, dof = 0.0, 0
+        for table in tables:
+            n, mean, se = table[f"{name}_n"], table[name], table[f"{name}_se"]
+            if n >= 2 and mean != 0:
+                squares += (n - 1) * (se * math.sqrt(n) / mean) ** 2
+                dof += int(n) - 1
         if dof >= 2:
-            spread[name] = float(math.sqrt(np.sum(np.square(residuals)) / dof))
+            spread[name] = math.sqrt(squares / dof)
     return spread
+
+
+def counted(path, point):
+    """The point's table row for relative_spread; ArchiveError when it lacks a statistic's mean,
+    se or count (a table written before C++ stored them)."""
+    missing = [f"{name}{suffix}" for name in SCALARS for suffix in ("", "_se", "_n")
+               if f"{name}{suffix}" not in point.table]
+    if missing:
+        raise ArchiveError(f"{path}: the point table has no {', '.join(missing)} for point {point.point_id} "
+                           f"(written before C++ stored them; {REWRITE_TABLE})")
+    return point.table
 
 
 def read_sweeps(paths, spread=None):
@@ -161,9 +170,9 @@ def read_sweeps(paths, spread=None):
             p = point_of(point, constants.revolution_time, {})
             if p is not None and (p.key not in kept or p.revolutions > kept[p.key][0].revolutions):
                 kept[p.key] = (p, point, constants.revolution_time, path)
-    seeded = [(p, point) for p, point, _, _ in kept.values() if p.mu_d == 0 and len(point.done_runs) >= 3]
-    sweeps.frictionless_spread = relative_spread([[r for r in point.done_runs if r.stats] for _, point in seeded])
-    sweeps.frictionless_seeds = sorted((p.phi, p.mu_s, len(point.done_runs)) for p, point in seeded)
+    seeded = [(p, point, path) for p, point, _, path in kept.values() if p.mu_d == 0 and len(point.done_runs) >= 3]
+    sweeps.frictionless_spread = relative_spread([counted(path, point) for _, point, path in seeded])
+    sweeps.frictionless_seeds = sorted((p.phi, p.mu_s, len(point.done_runs)) for p, point, _ in seeded)
     for key, (p, point, revolution_time, path) in kept.items():
         sweeps.points[key] = point_of(point, revolution_time, sweeps.spread_of(p.mu_d))
         if len(point.done_runs) > 1 and not {"force_p10_se", "force_p90_se"} <= set(point.table):
