@@ -28,17 +28,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// 2 points x 2 seeds on the small cell, 400 steps each.
-SweepDef TinySweep() {
-  return ParseSweepText(R"({
-    "name": "archive_test", "seeds": 2,
-    "defaults": {"phi": 0.75, "mu_s_pb": 0.8, "steps": 400, "velocity_iterations": 10, "position_iterations": 5,
-      "record_interval": 10,
-      "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
-               "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
-    "grids": [{"mu_d_pb": [0.2, 0.3]}],
-    "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5, "velocity_bins": 12, "force_bins": 9}})");
-}
+// 2 points x 2 seeds on the small cell, 400 steps each (the Python slim tests run it too).
+SweepDef TinySweep() { return ReadSweepFile(std::string(STICKSLIP_SOURCE_DIR) + "/tests/data/tiny_sweep.json"); }
 
 fs::path TestFolder() {
   return fs::temp_directory_path() / ("stickslip_archive_" + std::to_string(::getpid()) + "_" +

@@ -39,7 +39,8 @@ TEST(PointTable, EachStatisticCountsTheRunsBehindItsMeanNotTheDoneRuns) {
   // Three done runs: the second has no sticks (no creep, no waiting time), the third one stick
   // (a creep, no waiting time).
   const double forces[] = {10.0, 12.0, 17.0};
-  const RunStatistics runs[] = {StatisticsOf(10.0, 1e-4, 5.0), StatisticsOf(12.0, kNaN, kNaN), StatisticsOf(17.0, 3e-4, kNaN)};
+  const RunStatistics runs[] = {StatisticsOf(10.0, 1e-4, 5.0), StatisticsOf(12.0, kNaN, kNaN),
+                                StatisticsOf(17.0, 3e-4, kNaN)};
   std::map<std::string, RunStatus> status;
   std::map<std::string, RunStatistics> stats;
   for (int i = 0; i < 3; ++i) {

@@ -3,7 +3,6 @@ A copy's table is built again from its runs, so the archives here are ones the b
 campaign's, or a committed copy): h5py fixtures have job ids and a sweep the binary cannot
 expand."""
 
-import json
 import os
 import shutil
 
@@ -16,15 +15,9 @@ from test_claims import CLAIMS
 
 pytestmark = pytest.mark.integration
 
-# 2 points x 2 seeds on the small cell, 400 steps each: about a second.
-TINY_SWEEP = {
-    "name": "slim_test", "seeds": 2,
-    "defaults": {"phi": 0.75, "mu_s_pb": 0.8, "steps": 400, "velocity_iterations": 10, "position_iterations": 5,
-                 "record_interval": 10,
-                 "cell": {"inner": {"radius": 4.0, "count": 32, "side": 0.682},
-                          "outer": {"radius": 10.0, "count": 80, "side": 0.683}, "intruder_orbit_radius": 7.0}},
-    "grids": [{"mu_d_pb": [0.2, 0.3]}],
-    "analysis": {"skip_revolutions": 0, "min_stick_duration": 0.5, "velocity_bins": 12, "force_bins": 9}}
+# 2 points x 2 seeds on the small cell, 400 steps each: about a second (the C++ archive tests'
+# sweep too).
+TINY_SWEEP = os.path.join(ROOT, "tests", "data", "tiny_sweep.json")
 
 
 def slim(*args):
@@ -33,9 +26,7 @@ def slim(*args):
 
 def tiny_campaign(tmp_path):
     """A campaign archive the binary wrote, with its series."""
-    sweep = tmp_path / "tiny.json"
-    sweep.write_text(json.dumps(TINY_SWEEP))
-    r = run([stickslip_binary(), "campaign", str(sweep), "-o", str(tmp_path / "fr.h5")])
+    r = run([stickslip_binary(), "campaign", TINY_SWEEP, "-o", str(tmp_path / "fr.h5")])
     assert r.returncode == 0, r.stderr
     return str(tmp_path / "fr.h5")
 
@@ -103,8 +94,7 @@ def test_a_failed_slim_leaves_the_copy_already_there(tmp_path):
     assert r.returncode == 2 and "notes.h5" in r.stderr
     assert slim(full, "-o", full).returncode == 2
     assert copy.read_bytes() == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["fr.h5", "fr.h5.lock", "fr.h5.runs", "notes.h5",
-                                                          "slim.h5", "tiny.json"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fr.h5", "fr.h5.lock", "fr.h5.runs", "notes.h5", "slim.h5"]
 
 
 def test_all_done_says_whether_every_planned_job_is_done(tmp_path):
