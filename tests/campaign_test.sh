@@ -890,7 +890,8 @@ test_checkpointed_jobs_run_first() {
 test_local_launcher_leaves_ranks_unbound() {
   tiny_sweep long.json "0.5" "1" 400000 "0.2"
   sed -i 's/"snapshot_interval": 5000,/"snapshot_interval": 5000, "save_interval": 2000,/' long.json
-  STICKSLIP_BIN=$bin setsid "$here/../cluster/run-campaign" long.json a.h5 1 > run.log 2>&1 &
+  # Under nice: the launcher's own session (setsid) must not escape it through its autogroup.
+  STICKSLIP_BIN=$bin setsid nice -n 7 "$here/../cluster/run-campaign" long.json a.h5 1 > run.log 2>&1 &
   pid=$!
   echo $pid >> "$sessions_file"
   # Read once the rank has started its job, past MPI_Init: on a loaded machine mpirun took
@@ -901,6 +902,10 @@ test_local_launcher_leaves_ranks_unbound() {
   grep Cpus_allowed_list /proc/$rank/status
   [[ $(grep Cpus_allowed_list /proc/$rank/status) == "$(grep Cpus_allowed_list /proc/self/status)" ]] \
     || fail "the rank is bound to fewer cores than it may use"
+  if [[ -r /proc/$rank/autogroup ]]; then
+    cat /proc/$rank/autogroup
+    [[ $(cat /proc/$rank/autogroup) == *" nice 7" ]] || fail "the rank's autogroup is not at the caller's nice 7: $(cat /proc/$rank/autogroup)"
+  fi
   kill -TERM $pid
   wait $pid || true
 }
