@@ -385,6 +385,25 @@ TEST_F(H5FileTest, CloseClosesGroupsStillOpen) {
   EXPECT_THROW(runs.Children(), std::runtime_error);
 }
 
+// IsReadableHdf5 remembers a file it found unreadable, as that version of the file: asked again
+// it answers the same (a campaign asks three times about its archive before rebuilding it, and
+// a file HDF5 spins on costs the whole time limit each time), and once the file is written it
+// checks the new bytes.
+TEST_F(H5FileTest, AnUnreadableFileIsCheckedAgainOnceItIsWritten) {
+  const std::string path = PathFor("rewritten.h5");
+  std::ofstream(path) << "not an HDF5 file";
+  EXPECT_FALSE(IsReadableHdf5(path));
+  EXPECT_FALSE(IsReadableHdf5(path));  // the same version: the same answer
+  { File::Create(path).Root().WriteDataset("x", std::vector<double>{1, 2}, "d"); }
+  EXPECT_TRUE(IsReadableHdf5(path));
+  std::ofstream(path) << "not an HDF5 file";  // damaged again, in place
+  EXPECT_FALSE(IsReadableHdf5(path));
+  fs::remove(path);
+  EXPECT_FALSE(IsReadableHdf5(path));
+  { File::Create(path).Root().WriteDataset("x", std::vector<double>{1, 2}, "d"); }
+  EXPECT_TRUE(IsReadableHdf5(path));  // a new file where the damaged one was
+}
+
 TEST_F(H5FileTest, IsReadableHdf5RejectsMissingEmptyGarbageAndTruncatedFiles) {
   EXPECT_FALSE(IsReadableHdf5(PathFor("missing.h5")));
 

@@ -1,10 +1,14 @@
 // IsReadableHdf5: the whole-file check, which reads every group, attribute and dataset back, in
 // the checker process (h5_check_process.cpp), then calls `then` in this one.
 #include <hdf5.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include "campaign/h5/h5_check_process.h"
@@ -171,8 +175,53 @@ bool ReadsWholeFile(const std::string& path) noexcept {
 
 }  // namespace detail
 
+namespace {
+
+// A file as it is on disk: which file, its size and when it was last written.
+using FileVersion = std::tuple<dev_t, ino_t, off_t, time_t, long>;
+
+bool VersionOf(const std::string& path, FileVersion* version) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) return false;
+  *version = {st.st_dev, st.st_ino, st.st_size, st.st_mtim.tv_sec, st.st_mtim.tv_nsec};
+  return true;
+}
+
+// The versions of files the checker found unreadable. Asked again about the same bytes, the
+// answer is the same, without the checker: a file on which HDF5 spins takes the whole time
+// limit each time, and a campaign asks about its archive three times before it rebuilds it
+// (slim copy? campaign archive? in step with the runs?). Any write makes a new version.
+std::mutex unreadable_mutex;
+std::map<std::string, FileVersion> unreadable;
+
+bool KnownUnreadable(const std::string& path, const FileVersion& version) noexcept {
+  try {
+    std::lock_guard<std::mutex> lock(unreadable_mutex);
+    const auto found = unreadable.find(path);
+    return found != unreadable.end() && found->second == version;
+  } catch (...) {
+    return false;  // no memo: the checker answers
+  }
+}
+
+void RememberUnreadable(const std::string& path, const FileVersion& version) noexcept {
+  try {
+    std::lock_guard<std::mutex> lock(unreadable_mutex);
+    unreadable[path] = version;
+  } catch (...) {
+  }
+}
+
+}  // namespace
+
 bool IsReadableHdf5(const std::string& path, const std::function<void(const Group& root)>& then) noexcept {
+  FileVersion version;
+  const bool known = VersionOf(path, &version);
+  if (known && KnownUnreadable(path, version)) return false;
   if (!CheckerReadsWholeFile(path, CheckSecondsFor(path))) {
+    // Only a file that did not change while it was checked: the verdict is that version's.
+    FileVersion after;
+    if (known && VersionOf(path, &after) && after == version) RememberUnreadable(path, version);
     return false;
   }
   if (!then) {
