@@ -86,6 +86,9 @@ set_tests_properties(full_disk PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS
 # checkpoints: no crash, a message or a promised recovery. Seeded (printed), at most 75 s of cases.
 add_test(NAME mutation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/mutation_test.py $<TARGET_FILE:stickslip>)
 set_tests_properties(mutation PROPERTIES TIMEOUT 300 LABELS integration)
+# The whole-file checker child of a killed process does not spin on as an orphan.
+add_test(NAME checker_orphan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/checker_orphan_test.sh $<TARGET_FILE:stickslip>)
+set_tests_properties(checker_orphan PROPERTIES TIMEOUT 120 LABELS integration)
 # A rank SIGKILLed mid-job: Open MPI ends the job naming it; the resume equals the reference.
 add_test(NAME lost_rank COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lost_rank_test.sh $<TARGET_FILE:stickslip>)
 set_tests_properties(lost_rank PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE PROCESSORS 3 LABELS "integration;mpi")

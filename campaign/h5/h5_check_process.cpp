@@ -7,10 +7,11 @@
 // are left half-updated), so the reading is done by a child, which may die: its death is the
 // answer "damaged", and a new child takes the next file.
 //
-// The child is this same executable (/proc/self/exe), started with STICKSLIP_HDF5_CHECKER set,
-// with a socket as its stdin and stdout. It never reaches main: the static initializer below
-// sees the variable and serves checks until its parent closes the socket (or dies), a path a
-// line in, "1" or "0" a line out. It is exec'd (posix_spawn), not forked, so it shares nothing
+// The child is this same executable (/proc/self/exe), started with STICKSLIP_HDF5_CHECKER set
+// to its parent's pid, with a socket as its stdin and stdout. It never reaches main: the static
+// initializer below sees the variable and serves checks until its parent closes the socket or
+// dies (checked every second, also in the middle of a file), a path a line in, "1" or "0" a line
+// out. It is exec'd (posix_spawn), not forked, so it shares nothing
 // with an MPI process, whose memory a fork would copy, and it keeps none of the parent's files
 // open (an inherited descriptor would keep the parent's HDF5 file locks held). One child serves
 // a process for its whole life.
@@ -26,6 +27,7 @@
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -50,10 +52,28 @@ namespace {
 
 constexpr const char* kCheckerVariable = "STICKSLIP_HDF5_CHECKER";
 
+// The process that started this child (the checker variable's value).
+pid_t g_parent = 0;
+
+// Every second, in the child: a parent killed while the child reads a file HDF5 spins on would
+// leave the child spinning for ever, as an orphan, since it reads no input until the file is
+// done. getppid and _exit are async-signal-safe.
+void LeaveIfOrphaned(int) {
+  if (::getppid() != g_parent) ::_exit(0);
+}
+
 // The child's life: answer checks until the parent goes.
-[[noreturn]] void ServeChecks() {
+[[noreturn]] void ServeChecks(pid_t parent) {
   const rlimit noCore{0, 0};
   ::setrlimit(RLIMIT_CORE, &noCore);  // a crash here is an answer, not a core dump
+  g_parent = parent;
+  struct sigaction watch {};
+  watch.sa_handler = LeaveIfOrphaned;
+  watch.sa_flags = SA_RESTART;  // HDF5's reads go on after the tick
+  ::sigaction(SIGALRM, &watch, nullptr);
+  const itimerval everySecond{{1, 0}, {1, 0}};
+  ::setitimer(ITIMER_REAL, &everySecond, nullptr);
+  LeaveIfOrphaned(0);  // the parent may be gone already
   std::string path;
   char c;
   while (::read(STDIN_FILENO, &c, 1) == 1) {
@@ -72,8 +92,8 @@ constexpr const char* kCheckerVariable = "STICKSLIP_HDF5_CHECKER";
 
 // Before main, in every executable that links this file: a checker child never gets further.
 [[maybe_unused]] const bool g_isChecker = [] {
-  if (std::getenv(kCheckerVariable) != nullptr) {
-    ServeChecks();
+  if (const char* parent = std::getenv(kCheckerVariable)) {
+    ServeChecks(pid_t(std::atol(parent)));
   }
   return false;
 }();
@@ -131,7 +151,7 @@ class Checker {
     if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, ends) != 0) {
       return false;
     }
-    std::vector<std::string> variables{std::string(kCheckerVariable) + "=1"};
+    std::vector<std::string> variables{std::string(kCheckerVariable) + "=" + std::to_string(::getpid())};
     for (char** v = environ; *v != nullptr; ++v) {
       variables.emplace_back(*v);
     }
