@@ -903,8 +903,10 @@ test_local_launcher_leaves_ranks_unbound() {
   [[ $(grep Cpus_allowed_list /proc/$rank/status) == "$(grep Cpus_allowed_list /proc/self/status)" ]] \
     || fail "the rank is bound to fewer cores than it may use"
   if [[ -r /proc/$rank/autogroup ]]; then
+    local wanted=$(($(nice) + 7 > 19 ? 19 : $(nice) + 7))  # the suite may itself run under nice
     cat /proc/$rank/autogroup
-    [[ $(cat /proc/$rank/autogroup) == *" nice 7" ]] || fail "the rank's autogroup is not at the caller's nice 7: $(cat /proc/$rank/autogroup)"
+    [[ $(cat /proc/$rank/autogroup) == *" nice $wanted" ]] \
+      || fail "the rank's autogroup is not at the caller's nice $wanted: $(cat /proc/$rank/autogroup)"
   fi
   kill -TERM $pid
   wait $pid || true
