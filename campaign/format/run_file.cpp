@@ -265,6 +265,13 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& st, const AnalysisDef& d
   WriteEvents(a, st);
 }
 
+std::vector<Stick> ReadSticks(const h5::Group& analysis) {
+  const std::vector<double> bounds = analysis.ReadDoubles("sticks");
+  std::vector<Stick> sticks;
+  for (std::size_t i = 0; i + 1 < bounds.size(); i += 2) sticks.push_back({0, 0, bounds[i], bounds[i + 1]});
+  return sticks;
+}
+
 RunStatistics ReadAnalysis(const h5::Group& run) {
   const h5::Group a = run.OpenGroup("analysis");
   RunStatistics st;
@@ -273,8 +280,7 @@ RunStatistics ReadAnalysis(const h5::Group& run) {
   st.force_se_converged = a.GetAttrInt("force_se_converged") != 0;
   st.few_sticks = a.GetAttrInt("few_sticks") != 0;
   st.analysed_samples = static_cast<std::size_t>(a.GetAttrInt("analysed_samples"));
-  const std::vector<double> sticks = a.ReadDoubles("sticks");
-  for (std::size_t i = 0; i + 1 < sticks.size(); i += 2) st.sticks.push_back({0, 0, sticks[i], sticks[i + 1]});
+  st.sticks = ReadSticks(a);
   st.velocity_pdf = {a.ReadDoubles("velocity_pdf_edges"), a.ReadDoubles("velocity_pdf"),
                      a.GetAttrDouble("velocity_outside_fraction")};
   st.force_pdf = {a.ReadDoubles("force_pdf_edges"), a.ReadDoubles("force_pdf"),

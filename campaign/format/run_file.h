@@ -42,6 +42,8 @@ void WriteAnalysis(h5::Group& run, const RunStatistics& stats, const AnalysisDef
 // The statistics the run's analysis/ group holds, as WriteAnalysis wrote them; its sticks by time
 // only (their sample indices are not stored). For a run without its series.
 RunStatistics ReadAnalysis(const h5::Group& run);
+// The sticks an analysis/ group holds, by time only (their sample indices are not stored).
+std::vector<Stick> ReadSticks(const h5::Group& analysis);
 
 // The attribute of a run that came from a slim copy (stickslip slim, format/slim_copy.h) without its series and
 // snapshots: it names the copy. Such a run is done, with its analysis, but cannot be analysed

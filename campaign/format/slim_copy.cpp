@@ -9,6 +9,7 @@
 #include "campaign/durable/storage_error.h"
 #include "campaign/format/format_version.h"
 #include "campaign/format/point_table.h"
+#include "campaign/format/run_file.h"
 #include "campaign/format/stored_analysis.h"
 #include "campaign/h5/h5file.h"
 #include "campaign/spec/job_json.h"
@@ -26,18 +27,12 @@ const std::set<std::string> kDropped = {"series", "snapshots"};
 constexpr double kWaitForTheMasterSeconds = 30.0;
 
 // The run's stick rises as kStickRise rows, or false when it has no series to measure them from.
-bool WriteStickRises(const h5::Group& run, const h5::Group& constants, h5::Group& target) {
+// Only the sticks' times select the samples a rise is measured over.
+bool WriteStickRises(const h5::Group& run, h5::Group& target) {
   if (!run.Has("series/time") || !run.Has("series/spring_force") || !run.Has("analysis/sticks")) return false;
-  const double orbit_radius = JobFromJsonText(run.GetAttrString("job_json")).cell.intruder_orbit_radius;
-  const double stuck_rate =
-      constants.ReadDoubles("spring_constant").at(0) * constants.ReadDoubles("drive_omega").at(0) / orbit_radius;
-  // Only the sticks' times select the samples a rise is measured over.
-  const std::vector<double> bounds = run.ReadDoubles("analysis/sticks");
-  std::vector<Stick> sticks(bounds.size() / 2);
-  for (std::size_t i = 0; i < sticks.size(); ++i)
-    sticks[i].t_begin = bounds[2 * i], sticks[i].t_end = bounds[2 * i + 1];
   const std::vector<StickRise> rises =
-      StickRises(run.ReadDoubles("series/time"), run.ReadDoubles("series/spring_force"), sticks, stuck_rate);
+      StickRises(run.ReadDoubles("series/time"), run.ReadDoubles("series/spring_force"),
+                 ReadSticks(run.OpenGroup("analysis")), StuckForceRate(JobFromJsonText(run.GetAttrString("job_json"))));
   std::vector<double> rows;
   for (const StickRise& rise : rises) {
     rows.push_back(rise.ratio);
@@ -61,8 +56,7 @@ void WriteSlimRuns(const h5::Group& source, h5::Group& root) {
     // A run analysed since the rises are stored has them in its analysis (copied above); one
     // reused from a slim copy has them as kStickRise (copied above), or neither them nor series
     // (from a copy older than the rises). Only a run analysed before gets them from its series.
-    if (!run.Has(kStickRise) && !run.Has("analysis/stick_rise_ratio"))
-      WriteStickRises(run, source.OpenGroup("constants"), target);
+    if (!run.Has(kStickRise) && !run.Has("analysis/stick_rise_ratio")) WriteStickRises(run, target);
   }
 }
 
@@ -133,7 +127,7 @@ bool HoldsEveryJobDone(const std::string& path, const std::vector<std::string>& 
   const std::vector<std::string> planned = job_ids.empty() ? root.ReadStrings("campaign/jobs/job_id") : job_ids;
   for (const std::string& id : planned) {
     const std::string run = "runs/" + id;
-    if (!root.Has(run) || root.OpenGroup(run).GetAttrString("status") != "done") return false;
+    if (!root.Has(run) || ParseRunStatus(root.OpenGroup(run).GetAttrString("status")) != RunStatus::kDone) return false;
   }
   return true;
 }

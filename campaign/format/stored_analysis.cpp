@@ -8,6 +8,8 @@
 
 namespace ss {
 
+double StuckForceRate(const JobDef& job) { return kSpringConstant * kDriveOmega / job.cell.intruder_orbit_radius; }
+
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
   h5::Group series = run.OpenGroup("series");
   const std::vector<double> time = series.ReadDoubles("time"), force = series.ReadDoubles("spring_force"),
@@ -15,8 +17,7 @@ RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def) {
   RunStatistics st = AnalyzeRun(time, series.ReadDoubles("theta_drive"), theta, omega, force, def);
   // The run's own cell and save points: what its job says, as it was run.
   const JobDef job = JobFromJsonText(run.GetAttrString("job_json"));
-  const double stuck_rate = kSpringConstant * kDriveOmega / job.cell.intruder_orbit_radius;  // m g per time unit
-  st.stick_rises = StickRises(time, force, st.sticks, stuck_rate);
+  st.stick_rises = StickRises(time, force, st.sticks, StuckForceRate(job));
   st.slip_ringdowns = SlipRingdowns(time, series.ReadDoubles("kinetic_energy"), omega, kDriveOmega, st.sticks);
   st.releases = ReleasesFromSavePoints(series.ReadInt64s("step"), time, theta, force, job.method.save_interval);
   return st;

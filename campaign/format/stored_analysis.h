@@ -6,9 +6,13 @@
 #include "analysis/analysis_settings.h"
 #include "analysis/run_statistics.h"
 #include "campaign/h5/h5file.h"
+#include "core/job.h"
 
 namespace ss {
 
+// The spring's pull on a stuck intruder, m g per time unit: the rate a stick's force rise is
+// measured against (analysis/stick_rise.h).
+double StuckForceRate(const JobDef& job);
 // Analyses a stored run's series without writing anything.
 RunStatistics AnalyzeSeries(const h5::Group& run, const AnalysisDef& def);
 // Analyses a stored run's series and stores the result next to it, with a new content digest.
