@@ -119,15 +119,23 @@ class LayoutCheck {
     }
   }
 
-  void Visit(const h5::Group& group, const std::string& path, json job) {
+  // The description of the group or dataset at `path`, which is then seen; nullptr when none.
+  const json* Described(const std::string& path) {
     seen_.insert(path);
     const std::string pattern = Pattern(path);
     if (!nodes_.contains(pattern)) {
       problems_.push_back(path + ": not described");
-      return;
+      return nullptr;
     }
     const json& node = nodes_[pattern];
     if (!In(node, kind_)) problems_.push_back(path + ": described, but not in a " + kind_);
+    return &node;
+  }
+
+  void Visit(const h5::Group& group, const std::string& path, json job) {
+    const json* described = Described(path);
+    if (described == nullptr) return;
+    const json& node = *described;
     if (group.HasAttr("job_json")) job = json::parse(group.GetAttrString("job_json"));
     CheckAttributes(group, "", path, node, job);
     for (const std::string& child : group.Children()) {
@@ -136,14 +144,9 @@ class LayoutCheck {
         Visit(group.OpenGroup(child), child_path, job);
         continue;
       }
-      seen_.insert(child_path);
-      const std::string child_pattern = Pattern(child_path);
-      if (!nodes_.contains(child_pattern)) {
-        problems_.push_back(child_path + ": not described");
-        continue;
-      }
-      const json& spec = nodes_[child_pattern];
-      if (!In(spec, kind_)) problems_.push_back(child_path + ": described, but not in a " + kind_);
+      const json* child_described = Described(child_path);
+      if (child_described == nullptr) continue;
+      const json& spec = *child_described;
       if (group.DatasetType(child) != spec.at("type"))
         problems_.push_back(child_path + ": " + group.DatasetType(child) + ", described " + spec.at("type").dump());
       const std::vector<std::uint64_t> dims = group.DatasetDims(child);
