@@ -7,7 +7,7 @@
 // 1/R over the intruder's path s (rho = 1.125 d between the centres; 1/R: the heading turns on
 // the orbit, R = 15.8 d), until alpha = +-pi/2 ends the contact. So the grain is carried
 //   s(alpha0) = rho * integral from alpha0 to +-pi/2 of d(alpha) / (sin alpha + rho / R),
-// whatever the contact friction or the intruder's spin. The model study measured carried grains
+// whatever the contact's friction or the intruder's spin. The model study measured carried grains
 // (studies/model/REPORT.md, "What holds the intruder in the open channel").
 #include <box2d/box2d.h>
 #include <gtest/gtest.h>
@@ -38,11 +38,12 @@ double KinematicCarry(double alpha0) {
 
 // The intruder starts at rest at (R, 0) heading +y; the grain touches its front at bearing
 // alpha0 (positive: the outer side). Returns the intruder's path at the last step they touch.
-double SimulatedCarry(double alpha0, IntruderSpin spin) {
+double SimulatedCarry(double alpha0, IntruderSpin spin, FrictionMixing mixing) {
   JobDef job;
   job.mu_d_pb = 0.36;
   job.mu_s_pb = 1.0;
   job.method.intruder_spin = spin;
+  job.method.friction_mixing = mixing;
   const double gap = 1e-3;  // no overlap at the start
   const std::vector<GrainPlacement> grain = {
       {kOrbit + (kRho + gap) * std::sin(alpha0), (kRho + gap) * std::cos(alpha0), 0.5 * kSmallDiameter}};
@@ -63,9 +64,13 @@ double SimulatedCarry(double alpha0, IntruderSpin spin) {
 TEST(CarriedGrain, LeavesTheIntrudersFrontWhereRigidKinematicsSays) {
   for (double alpha0 : {0.1, 0.3, -0.3}) {
     const double expected = KinematicCarry(alpha0);
-    for (IntruderSpin spin : {IntruderSpin::kFixed, IntruderSpin::kFree}) {
-      EXPECT_NEAR(SimulatedCarry(alpha0, spin) / expected, 1.0, 0.05)
-          << "alpha0 " << alpha0 << ", " << ToString(spin) << ", kinematic carry " << expected << " d";
+    // The grain-intruder friction 0.41 (Table II), or 0.70 (Box2D mixing the rows' values).
+    for (FrictionMixing mixing : {FrictionMixing::kPairs, FrictionMixing::kFixtures}) {
+      for (IntruderSpin spin : {IntruderSpin::kFixed, IntruderSpin::kFree}) {
+        EXPECT_NEAR(SimulatedCarry(alpha0, spin, mixing) / expected, 1.0, 0.05)
+            << "alpha0 " << alpha0 << ", " << ToString(spin) << ", " << ToString(mixing) << ", kinematic carry "
+            << expected << " d";
+      }
     }
   }
 }
