@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+"""Claim 8's creep ratio per candidate, from two screens' windows (screen.py's CSVs, every value
+computed by `stickslip windows`): the creep at the loose point over the creep at the dense one,
+each the mean over its packings. The paper has the creep independent of phi: a ratio of 1.
+
+    studies/model/creep_ratio.py LOOSE.csv DENSE.csv
+
+The packings differ between the points, so nothing is paired across them: the bracket is the
+smallest and largest ratio of one packing's creep at each point (every pairing of them), a
+spread, not an interval. Only candidates in both screens are listed.
+"""
+import argparse
+import itertools
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from screen_table import REFERENCE, screen_windows  # noqa: E402
+
+
+def creeps(path):
+    by, begin, end = screen_windows(path)
+    return {c: {s: float(r["creep_velocity"]) for s, r in runs.items()} for c, runs in by.items()}, \
+        {c: {s: int(r["sticks"]) for s, r in runs.items()} for c, runs in by.items()}, (begin, end)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("loose_csv")
+    p.add_argument("dense_csv")
+    args = p.parse_args()
+    loose, loose_sticks, loose_window = creeps(args.loose_csv)
+    dense, dense_sticks, dense_window = creeps(args.dense_csv)
+    print(f"Windows: revolutions {loose_window[0]:.3f}-{loose_window[1]:.3f} ({os.path.basename(args.loose_csv)}) "
+          f"and {dense_window[0]:.3f}-{dense_window[1]:.3f} ({os.path.basename(args.dense_csv)}); creep in "
+          "rad per time unit.\n")
+    head = ["candidate", "creep, loose, by seed", "creep, dense, by seed", "sticks, loose / dense",
+            "ratio of the means [spread]", "ratio over the model as built's"]
+    print("| " + " | ".join(head) + " |")
+    print("|" + "---|" * len(head))
+
+    def ratio(c):
+        return (sum(loose[c].values()) / len(loose[c])) / (sum(dense[c].values()) / len(dense[c]))
+
+    for c in [REFERENCE] + sorted(c for c in loose if c in dense and c != REFERENCE):
+        pairs = [a / b for a, b in itertools.product(loose[c].values(), dense[c].values())]
+        cells = [c.replace("_", " "),
+                 " / ".join(f"{v:.2e}" for _, v in sorted(loose[c].items())),
+                 " / ".join(f"{v:.2e}" for _, v in sorted(dense[c].items())),
+                 f"{sum(loose_sticks[c].values())} / {sum(dense_sticks[c].values())}",
+                 f"{ratio(c):.2f} [{min(pairs):.2f}, {max(pairs):.2f}]",
+                 "-" if c == REFERENCE else f"{ratio(c) / ratio(REFERENCE):.2f}"]
+        print("| " + " | ".join(cells) + " |")
+
+
+if __name__ == "__main__":
+    main()
