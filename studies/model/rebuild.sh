@@ -50,4 +50,14 @@ for s in "${!point[@]}"; do
     "$here/screen_table.py" "$here/results/$s.csv" --point "${point[$s]}" ${cost[$s]:-}
   } > "$here/results/$s.md"
 done
+# Claim 8's creep ratio per candidate, once both screens have their tables.
+if [[ -s $here/results/screen_phi0648_half.csv && -s $here/results/screen_phi07724_half.csv ]]; then
+  { echo "# Claim 8's creep ratio per candidate"
+    echo
+    echo "Made by \`studies/model/creep_ratio.py studies/model/results/screen_phi0648_half.csv studies/model/results/screen_phi07724_half.csv\`"
+    echo "(rebuild.sh --tables). The paper has the frictional creep independent of phi: a ratio of 1."
+    echo
+    "$here/creep_ratio.py" "$here/results/screen_phi0648_half.csv" "$here/results/screen_phi07724_half.csv"
+  } > "$here/results/creep_ratio.md"
+fi
 echo "rebuild: tables in $here/results"
