@@ -7,7 +7,8 @@ each the mean over its packings. The paper has the creep independent of phi: a r
 
 The packings differ between the points, so nothing is paired across them: the bracket is the
 smallest and largest ratio of one packing's creep at each point (every pairing of them), a
-spread, not an interval. Only candidates in both screens are listed.
+spread, not an interval; none where a packing's creep is not positive. Only candidates in both
+screens are listed.
 """
 import argparse
 import itertools
@@ -44,11 +45,13 @@ def main():
 
     for c in [REFERENCE] + sorted(c for c in loose if c in dense and c != REFERENCE):
         pairs = [a / b for a, b in itertools.product(loose[c].values(), dense[c].values())]
+        # A jammed packing can creep backwards over a window; a ratio's spread then means nothing.
+        spread = f"[{min(pairs):.2f}, {max(pairs):.2f}]" if min(pairs) > 0 else "[a creep <= 0]"
         cells = [c.replace("_", " "),
                  " / ".join(f"{v:.2e}" for _, v in sorted(loose[c].items())),
                  " / ".join(f"{v:.2e}" for _, v in sorted(dense[c].items())),
                  f"{sum(loose_sticks[c].values())} / {sum(dense_sticks[c].values())}",
-                 f"{ratio(c):.2f} [{min(pairs):.2f}, {max(pairs):.2f}]",
+                 f"{ratio(c):.2f} {spread}",
                  "-" if c == REFERENCE else f"{ratio(c) / ratio(REFERENCE):.2f}"]
         print("| " + " | ".join(cells) + " |")
 
