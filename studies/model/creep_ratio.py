@@ -13,16 +13,16 @@ screens are listed.
 import argparse
 import itertools
 import os
+import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from screen_table import REFERENCE, screen_windows  # noqa: E402
 
 
-def creeps(path):
-    by, begin, end = screen_windows(path)
-    return {c: {s: float(r["creep_velocity"]) for s, r in runs.items()} for c, runs in by.items()}, \
-        {c: {s: int(r["sticks"]) for s, r in runs.items()} for c, runs in by.items()}, (begin, end)
+def creep(runs):
+    """{seed: creep} of one candidate's windows."""
+    return {s: float(r["creep_velocity"]) for s, r in sorted(runs.items())}
 
 
 def main():
@@ -30,8 +30,8 @@ def main():
     p.add_argument("loose_csv")
     p.add_argument("dense_csv")
     args = p.parse_args()
-    loose, loose_sticks, loose_window = creeps(args.loose_csv)
-    dense, dense_sticks, dense_window = creeps(args.dense_csv)
+    loose, *loose_window = screen_windows(args.loose_csv)
+    dense, *dense_window = screen_windows(args.dense_csv)
     print(f"Windows: revolutions {loose_window[0]:.3f}-{loose_window[1]:.3f} ({os.path.basename(args.loose_csv)}) "
           f"and {dense_window[0]:.3f}-{dense_window[1]:.3f} ({os.path.basename(args.dense_csv)}); creep in "
           "rad per time unit.\n")
@@ -41,16 +41,16 @@ def main():
     print("|" + "---|" * len(head))
 
     def ratio(c):
-        return (sum(loose[c].values()) / len(loose[c])) / (sum(dense[c].values()) / len(dense[c]))
+        return statistics.mean(creep(loose[c]).values()) / statistics.mean(creep(dense[c]).values())
 
     for c in [REFERENCE] + sorted(c for c in loose if c in dense and c != REFERENCE):
-        pairs = [a / b for a, b in itertools.product(loose[c].values(), dense[c].values())]
+        pairs = [a / b for a, b in itertools.product(creep(loose[c]).values(), creep(dense[c]).values())]
         # A jammed packing can creep backwards over a window; a ratio's spread then means nothing.
         spread = f"[{min(pairs):.2f}, {max(pairs):.2f}]" if min(pairs) > 0 else "[a creep <= 0]"
         cells = [c.replace("_", " "),
-                 " / ".join(f"{v:.2e}" for _, v in sorted(loose[c].items())),
-                 " / ".join(f"{v:.2e}" for _, v in sorted(dense[c].items())),
-                 f"{sum(loose_sticks[c].values())} / {sum(dense_sticks[c].values())}",
+                 " / ".join(f"{v:.2e}" for v in creep(loose[c]).values()),
+                 " / ".join(f"{v:.2e}" for v in creep(dense[c]).values()),
+                 " / ".join(str(sum(int(r["sticks"]) for r in by[c].values())) for by in (loose, dense)),
                  f"{ratio(c):.2f} {spread}",
                  "-" if c == REFERENCE else f"{ratio(c) / ratio(REFERENCE):.2f}"]
         print("| " + " | ".join(cells) + " |")
